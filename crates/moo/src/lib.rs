@@ -1,0 +1,22 @@
+//! # moo — firepath's multi-objective optimization engine
+//!
+//! The engine knows nothing of drones: it optimizes any [`Problem`]. The UAV
+//! model, the CEC2009 benchmarks and any user problem are peers.
+//!
+//! Layout (`architecture.md`): problems and evaluations ([`problem`]),
+//! evaluated individuals ([`solution`]), dominance ([`dominance`]),
+//! reproducible random streams ([`rng`]), non-dominated sorting
+//! ([`sorting`]), crowding ([`crowding`]), archives ([`archive`]), the
+//! ask/tell algorithm interface and the executor that evaluates in parallel
+//! ([`algorithm`], [`executor`], [`termination`], [`observer`]), and the
+//! algorithms ([`algorithms`]).
+
+pub mod dominance;
+pub mod error;
+pub mod problem;
+pub mod rng;
+pub mod solution;
+
+pub use error::MooError;
+pub use problem::{evaluate_checked, validate_problem, Bounds, Evaluation, Problem};
+pub use solution::Solution;

@@ -1,0 +1,1 @@
+//! Digital elevation models (placeholder until the terrain work lands).

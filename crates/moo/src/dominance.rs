@@ -104,17 +104,38 @@ mod tests {
 
     #[test]
     fn pareto_cases() {
-        assert_eq!(pareto_dominance(&[0.0, 0.0], &[0.0, 1.0]), Dominance::Dominates);
-        assert_eq!(pareto_dominance(&[0.0, 1.0], &[0.0, 0.0]), Dominance::Dominated);
-        assert_eq!(pareto_dominance(&[0.0, 1.0], &[1.0, 0.0]), Dominance::NonDominated);
+        assert_eq!(
+            pareto_dominance(&[0.0, 0.0], &[0.0, 1.0]),
+            Dominance::Dominates
+        );
+        assert_eq!(
+            pareto_dominance(&[0.0, 1.0], &[0.0, 0.0]),
+            Dominance::Dominated
+        );
+        assert_eq!(
+            pareto_dominance(&[0.0, 1.0], &[1.0, 0.0]),
+            Dominance::NonDominated
+        );
         assert_eq!(pareto_dominance(&[0.5, 0.5], &[0.5, 0.5]), Dominance::Equal);
     }
 
     #[test]
     fn constrained_cases() {
-        assert_eq!(constrained_dominance(&[0.0], 0.0, &[0.0], 0.0), Dominance::Equal);
-        assert_eq!(constrained_dominance(&[0.0], 1.0, &[1.0], 1.0), Dominance::NonDominated);
-        assert_eq!(constrained_dominance(&[5.0], 1.0, &[5.0], 1.0), Dominance::Equal);
-        assert_eq!(constrained_dominance(&[5.0], 0.0, &[0.0], 1e-300), Dominance::Dominates);
+        assert_eq!(
+            constrained_dominance(&[0.0], 0.0, &[0.0], 0.0),
+            Dominance::Equal
+        );
+        assert_eq!(
+            constrained_dominance(&[0.0], 1.0, &[1.0], 1.0),
+            Dominance::NonDominated
+        );
+        assert_eq!(
+            constrained_dominance(&[5.0], 1.0, &[5.0], 1.0),
+            Dominance::Equal
+        );
+        assert_eq!(
+            constrained_dominance(&[5.0], 0.0, &[0.0], 1e-300),
+            Dominance::Dominates
+        );
     }
 }

@@ -20,10 +20,18 @@ pub enum MooError {
     BoundsLengthMismatch { lower: usize, upper: usize },
     /// A bound is NaN or infinite.
     #[error("bounds: variable {index} has a non-finite bound [{lower}, {upper}]; expected finite numbers")]
-    NonFiniteBound { index: usize, lower: f64, upper: f64 },
+    NonFiniteBound {
+        index: usize,
+        lower: f64,
+        upper: f64,
+    },
     /// A lower bound exceeds its upper bound.
     #[error("bounds: variable {index} has lower bound {lower} > upper bound {upper}; expected lower <= upper")]
-    InvertedBound { index: usize, lower: f64, upper: f64 },
+    InvertedBound {
+        index: usize,
+        lower: f64,
+        upper: f64,
+    },
     /// An algorithm parameter is out of its valid range.
     #[error("{algorithm}: parameter `{name}` = {value} is invalid; expected {expected}")]
     InvalidParameter {

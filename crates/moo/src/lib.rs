@@ -11,12 +11,21 @@
 //! ([`algorithm`], [`executor`], [`termination`], [`observer`]), and the
 //! algorithms ([`algorithms`]).
 
+pub mod algorithm;
+pub mod algorithms;
 pub mod dominance;
 pub mod error;
+pub mod executor;
+pub mod observer;
 pub mod problem;
 pub mod rng;
 pub mod solution;
+pub mod termination;
+pub mod testing;
 
+pub use algorithm::{Algorithm, Context};
 pub use error::MooError;
+pub use executor::{Executor, RunResult};
 pub use problem::{evaluate_checked, validate_problem, Bounds, Evaluation, Problem};
 pub use solution::Solution;
+pub use termination::{StopReason, Termination};

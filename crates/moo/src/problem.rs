@@ -85,8 +85,7 @@ impl Bounds {
     /// True when every coordinate of `x` lies inside the box.
     pub fn contains(&self, x: &[f64]) -> bool {
         x.len() == self.len()
-            && x
-                .iter()
+            && x.iter()
                 .zip(self.lower.iter().zip(&self.upper))
                 .all(|(&v, (&lo, &hi))| v >= lo && v <= hi)
     }

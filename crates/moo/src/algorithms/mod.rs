@@ -1,0 +1,6 @@
+//! The optimizers, one per file, all ask/tell on the shared executor.
+//!
+//! - [`random_search`]: uniform sampling with a non-dominated set (a floor
+//!   every other algorithm must beat, and the executor's test vehicle).
+
+pub mod random_search;

@@ -1,0 +1,335 @@
+//! The executor: runs an ask/tell [`Algorithm`] on a [`Problem`], evaluating
+//! every batch in parallel with rayon, counting evaluations, applying the
+//! termination criterion and calling observers (argmin's `Executor`, pymoo's
+//! `minimize`).
+//!
+//! Parallel evaluation collects results in index order, so the algorithm sees
+//! exactly the same batch whatever the thread count: together with the
+//! per-site random streams this makes a run bit-identical for 1 or N threads
+//! (`architecture.md`, Conventions). Only a wall-time stop breaks that, and
+//! the result says so (`reproducible = false`).
+
+use std::time::{Duration, Instant};
+
+use rayon::prelude::*;
+
+use crate::algorithm::{Algorithm, Context};
+use crate::error::MooError;
+use crate::observer::{Observer, Progress};
+use crate::problem::{evaluate_checked, validate_problem, Evaluation, Problem};
+use crate::rng::RngStreams;
+use crate::solution::Solution;
+use crate::termination::{Budget, StopReason, Termination};
+
+/// One row of the per-iteration history.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct IterationRecord {
+    /// Completed iteration (0 = after initialisation).
+    pub iteration: usize,
+    /// Evaluations so far.
+    pub evaluations: usize,
+    /// Size of the Pareto-set approximation.
+    pub pareto_set_size: usize,
+    /// Component-wise minimum of the Pareto set's objectives.
+    pub ideal_point: Vec<f64>,
+    /// Wall time so far, seconds.
+    pub elapsed_s: f64,
+}
+
+/// What a run returns.
+#[derive(Debug, Clone)]
+pub struct RunResult {
+    /// Algorithm name.
+    pub algorithm: String,
+    /// Problem name.
+    pub problem: String,
+    /// Run seed.
+    pub seed: u64,
+    /// Threads used for evaluation.
+    pub threads: usize,
+    /// Final population.
+    pub population: Vec<Solution>,
+    /// Final Pareto-set approximation (the archive).
+    pub pareto_set: Vec<Solution>,
+    /// Evaluations performed (initial ones included).
+    pub evaluations: usize,
+    /// Completed main-loop iterations.
+    pub iterations: usize,
+    /// T, fixed from the budget before the run.
+    pub max_iterations: usize,
+    /// Per-iteration history, starting with the state after initialisation.
+    pub history: Vec<IterationRecord>,
+    /// Wall time of the whole run.
+    pub elapsed: Duration,
+    /// Which criterion ended the run.
+    pub stopped_by: StopReason,
+    /// False when a wall-time limit cut the run short.
+    pub reproducible: bool,
+}
+
+/// Runs an algorithm on a problem.
+///
+/// ```
+/// use moo::algorithms::random_search::RandomSearch;
+/// use moo::executor::Executor;
+/// use moo::termination::Termination;
+/// use moo::testing::Schaffer2;
+///
+/// let problem = Schaffer2::new(2);
+/// let result = Executor::new(&problem, RandomSearch::new(20))
+///     .seed(7)
+///     .termination(Termination::MaxEvaluations(200))
+///     .run()
+///     .unwrap();
+/// assert_eq!(result.evaluations, 200);
+/// assert!(!result.pareto_set.is_empty());
+/// ```
+pub struct Executor<'a, A: Algorithm> {
+    problem: &'a dyn Problem,
+    algorithm: A,
+    seed: u64,
+    termination: Termination,
+    threads: Option<usize>,
+    observers: Vec<&'a mut dyn Observer>,
+}
+
+impl<A: Algorithm> std::fmt::Debug for Executor<'_, A> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Executor")
+            .field("problem", &self.problem.name())
+            .field("algorithm", &self.algorithm.name())
+            .field("seed", &self.seed)
+            .field("termination", &self.termination)
+            .field("threads", &self.threads)
+            .finish()
+    }
+}
+
+impl<'a, A: Algorithm> Executor<'a, A> {
+    /// An executor with seed 0, 100 iterations and the global thread pool.
+    pub fn new(problem: &'a dyn Problem, algorithm: A) -> Self {
+        Self {
+            problem,
+            algorithm,
+            seed: 0,
+            termination: Termination::MaxIterations(100),
+            threads: None,
+            observers: Vec::new(),
+        }
+    }
+
+    /// Sets the run seed.
+    pub fn seed(mut self, seed: u64) -> Self {
+        self.seed = seed;
+        self
+    }
+
+    /// Sets the termination criterion.
+    pub fn termination(mut self, termination: Termination) -> Self {
+        self.termination = termination;
+        self
+    }
+
+    /// Evaluates on a dedicated pool of `threads` threads (`None`: rayon's
+    /// global pool). Zero threads is rejected by [`Executor::run`].
+    pub fn threads(mut self, threads: Option<usize>) -> Self {
+        self.threads = threads;
+        self
+    }
+
+    /// Adds an observer.
+    pub fn observe(mut self, observer: &'a mut dyn Observer) -> Self {
+        self.observers.push(observer);
+        self
+    }
+
+    /// Runs to termination and returns the result.
+    pub fn run(self) -> Result<RunResult, MooError> {
+        let pool = match self.threads {
+            Some(0) => {
+                return Err(MooError::InvalidParameter {
+                    algorithm: "executor".into(),
+                    name: "threads".into(),
+                    value: "0".into(),
+                    expected: "at least 1 thread".into(),
+                })
+            }
+            Some(n) => Some(
+                rayon::ThreadPoolBuilder::new()
+                    .num_threads(n)
+                    .build()
+                    .map_err(|e| MooError::InvalidParameter {
+                        algorithm: "executor".into(),
+                        name: "threads".into(),
+                        value: n.to_string(),
+                        expected: format!("a thread pool that can be built ({e})"),
+                    })?,
+            ),
+            None => None,
+        };
+        self.run_in_pool(pool.as_ref())
+    }
+
+    fn run_in_pool(mut self, pool: Option<&rayon::ThreadPool>) -> Result<RunResult, MooError> {
+        let problem = self.problem;
+        let threads = pool.map_or_else(rayon::current_num_threads, |p| p.current_num_threads());
+        let evaluate = |batch: Vec<Vec<f64>>| match pool {
+            Some(p) => p.install(|| evaluate_batch(problem, batch)),
+            None => evaluate_batch(problem, batch),
+        };
+        validate_problem(problem)?;
+        self.algorithm.validate(problem)?;
+        let n = self.algorithm.population_size();
+        let per_iteration = self.algorithm.evaluations_per_iteration();
+        let max_iterations = self.termination.validate(n, per_iteration)?;
+        let ctx = Context {
+            problem,
+            streams: RngStreams::new(self.seed),
+            max_iterations,
+        };
+        let start = Instant::now();
+        let mut evaluations = 0usize;
+        let mut history = Vec::new();
+        // Initialisation: one or more batches (PVDE-MOJS replaces eliminated
+        // individuals) until the algorithm says its first population is ready.
+        // Those evaluations count against the budget but never cut it short.
+        while !self.algorithm.is_initialized() {
+            let batch = self.algorithm.ask(&ctx);
+            if batch.is_empty() {
+                return Err(MooError::InvalidParameter {
+                    algorithm: self.algorithm.name().to_string(),
+                    name: "initialisation".into(),
+                    value: "empty batch".into(),
+                    expected: "an initial population to evaluate".into(),
+                });
+            }
+            let evaluated = evaluate(batch)?;
+            evaluations += evaluated.len();
+            self.algorithm.tell(&ctx, evaluated);
+        }
+        history.push(self.record(0, evaluations, start.elapsed()));
+        {
+            let pareto = self.algorithm.pareto_set();
+            let progress = Progress {
+                algorithm: self.algorithm.name(),
+                problem: problem.name(),
+                iteration: 0,
+                max_iterations,
+                evaluations,
+                elapsed: start.elapsed(),
+                fraction: 0.0,
+                pareto_set: &pareto,
+            };
+            for o in self.observers.iter_mut() {
+                o.on_start(&progress);
+            }
+        }
+        let stopped_by = loop {
+            let iteration = self.algorithm.iteration();
+            let budget = Budget {
+                iteration,
+                evaluations,
+                elapsed: start.elapsed(),
+            };
+            if let Some(reason) =
+                self.termination
+                    .should_stop(&budget, per_iteration, max_iterations)
+            {
+                break reason;
+            }
+            let batch = self.algorithm.ask(&ctx);
+            if batch.is_empty() {
+                break StopReason::MaxIterations;
+            }
+            let evaluated = evaluate(batch)?;
+            evaluations += evaluated.len();
+            self.algorithm.tell(&ctx, evaluated);
+            let after = self.algorithm.iteration();
+            history.push(self.record(after, evaluations, start.elapsed()));
+            let pareto = self.algorithm.pareto_set();
+            let elapsed = start.elapsed();
+            let budget = Budget {
+                iteration: after,
+                evaluations,
+                elapsed,
+            };
+            let progress = Progress {
+                algorithm: self.algorithm.name(),
+                problem: problem.name(),
+                iteration: after,
+                max_iterations,
+                evaluations,
+                elapsed,
+                fraction: self.termination.progress(&budget, max_iterations),
+                pareto_set: &pareto,
+            };
+            for o in self.observers.iter_mut() {
+                o.on_iteration(&progress);
+            }
+        };
+        let result = RunResult {
+            algorithm: self.algorithm.name().to_string(),
+            problem: problem.name().to_string(),
+            seed: self.seed,
+            threads,
+            population: self.algorithm.population().to_vec(),
+            pareto_set: self.algorithm.pareto_set(),
+            evaluations,
+            iterations: self.algorithm.iteration(),
+            max_iterations,
+            history,
+            elapsed: start.elapsed(),
+            stopped_by,
+            reproducible: stopped_by != StopReason::WallTime,
+        };
+        for o in self.observers.iter_mut() {
+            o.on_finish(&result);
+        }
+        Ok(result)
+    }
+
+    fn record(&self, iteration: usize, evaluations: usize, elapsed: Duration) -> IterationRecord {
+        let pareto = self.algorithm.pareto_set();
+        IterationRecord {
+            iteration,
+            evaluations,
+            pareto_set_size: pareto.len(),
+            ideal_point: ideal_point(&pareto, self.problem.n_obj()),
+            elapsed_s: elapsed.as_secs_f64(),
+        }
+    }
+}
+
+/// Component-wise minimum of the objectives (empty set → empty vector).
+pub fn ideal_point(set: &[Solution], n_obj: usize) -> Vec<f64> {
+    if set.is_empty() {
+        return Vec::new();
+    }
+    let mut ideal = vec![f64::INFINITY; n_obj];
+    for s in set {
+        for (m, v) in ideal.iter_mut().zip(&s.objectives) {
+            *m = m.min(*v);
+        }
+    }
+    ideal
+}
+
+/// Evaluates a batch in parallel on the current rayon pool; results are in
+/// the order of `batch`. The first (lowest-index) contract violation is
+/// reported.
+pub fn evaluate_batch(
+    problem: &dyn Problem,
+    batch: Vec<Vec<f64>>,
+) -> Result<Vec<Solution>, MooError> {
+    let min_len = (batch.len() / (rayon::current_num_threads() * 4)).max(1);
+    let results: Vec<Result<Solution, MooError>> = batch
+        .into_par_iter()
+        .with_min_len(min_len)
+        .map(|x| {
+            let mut out = Evaluation::for_problem(problem);
+            evaluate_checked(problem, &x, &mut out)?;
+            Ok(Solution::new(x, out))
+        })
+        .collect();
+    results.into_iter().collect()
+}

@@ -1,0 +1,1 @@
+//! Mission-file exports (being written).

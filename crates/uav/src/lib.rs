@@ -1,0 +1,1 @@
+//! UAV path-planning model (being written).

@@ -1,0 +1,127 @@
+//! Exact 3-D hypervolume by the dimension sweep of Beume, Fonseca,
+//! López-Ibáñez, Paquete, Vahrenhold, "On the complexity of computing the
+//! hypervolume indicator", IEEE TEVC 13(5):1075–1082, 2009
+//! (`algorithms.md` §6.5, M = 3).
+//!
+//! Points are visited in ascending `f3`. A balanced search tree
+//! (`BTreeMap` keyed by `f1` under IEEE total order) holds the 2-D staircase
+//! of the `(f1, f2)` projections seen so far — `f1` ascending, `f2` strictly
+//! descending — together with the area it dominates inside `[·, r1] × [·, r2]`.
+//! Between two consecutive `f3` values the swept volume grows by
+//! `area · Δf3`. Inserting a point costs one predecessor query (is it
+//! weakly dominated in projection? then skip it), removes the staircase
+//! points it dominates (each point is removed at most once) and adds the
+//! area between the old staircase and the new point, segment by segment.
+//! Area only ever grows and every added term is non-negative, so there is no
+//! cancellation. Dominated points and duplicates need no pre-filtering.
+//! Time `O(n log n)` (optimal), memory `O(n)`.
+
+use std::cmp::Ordering;
+use std::collections::BTreeMap;
+
+/// `f64` under IEEE 754 total order, with `−0.0` folded into `+0.0` so that
+/// numerically equal keys are equal keys. NaN never reaches the tree
+/// (inputs are validated finite).
+#[derive(Debug, Clone, Copy)]
+struct Key(f64);
+
+impl Key {
+    fn new(x: f64) -> Self {
+        Key(x + 0.0)
+    }
+}
+
+impl PartialEq for Key {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+impl Eq for Key {}
+impl PartialOrd for Key {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for Key {
+    fn cmp(&self, other: &Self) -> Ordering {
+        self.0.total_cmp(&other.0)
+    }
+}
+
+/// HV of `points` (row-major, 3 values a row), every row strictly
+/// dominating `r`.
+pub(crate) fn hv3d(points: &[f64], r: &[f64]) -> f64 {
+    let mut rows: Vec<[f64; 3]> = points.chunks_exact(3).map(|p| [p[0], p[1], p[2]]).collect();
+    rows.sort_unstable_by(|a, b| a[2].total_cmp(&b[2]));
+    let mut front: BTreeMap<Key, f64> = BTreeMap::new();
+    let mut dominated: Vec<Key> = Vec::new();
+    let mut area = 0.0;
+    let mut volume = 0.0;
+    let mut last_f3 = match rows.first() {
+        Some(p) => p[2],
+        None => return 0.0,
+    };
+    for [x, y, z] in rows {
+        volume += area * (z - last_f3);
+        last_f3 = z;
+        let key = Key::new(x);
+        // The staircase point with the largest f1 ≤ x has the smallest f2
+        // among all with f1 ≤ x: it alone decides weak dominance.
+        if let Some((_, &y_left)) = front.range(..=key).next_back() {
+            if y_left <= y {
+                continue;
+            }
+        }
+        let mut ceiling = front.range(..key).next_back().map_or(r[1], |(_, &yl)| yl);
+        let mut from_x = x;
+        let mut added = 0.0;
+        let mut closed = false;
+        dominated.clear();
+        for (k, &qy) in front.range(key..) {
+            added += (k.0 - from_x) * (ceiling - y);
+            if qy < y {
+                closed = true;
+                break;
+            }
+            dominated.push(*k);
+            from_x = k.0;
+            ceiling = qy;
+        }
+        if !closed {
+            added += (r[0] - from_x) * (ceiling - y);
+        }
+        for k in &dominated {
+            front.remove(k);
+        }
+        front.insert(key, y);
+        area += added;
+    }
+    volume + area * (r[2] - last_f3)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unit_boxes_by_hand() {
+        // three axis points of the unit cube corner against r = (1,1,1)
+        let p = [0.0, 0.5, 0.5, 0.5, 0.0, 0.5, 0.5, 0.5, 0.0];
+        // union of three boxes of volume 0.25 each, pairwise overlaps 0.125,
+        // triple overlap 0.125: 0.75 − 0.375 + 0.125 = 0.5
+        assert_eq!(hv3d(&p, &[1.0, 1.0, 1.0]), 0.5);
+    }
+
+    #[test]
+    fn dominated_duplicate_and_signed_zero() {
+        let base = [0.2, 0.6, 0.3, 0.6, 0.2, 0.4];
+        let hv = hv3d(&base, &[1.0, 1.0, 1.0]);
+        let mut more = base.to_vec();
+        more.extend_from_slice(&[0.2, 0.6, 0.3, 0.7, 0.7, 0.7, 0.6, 0.2, 0.4]);
+        assert_eq!(hv3d(&more, &[1.0, 1.0, 1.0]), hv);
+        // −0.0 and +0.0 are the same f1
+        let a = hv3d(&[0.0, 0.5, 0.5, -0.0, 0.4, 0.6], &[1.0, 1.0, 1.0]);
+        let b = hv3d(&[0.0, 0.5, 0.5, 0.0, 0.4, 0.6], &[1.0, 1.0, 1.0]);
+        assert_eq!(a, b);
+    }
+}

@@ -1,0 +1,89 @@
+//! Exact hypervolume `HV(A; r) = λ(∪_{a ∈ A, a ≺≺ r} [a, r])`
+//! (`algorithms.md` §6.5; oracle README "Definitions").
+//!
+//! Only points that **strictly** dominate r (`a_k < r_k` for every k)
+//! contribute; any other point adds nothing and is not an error. Dominated
+//! points and duplicates do not change HV. Dispatch on the number of
+//! objectives M, for n qualifying points:
+//!
+//! | M | algorithm | time |
+//! |---|---|---|
+//! | 1 | `r − min a` | `O(n)` |
+//! | 2 | staircase sweep ([`hv2d`]) | `O(n log n)` |
+//! | 3 | Beume et al. 2009 dimension sweep with a balanced tree ([`hv3d`]) | `O(n log n)` |
+//! | ≥ 4 | non-dominated filter, then WFG (While, Bradstreet, Barone 2012) with the 3-D sweep as base case ([`wfg`]) | `O(n² log n)` for M = 4; exponential in M in the worst case |
+//!
+//! Every algorithm is exact up to floating-point rounding of sums of
+//! products; no sampling.
+
+mod hv2d;
+mod hv3d;
+pub mod wfg;
+
+pub use wfg::hypervolume_wfg;
+
+use crate::error::{IndicatorError, PointSetRole};
+use crate::points::check_set;
+
+const NAME: &str = "HV";
+
+/// Validates the inputs and returns the rows that strictly dominate `r`
+/// (row-major) together with the number of objectives.
+pub(crate) fn qualifying_points<A: AsRef<[f64]>>(
+    front: &[A],
+    r: &[f64],
+) -> Result<(Vec<f64>, usize), IndicatorError> {
+    if r.is_empty() {
+        return Err(IndicatorError::NoObjectives { indicator: NAME });
+    }
+    check_set(NAME, PointSetRole::ReferencePoint, &[r], &mut None)?;
+    check_set(NAME, PointSetRole::Front, front, &mut Some(r.len()))?;
+    let mut flat = Vec::with_capacity(front.len() * r.len());
+    for p in front {
+        let p = p.as_ref();
+        if p.iter().zip(r).all(|(a, b)| a < b) {
+            flat.extend_from_slice(p);
+        }
+    }
+    Ok((flat, r.len()))
+}
+
+/// 1-D hypervolume: the length `r − min a` (0 for no point).
+pub(crate) fn hv1d(points: &[f64], r: &[f64]) -> f64 {
+    points
+        .iter()
+        .copied()
+        .reduce(f64::min)
+        .map_or(0.0, |best| r[0] - best)
+}
+
+/// Hypervolume of `front` with respect to `reference_point`, or `NaN` when
+/// [`try_hypervolume`] fails. An empty front, or one with no point strictly
+/// dominating the reference point, has HV 0.
+///
+/// ```
+/// use pareto::indicators::hypervolume;
+/// let a = [[1.0, 3.0], [2.0, 2.0], [3.0, 1.0], [5.0, 0.0]];
+/// // (5, 0) lies beyond r in objective 0 and adds nothing
+/// assert_eq!(hypervolume(&a, &[4.0, 4.0]), 6.0);
+/// ```
+pub fn hypervolume<A: AsRef<[f64]>>(front: &[A], reference_point: &[f64]) -> f64 {
+    try_hypervolume(front, reference_point).unwrap_or(f64::NAN)
+}
+
+/// Checked hypervolume: errors when the reference point is empty or
+/// non-finite, when a row's objective count differs from the reference
+/// point's, or when a row holds a non-finite value.
+pub fn try_hypervolume<A: AsRef<[f64]>>(
+    front: &[A],
+    reference_point: &[f64],
+) -> Result<f64, IndicatorError> {
+    let (flat, m) = qualifying_points(front, reference_point)?;
+    let r = reference_point;
+    Ok(match m {
+        1 => hv1d(&flat, r),
+        2 => hv2d::hv2d(&flat, r),
+        3 => hv3d::hv3d(&flat, r),
+        _ => wfg::wfg(&wfg::nondominated(&flat, m), m, r, wfg::Base::ThreeD),
+    })
+}

@@ -20,6 +20,7 @@ pub mod observer;
 pub mod problem;
 pub mod rng;
 pub mod solution;
+pub mod sorting;
 pub mod termination;
 pub mod testing;
 

@@ -1,0 +1,48 @@
+//! Errors of the benchmark constructors and the name registry.
+//!
+//! Every message names the problem, the offending value and what was expected.
+
+use thiserror::Error;
+
+/// Everything that can go wrong when building a benchmark problem.
+#[derive(Debug, Clone, PartialEq, Eq, Error)]
+pub enum BenchmarkError {
+    /// The decision-vector length is below the problem's minimum.
+    #[error("problem {problem}: n_var = {n_var} is too small; expected n_var >= {min}")]
+    TooFewVariables {
+        /// Problem name, e.g. `"UF8"`.
+        problem: String,
+        /// The requested number of variables.
+        n_var: usize,
+        /// The smallest valid number of variables.
+        min: usize,
+    },
+    /// The objective count is below the problem's minimum.
+    #[error("problem {problem}: n_obj = {n_obj} is too small; expected n_obj >= {min}")]
+    TooFewObjectives {
+        /// Problem name, e.g. `"DTLZ2"`.
+        problem: String,
+        /// The requested number of objectives.
+        n_obj: usize,
+        /// The smallest valid number of objectives.
+        min: usize,
+    },
+    /// The name is not one of the registered benchmarks.
+    #[error("unknown benchmark problem `{name}`; known problems: {known}")]
+    UnknownProblem {
+        /// The name as given.
+        name: String,
+        /// The known names, comma-separated.
+        known: String,
+    },
+    /// A `NAME:M` objective-count suffix could not be used.
+    #[error("benchmark problem `{name}`: bad objective count `{value}`; expected {expected}")]
+    BadObjectiveCount {
+        /// The name as given.
+        name: String,
+        /// The suffix after `:`.
+        value: String,
+        /// What would have been accepted.
+        expected: String,
+    },
+}

@@ -3,18 +3,32 @@
 //! The crate knows nothing about UAVs. It offers:
 //! - [`Dem`]: a grid of ground heights in metres, with bilinear / nearest sampling in the
 //!   model frame ([`LocalPoint`]: metres, x east, y north, origin at the south-west corner);
+//! - readers, one per file: [`geotiff`], [`ascii_grid`], [`hgt`], behind [`Dem::open`], all
+//!   bounded by [`ReadLimits`];
+//! - georeferencing ([`GeoReference`], [`Dem::to_wgs84`]) with our own transverse Mercator
+//!   ([`tm`]);
+//! - seeded synthetic terrain ([`synthetic`]);
+//! - terrain clearance along 3-D segments, naive and with a max-height pyramid ([`clearance`]);
 //! - [`DemError`]: every failure, naming the file, what was wrong and what was expected.
 //!
 //! Frames are types: [`RasterCell`] (row 0 = north edge) and [`LocalPoint`] (model frame).
 
+pub mod ascii_grid;
 mod dem;
 mod error;
 mod frames;
 pub mod georef;
+pub mod geotiff;
+pub mod geotiff_write;
+pub mod hgt;
+mod limits;
+mod open;
 pub mod tm;
+mod write;
 
 pub use dem::{Dem, DemStats, LocalExtent};
 pub use error::DemError;
 pub use frames::{LatLon, LocalPoint, RasterCell};
 pub use georef::{Crs, GeoReference, RasterType};
+pub use limits::ReadLimits;
 pub use tm::UtmZone;

@@ -1,0 +1,235 @@
+//! Esri ASCII grid reader and writer (spec `uav-model.md` §1 "Readers"). Format: a header of
+//! `key value` lines — `ncols`, `nrows`, `xllcorner|xllcenter`, `yllcorner|yllcenter`,
+//! `cellsize` (or GDAL's `dx`/`dy`), optional `NODATA_value`; keys are case-insensitive — then
+//! `nrows` rows of `ncols` numbers, north row first.
+//!
+//! The format carries no CRS (a sibling `.prj` is not read): the georeference is kept with
+//! [`Crs::Unknown`] and `cellsize` is taken to be metres.
+
+use std::fs::File;
+use std::io::{BufRead, BufReader, BufWriter, Write};
+use std::path::Path;
+
+use crate::dem::Dem;
+use crate::error::DemError;
+use crate::georef::{Crs, GeoReference, RasterType};
+use crate::limits::ReadLimits;
+use crate::write::atomic_write;
+
+/// Reads an Esri ASCII grid.
+pub fn read_ascii_grid(path: &Path, limits: &ReadLimits) -> Result<Dem, DemError> {
+    let file = File::open(path).map_err(|source| DemError::Io {
+        path: path.into(),
+        source,
+    })?;
+    read_ascii_grid_from(BufReader::new(file), path, limits)
+}
+
+#[derive(Default)]
+struct Header {
+    ncols: Option<u64>,
+    nrows: Option<u64>,
+    x: Option<(f64, bool)>, // (value, is_centre)
+    y: Option<(f64, bool)>,
+    cellsize: Option<f64>,
+    dx: Option<f64>,
+    dy: Option<f64>,
+    nodata: Option<f64>,
+}
+
+/// Reads an Esri ASCII grid from a buffered source; `path` only names it in errors.
+pub fn read_ascii_grid_from<R: BufRead>(
+    mut reader: R,
+    path: &Path,
+    limits: &ReadLimits,
+) -> Result<Dem, DemError> {
+    let io = |source| DemError::Io {
+        path: path.into(),
+        source,
+    };
+    let mut h = Header::default();
+    let mut line = String::new();
+    let mut line_no = 0usize;
+    // Header lines until the first line that starts with a number.
+    let first_data_line = loop {
+        line.clear();
+        if reader.read_line(&mut line).map_err(io)? == 0 {
+            break None;
+        }
+        line_no += 1;
+        let t = line.trim();
+        if t.is_empty() {
+            continue;
+        }
+        let mut it = t.split_whitespace();
+        let k = it.next().unwrap_or_default();
+        if k.starts_with(|c: char| c.is_ascii_digit() || c == '-' || c == '+' || c == '.') {
+            break Some(t.to_string());
+        }
+        let v = it.next().ok_or_else(|| {
+            DemError::format(
+                path,
+                format!("line {line_no}: header key {k:?} has no value"),
+                "`key value`",
+            )
+        })?;
+        let num = |what: &str| -> Result<f64, DemError> {
+            v.parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| {
+                    DemError::format(
+                        path,
+                        format!("line {line_no}: {what} = {v:?}"),
+                        "a finite number",
+                    )
+                })
+        };
+        let count = |what: &str| -> Result<u64, DemError> {
+            v.parse::<u64>().map_err(|_| {
+                DemError::format(
+                    path,
+                    format!("line {line_no}: {what} = {v:?}"),
+                    "a positive integer",
+                )
+            })
+        };
+        match k.to_ascii_lowercase().as_str() {
+            "ncols" => h.ncols = Some(count("ncols")?),
+            "nrows" => h.nrows = Some(count("nrows")?),
+            "xllcorner" => h.x = Some((num("xllcorner")?, false)),
+            "xllcenter" => h.x = Some((num("xllcenter")?, true)),
+            "yllcorner" => h.y = Some((num("yllcorner")?, false)),
+            "yllcenter" => h.y = Some((num("yllcenter")?, true)),
+            "cellsize" => h.cellsize = Some(num("cellsize")?),
+            "dx" => h.dx = Some(num("dx")?),
+            "dy" => h.dy = Some(num("dy")?),
+            "nodata_value" => h.nodata = Some(num("NODATA_value")?),
+            other => {
+                return Err(DemError::format(
+                    path,
+                    format!("line {line_no}: unknown header key {other:?}"),
+                    "ncols, nrows, xllcorner/xllcenter, yllcorner/yllcenter, cellsize (or dx, dy), NODATA_value",
+                ))
+            }
+        }
+    };
+    let missing = |k: &str| {
+        DemError::format(
+            path,
+            format!("header key {k} missing"),
+            format!("a `{k}` line"),
+        )
+    };
+    let ncols = h.ncols.ok_or_else(|| missing("ncols"))?;
+    let nrows = h.nrows.ok_or_else(|| missing("nrows"))?;
+    let (xll, x_centre) = h.x.ok_or_else(|| missing("xllcorner"))?;
+    let (yll, y_centre) = h.y.ok_or_else(|| missing("yllcorner"))?;
+    let (dx, dy) = match (h.cellsize, h.dx, h.dy) {
+        (Some(c), _, _) => (c, c),
+        (None, Some(dx), Some(dy)) => (dx, dy),
+        _ => return Err(missing("cellsize")),
+    };
+    if dx <= 0.0 || dy <= 0.0 {
+        return Err(DemError::format(
+            path,
+            format!("cell size ({dx}, {dy})"),
+            "positive cell sizes",
+        ));
+    }
+    let cells = limits.check(path, nrows, ncols)?;
+    let nodata = h.nodata.map(|v| v as f32);
+
+    let mut heights = Vec::with_capacity(cells);
+    let mut push_line = |t: &str, line_no: usize| -> Result<(), DemError> {
+        for tok in t.split_whitespace() {
+            let v: f32 = tok.parse().map_err(|_| {
+                DemError::format(path, format!("line {line_no}: value {tok:?}"), "a number")
+            })?;
+            if heights.len() == cells {
+                return Err(DemError::format(
+                    path,
+                    format!("line {line_no}: more than {cells} values"),
+                    format!("exactly ncols x nrows = {ncols} x {nrows} values"),
+                ));
+            }
+            heights.push(v);
+        }
+        Ok(())
+    };
+    if let Some(t) = first_data_line {
+        push_line(&t, line_no)?;
+        loop {
+            line.clear();
+            if reader.read_line(&mut line).map_err(io)? == 0 {
+                break;
+            }
+            line_no += 1;
+            push_line(&line, line_no)?;
+        }
+    }
+    if heights.len() != cells {
+        return Err(DemError::format(
+            path,
+            format!("truncated: {} values after the header", heights.len()),
+            format!("ncols x nrows = {ncols} x {nrows} = {cells} values"),
+        ));
+    }
+    let x0 = if x_centre { xll - 0.5 * dx } else { xll };
+    let y0 = if y_centre { yll - 0.5 * dy } else { yll };
+    let georef = GeoReference {
+        crs: Crs::Unknown,
+        top_left_x: x0,
+        top_left_y: y0 + nrows as f64 * dy,
+        pixel_scale_x: dx,
+        pixel_scale_y: dy,
+        raster_type: RasterType::PixelIsArea,
+    };
+    let dem = Dem::new(nrows as usize, ncols as usize, dx, dy, heights, nodata)
+        .map_err(|e| DemError::format(path, e.to_string(), "a consistent grid"))?;
+    Ok(dem.with_georef(georef))
+}
+
+/// Writes `dem` as an Esri ASCII grid (atomically: temp file then rename). The corner comes
+/// from the georeference (0, 0 without one); values are written with the shortest decimal
+/// that reads back as the same f32, so a round trip is exact.
+pub fn write_ascii_grid(dem: &Dem, path: &Path) -> Result<(), DemError> {
+    let (x0, y_top) = dem
+        .georef()
+        .map_or((0.0, dem.rows() as f64 * dem.cell_height_m()), |g| {
+            (g.top_left_x, g.top_left_y)
+        });
+    let (sx, sy) = dem
+        .georef()
+        .map_or((dem.cell_width_m(), dem.cell_height_m()), |g| {
+            (g.pixel_scale_x, g.pixel_scale_y)
+        });
+    atomic_write(path, |f| {
+        let mut w = BufWriter::new(f);
+        writeln!(w, "ncols {}", dem.cols())?;
+        writeln!(w, "nrows {}", dem.rows())?;
+        writeln!(w, "xllcorner {x0:?}")?;
+        writeln!(w, "yllcorner {:?}", y_top - dem.rows() as f64 * sy)?;
+        if sx == sy {
+            writeln!(w, "cellsize {sx:?}")?;
+        } else {
+            writeln!(w, "dx {sx:?}")?;
+            writeln!(w, "dy {sy:?}")?;
+        }
+        if let Some(nd) = dem.nodata() {
+            writeln!(w, "NODATA_value {nd:?}")?;
+        }
+        for row in dem.heights().chunks(dem.cols()) {
+            let mut first = true;
+            for v in row {
+                if !first {
+                    w.write_all(b" ")?;
+                }
+                first = false;
+                write!(w, "{v:?}")?;
+            }
+            w.write_all(b"\n")?;
+        }
+        w.flush()
+    })
+}

@@ -1,0 +1,575 @@
+//! GeoTIFF reader (spec `uav-model.md` §1 "Readers"): single-band rasters of any sample type the
+//! `tiff` crate decodes (u8/i8/u16/i16/u32/i32/f32/f64, strips or tiles, uncompressed, LZW,
+//! deflate, PackBits), converted to f32 heights.
+//!
+//! The GeoTIFF layer is parsed here: ModelPixelScale (33550), ModelTiepoint (33922),
+//! ModelTransformation (34264), GeoKeyDirectory (34735) with GeoDoubleParams (34736) and
+//! GeoAsciiParams (34737), and GDAL_NODATA (42113). Reference: OGC GeoTIFF 1.1 (19-008r4),
+//! §7 (raster space, tiepoints) and Annex B (GeoKeys).
+//!
+//! Details that matter (see `shared/data/ChrismasTerrain.md`):
+//! - a user-defined (32767) projected CRS is reported by its parts and its EPSG equivalent,
+//!   never as if the file named the code;
+//! - a PixelIsPoint tiepoint refers to the pixel centre; the stored corner is shifted by half a
+//!   cell (GDAL does the same);
+//! - GDAL_NODATA is ASCII; parsed as f64 and rounded to f32, the type of the samples;
+//! - before decoding, the declared size is checked against [`ReadLimits`] and every strip/tile
+//!   must lie inside the file.
+
+use std::fs::File;
+use std::io::{BufReader, Read, Seek};
+use std::path::Path;
+
+use tiff::decoder::{Decoder, DecodingResult, Limits};
+use tiff::tags::Tag;
+use tiff::ColorType;
+
+use crate::dem::Dem;
+use crate::error::DemError;
+use crate::georef::{equivalent_epsg, Crs, GeoReference, RasterType};
+use crate::limits::ReadLimits;
+use crate::tm;
+
+const TAG_PIXEL_SCALE: u16 = 33550;
+const TAG_TIEPOINT: u16 = 33922;
+const TAG_TRANSFORMATION: u16 = 34264;
+const TAG_GEOKEYS: u16 = 34735;
+const TAG_GEO_DOUBLES: u16 = 34736;
+const TAG_GEO_ASCII: u16 = 34737;
+const TAG_GDAL_NODATA: u16 = 42113;
+
+/// GeoKey ids (GeoTIFF Annex B).
+mod key {
+    pub const MODEL_TYPE: u16 = 1024;
+    pub const RASTER_TYPE: u16 = 1025;
+    pub const CITATION: u16 = 1026;
+    pub const GEOGRAPHIC_TYPE: u16 = 2048;
+    pub const GEODETIC_DATUM: u16 = 2050;
+    pub const PROJECTED_CS_TYPE: u16 = 3072;
+    pub const PCS_CITATION: u16 = 3073;
+    pub const PROJECTION: u16 = 3074;
+    pub const PROJ_LINEAR_UNITS: u16 = 3076;
+}
+
+const USER_DEFINED: u16 = 32767;
+
+/// Relative tolerance for "zero" rotation terms and consistent scales.
+const AFFINE_TOL: f64 = 1e-9;
+
+/// Reads a GeoTIFF file.
+pub fn read_geotiff(path: &Path, limits: &ReadLimits) -> Result<Dem, DemError> {
+    let file = File::open(path).map_err(|source| DemError::Io {
+        path: path.into(),
+        source,
+    })?;
+    let len = file
+        .metadata()
+        .map_err(|source| DemError::Io {
+            path: path.into(),
+            source,
+        })?
+        .len();
+    read_geotiff_from(BufReader::new(file), len, path, limits)
+}
+
+/// Reads a GeoTIFF from any seekable source of `len` bytes; `path` only names it in errors.
+pub fn read_geotiff_from<R: Read + Seek>(
+    reader: R,
+    len: u64,
+    path: &Path,
+    limits: &ReadLimits,
+) -> Result<Dem, DemError> {
+    let tiff_err = |e: tiff::TiffError| tiff_error(path, e);
+    // The IFD itself is bounded by the decoder's ifd_value_size limit (1 MiB default).
+    let mut dec = Decoder::new(reader).map_err(tiff_err)?;
+    let (width, height) = dec.dimensions().map_err(tiff_err)?;
+    let cells = limits.check(path, u64::from(height), u64::from(width))?;
+
+    let spp: u64 = dec
+        .find_tag_unsigned(Tag::SamplesPerPixel)
+        .map_err(tiff_err)?
+        .unwrap_or(1);
+    let color = dec.colortype().map_err(tiff_err)?;
+    let bits = match color {
+        ColorType::Gray(b) if spp == 1 => b,
+        other => {
+            return Err(DemError::Unsupported {
+                path: path.into(),
+                what: format!("pixel layout {other:?} with {spp} samples per pixel"),
+                supported: "single-band (grayscale) rasters".into(),
+            })
+        }
+    };
+    if !matches!(bits, 8 | 16 | 32 | 64) {
+        return Err(DemError::Unsupported {
+            path: path.into(),
+            what: format!("{bits} bits per sample"),
+            supported: "8, 16, 32 or 64 bits per sample".into(),
+        });
+    }
+    check_chunks_in_file(&mut dec, path, len)?;
+
+    let bytes = cells.saturating_mul(usize::from(bits / 8));
+    let mut dl = Limits::default();
+    dl.decoding_buffer_size = bytes.saturating_add(1024);
+    dl.intermediate_buffer_size = dl.intermediate_buffer_size.max(bytes.saturating_add(1024));
+    let mut dec = dec.with_limits(dl);
+
+    // GeoTIFF tags, read before the pixels so a bad header fails fast.
+    let nodata = read_nodata(&mut dec, path)?;
+    let geo = read_geo(&mut dec, path)?;
+
+    let heights = to_f32(dec.read_image().map_err(tiff_err)?);
+    if heights.len() != cells {
+        return Err(DemError::format(
+            path,
+            format!("decoded {} samples", heights.len()),
+            format!("{width} x {height} = {cells} samples"),
+        ));
+    }
+    let (cell_w, cell_h, georef) = match geo {
+        Some(g) => {
+            let (w, h) = cell_size_m(&g, height as usize);
+            (w, h, Some(g))
+        }
+        // No georeferencing: one cell is one metre until the caller says otherwise.
+        None => (1.0, 1.0, None),
+    };
+    let dem = Dem::new(
+        height as usize,
+        width as usize,
+        cell_w,
+        cell_h,
+        heights,
+        nodata,
+    )
+    .map_err(|e| DemError::format(path, e.to_string(), "a consistent raster"))?;
+    Ok(match georef {
+        Some(g) => dem.with_georef(g),
+        None => dem,
+    })
+}
+
+fn tiff_error(path: &Path, e: tiff::TiffError) -> DemError {
+    match e {
+        tiff::TiffError::IoError(ref io) if io.kind() == std::io::ErrorKind::UnexpectedEof => {
+            DemError::format(
+                path,
+                format!("file ends early ({e})"),
+                "a complete TIFF file",
+            )
+        }
+        tiff::TiffError::UnsupportedError(u) => DemError::Unsupported {
+            path: path.into(),
+            what: u.to_string(),
+            supported: "what the tiff crate decodes (uncompressed, LZW, deflate, PackBits)".into(),
+        },
+        tiff::TiffError::LimitsExceeded => DemError::format(
+            path,
+            "a TIFF field or buffer exceeds the decoder limits",
+            "a well-formed TIFF of the declared size",
+        ),
+        e => DemError::format(path, format!("invalid TIFF: {e}"), "a valid TIFF file"),
+    }
+}
+
+/// Every strip or tile must lie inside the file (a truncated file fails here, clearly).
+fn check_chunks_in_file<R: Read + Seek>(
+    dec: &mut Decoder<R>,
+    path: &Path,
+    len: u64,
+) -> Result<(), DemError> {
+    let tiled = dec
+        .find_tag(Tag::TileOffsets)
+        .map_err(|e| tiff_error(path, e))?
+        .is_some();
+    let (off_tag, count_tag, what) = if tiled {
+        (Tag::TileOffsets, Tag::TileByteCounts, "tile")
+    } else {
+        (Tag::StripOffsets, Tag::StripByteCounts, "strip")
+    };
+    let offsets = dec
+        .get_tag_u64_vec(off_tag)
+        .map_err(|e| tiff_error(path, e))?;
+    let counts = dec
+        .get_tag_u64_vec(count_tag)
+        .map_err(|e| tiff_error(path, e))?;
+    if offsets.len() != counts.len() {
+        return Err(DemError::format(
+            path,
+            format!(
+                "{} {what} offsets but {} byte counts",
+                offsets.len(),
+                counts.len()
+            ),
+            "one byte count per offset",
+        ));
+    }
+    for (i, (&o, &c)) in offsets.iter().zip(&counts).enumerate() {
+        let end = o.saturating_add(c);
+        if end > len {
+            return Err(DemError::Truncated {
+                path: path.into(),
+                what: format!("{what} {i} (offset {o}, {c} bytes)"),
+                needed: end,
+                len,
+            });
+        }
+    }
+    Ok(())
+}
+
+fn read_nodata<R: Read + Seek>(dec: &mut Decoder<R>, path: &Path) -> Result<Option<f32>, DemError> {
+    let Some(v) = dec
+        .find_tag(Tag::from_u16_exhaustive(TAG_GDAL_NODATA))
+        .map_err(|e| tiff_error(path, e))?
+    else {
+        return Ok(None);
+    };
+    let s = v.into_string().map_err(|e| tiff_error(path, e))?;
+    let t = s.trim_matches(|c: char| c == '\0' || c.is_whitespace());
+    let value: f64 = match t.to_ascii_lowercase().as_str() {
+        "nan" => f64::NAN,
+        _ => t.parse().map_err(|_| {
+            DemError::format(
+                path,
+                format!("GDAL_NODATA (tag 42113) is {s:?}"),
+                "a number",
+            )
+        })?,
+    };
+    // NaN NoData needs no value: non-finite samples are NoData anyway.
+    Ok((!value.is_nan()).then_some(value as f32))
+}
+
+fn to_f32(r: DecodingResult) -> Vec<f32> {
+    // 8/16-bit integers are exact in f32; 32/64-bit values beyond 2^24 round (heights never get
+    // there), f64 rounds to the nearest f32.
+    match r {
+        DecodingResult::U8(v) => v.into_iter().map(f32::from).collect(),
+        DecodingResult::I8(v) => v.into_iter().map(f32::from).collect(),
+        DecodingResult::U16(v) => v.into_iter().map(f32::from).collect(),
+        DecodingResult::I16(v) => v.into_iter().map(f32::from).collect(),
+        DecodingResult::U32(v) => v.into_iter().map(|x| x as f32).collect(),
+        DecodingResult::I32(v) => v.into_iter().map(|x| x as f32).collect(),
+        DecodingResult::U64(v) => v.into_iter().map(|x| x as f32).collect(),
+        DecodingResult::I64(v) => v.into_iter().map(|x| x as f32).collect(),
+        DecodingResult::F32(v) => v,
+        DecodingResult::F64(v) => v.into_iter().map(|x| x as f32).collect(),
+    }
+}
+
+/// The parsed GeoKeyDirectory.
+#[derive(Debug, Default)]
+struct GeoKeys {
+    shorts: Vec<(u16, u16)>,
+    strings: Vec<(u16, String)>,
+}
+
+impl GeoKeys {
+    fn short(&self, id: u16) -> Option<u16> {
+        self.shorts.iter().find(|(k, _)| *k == id).map(|(_, v)| *v)
+    }
+    fn string(&self, id: u16) -> Option<String> {
+        self.strings
+            .iter()
+            .find(|(k, _)| *k == id)
+            .map(|(_, v)| v.clone())
+    }
+}
+
+fn parse_geokeys(dir: &[u16], ascii: Option<&str>, path: &Path) -> Result<GeoKeys, DemError> {
+    let bad = |what: String| {
+        DemError::format(
+            path,
+            what,
+            "a GeoKeyDirectory (tag 34735) of 4 + 4·N shorts",
+        )
+    };
+    if dir.len() < 4 {
+        return Err(bad(format!("GeoKeyDirectory has {} values", dir.len())));
+    }
+    let n = usize::from(dir[3]);
+    if dir.len() < 4 + 4 * n {
+        return Err(bad(format!(
+            "GeoKeyDirectory declares {n} keys but has {} values",
+            dir.len()
+        )));
+    }
+    let mut keys = GeoKeys::default();
+    for k in dir[4..4 + 4 * n].chunks_exact(4) {
+        let (id, loc, count, value) = (k[0], k[1], usize::from(k[2]), k[3]);
+        match loc {
+            0 => keys.shorts.push((id, value)),
+            TAG_GEO_ASCII => {
+                let Some(a) = ascii else {
+                    return Err(DemError::format(
+                        path,
+                        format!("GeoKey {id} points into GeoAsciiParams, which is missing"),
+                        "tag 34737 present",
+                    ));
+                };
+                let start = usize::from(value);
+                let s = a.get(start..start.saturating_add(count)).ok_or_else(|| {
+                    DemError::format(
+                        path,
+                        format!(
+                            "GeoKey {id} text at {start}+{count} outside GeoAsciiParams ({} chars)",
+                            a.len()
+                        ),
+                        "offsets inside tag 34737",
+                    )
+                })?;
+                keys.strings
+                    .push((id, s.trim_end_matches(['|', '\0']).to_string()));
+            }
+            // Doubles (34736) are only needed for user-defined projection parameters, which we
+            // do not interpret beyond ProjectionGeoKey.
+            _ => {}
+        }
+    }
+    Ok(keys)
+}
+
+fn f64_tag<R: Read + Seek>(
+    dec: &mut Decoder<R>,
+    tag: u16,
+    path: &Path,
+) -> Result<Option<Vec<f64>>, DemError> {
+    match dec
+        .find_tag(Tag::from_u16_exhaustive(tag))
+        .map_err(|e| tiff_error(path, e))?
+    {
+        None => Ok(None),
+        Some(v) => v
+            .into_f64_vec()
+            .map(Some)
+            .map_err(|e| DemError::format(path, format!("tag {tag}: {e}"), "an array of doubles")),
+    }
+}
+
+fn read_geo<R: Read + Seek>(
+    dec: &mut Decoder<R>,
+    path: &Path,
+) -> Result<Option<GeoReference>, DemError> {
+    let scale = f64_tag(dec, TAG_PIXEL_SCALE, path)?;
+    let tie = f64_tag(dec, TAG_TIEPOINT, path)?;
+    let trans = f64_tag(dec, TAG_TRANSFORMATION, path)?;
+    // Touch the doubles tag so a malformed one is reported, even though we only need shorts.
+    let _ = f64_tag(dec, TAG_GEO_DOUBLES, path)?;
+    let ascii = match dec
+        .find_tag(Tag::from_u16_exhaustive(TAG_GEO_ASCII))
+        .map_err(|e| tiff_error(path, e))?
+    {
+        Some(v) => Some(v.into_string().map_err(|e| tiff_error(path, e))?),
+        None => None,
+    };
+    let keys = match dec
+        .find_tag(Tag::from_u16_exhaustive(TAG_GEOKEYS))
+        .map_err(|e| tiff_error(path, e))?
+    {
+        Some(v) => {
+            let dir = v.into_u16_vec().map_err(|e| {
+                DemError::format(path, format!("GeoKeyDirectory: {e}"), "an array of shorts")
+            })?;
+            parse_geokeys(&dir, ascii.as_deref(), path)?
+        }
+        None => GeoKeys::default(),
+    };
+    if scale.is_none() && tie.is_none() && trans.is_none() {
+        return Ok(None);
+    }
+    let raster_type = match keys.short(key::RASTER_TYPE) {
+        None | Some(1) => RasterType::PixelIsArea,
+        Some(2) => RasterType::PixelIsPoint,
+        Some(v) => {
+            return Err(DemError::format(
+                path,
+                format!("GTRasterTypeGeoKey = {v}"),
+                "1 (PixelIsArea) or 2 (PixelIsPoint)",
+            ))
+        }
+    };
+    let (mut tl_x, mut tl_y, sx, sy) = affine(scale, tie, trans, path)?;
+    if raster_type == RasterType::PixelIsPoint {
+        tl_x -= 0.5 * sx;
+        tl_y += 0.5 * sy;
+    }
+    Ok(Some(GeoReference {
+        crs: crs_of(&keys, path)?,
+        top_left_x: tl_x,
+        top_left_y: tl_y,
+        pixel_scale_x: sx,
+        pixel_scale_y: sy,
+        raster_type,
+    }))
+}
+
+/// (top-left x, top-left y, scale x, scale y) of the raster→model map, as declared (before
+/// any PixelIsPoint shift).
+fn affine(
+    scale: Option<Vec<f64>>,
+    tie: Option<Vec<f64>>,
+    trans: Option<Vec<f64>>,
+    path: &Path,
+) -> Result<(f64, f64, f64, f64), DemError> {
+    let (tl_x, tl_y, sx, sy) = if let Some(m) = trans {
+        if m.len() != 16 {
+            return Err(DemError::format(
+                path,
+                format!("ModelTransformation (tag 34264) has {} values", m.len()),
+                "16 values (a 4x4 matrix)",
+            ));
+        }
+        let (a, b, d, e, f, h) = (m[0], m[1], m[3], m[4], m[5], m[7]);
+        let size = a.abs().max(f.abs());
+        if b.abs() > AFFINE_TOL * size || e.abs() > AFFINE_TOL * size {
+            return Err(DemError::Unsupported {
+                path: path.into(),
+                what: format!("rotated or sheared ModelTransformation (b = {b}, e = {e})"),
+                supported: "north-up rasters (no rotation terms)".into(),
+            });
+        }
+        (d, h, a, -f)
+    } else {
+        let (Some(s), Some(t)) = (scale, tie) else {
+            return Err(DemError::format(
+                path,
+                "ModelPixelScale or ModelTiepoint missing",
+                "both tags 33550 and 33922, or ModelTransformation (34264)",
+            ));
+        };
+        if s.len() < 2 || t.len() < 6 {
+            return Err(DemError::format(
+                path,
+                format!(
+                    "ModelPixelScale has {} values, ModelTiepoint {}",
+                    s.len(),
+                    t.len()
+                ),
+                "at least 2 scale values and 6 tiepoint values",
+            ));
+        }
+        if t.len() > 6 {
+            return Err(DemError::Unsupported {
+                path: path.into(),
+                what: format!("{} tiepoints", t.len() / 6),
+                supported: "one tiepoint with ModelPixelScale".into(),
+            });
+        }
+        let (i, j) = (t[0], t[1]);
+        (t[3] - i * s[0], t[4] + j * s[1], s[0], s[1])
+    };
+    if !(sx.is_finite() && sx > 0.0 && sy.is_finite() && sy > 0.0) {
+        return Err(DemError::Unsupported {
+            path: path.into(),
+            what: format!("pixel scale ({sx}, {sy})"),
+            supported: "north-up rasters with positive finite pixel sizes".into(),
+        });
+    }
+    if !(tl_x.is_finite() && tl_y.is_finite()) {
+        return Err(DemError::format(
+            path,
+            format!("raster origin ({tl_x}, {tl_y})"),
+            "finite model coordinates",
+        ));
+    }
+    Ok((tl_x, tl_y, sx, sy))
+}
+
+/// The datum code (6xxx) of a geographic CRS code (4xxx), for the GRS80/WGS84 family.
+fn datum_of_geographic(code: u16) -> Option<u16> {
+    match code {
+        4326 => Some(6326),
+        4283 => Some(6283),
+        4269 => Some(6269),
+        4258 => Some(6258),
+        7844 => Some(1168),
+        _ => None,
+    }
+}
+
+fn crs_of(keys: &GeoKeys, path: &Path) -> Result<Crs, DemError> {
+    let citation = keys
+        .string(key::PCS_CITATION)
+        .or_else(|| keys.string(key::CITATION));
+    match keys.short(key::MODEL_TYPE) {
+        Some(1) | None if keys.short(key::PROJECTED_CS_TYPE).is_some() => {}
+        Some(1) => {}
+        Some(2) => {
+            let code = keys
+                .short(key::GEOGRAPHIC_TYPE)
+                .filter(|&c| c != USER_DEFINED);
+            return Ok(Crs::Geographic { code });
+        }
+        None => return Ok(Crs::Unknown),
+        Some(v) => {
+            return Err(DemError::Unsupported {
+                path: path.into(),
+                what: format!("GTModelTypeGeoKey = {v}"),
+                supported: "1 (projected) or 2 (geographic)".into(),
+            })
+        }
+    }
+    match keys.short(key::PROJECTED_CS_TYPE) {
+        Some(code) if code != USER_DEFINED => Ok(Crs::ProjectedEpsg { code, citation }),
+        _ => {
+            let projection_code = keys.short(key::PROJECTION);
+            let datum_code = keys.short(key::GEODETIC_DATUM).or_else(|| {
+                keys.short(key::GEOGRAPHIC_TYPE)
+                    .and_then(datum_of_geographic)
+            });
+            let linear_unit_code = keys.short(key::PROJ_LINEAR_UNITS);
+            let equivalent = match (projection_code, datum_code) {
+                (Some(p), Some(d)) if linear_unit_code.is_none_or(|u| u == 9001) => {
+                    equivalent_epsg(p, d)
+                }
+                _ => None,
+            };
+            Ok(Crs::UserDefinedProjected {
+                projection_code,
+                datum_code,
+                linear_unit_code,
+                equivalent_epsg: equivalent,
+                citation,
+            })
+        }
+    }
+}
+
+/// Model-frame cell size in metres: the pixel scale for projected CRSs in metres (or feet),
+/// and for geographic rasters the local size of a cell at the raster's central latitude
+/// (an approximation: the model frame is a flat grid).
+fn cell_size_m(g: &GeoReference, rows: usize) -> (f64, f64) {
+    match &g.crs {
+        Crs::Geographic { .. } => {
+            let lat = g.top_left_y - 0.5 * rows as f64 * g.pixel_scale_y;
+            geographic_cell_m(lat, g.pixel_scale_x, g.pixel_scale_y)
+        }
+        Crs::UserDefinedProjected {
+            linear_unit_code: Some(u),
+            ..
+        } => {
+            let f = unit_factor(*u);
+            (g.pixel_scale_x * f, g.pixel_scale_y * f)
+        }
+        _ => (g.pixel_scale_x, g.pixel_scale_y),
+    }
+}
+
+fn unit_factor(code: u16) -> f64 {
+    match code {
+        9002 => 0.3048,
+        9003 => 1200.0 / 3937.0,
+        _ => 1.0,
+    }
+}
+
+/// East-west and north-south size (m) of a cell `dlon_deg × dlat_deg` at latitude `lat_deg`.
+pub(crate) fn geographic_cell_m(lat_deg: f64, dlon_deg: f64, dlat_deg: f64) -> (f64, f64) {
+    let (m, n) = tm::radii_of_curvature(lat_deg.to_radians());
+    (
+        dlon_deg.to_radians() * n * lat_deg.to_radians().cos(),
+        dlat_deg.to_radians() * m,
+    )
+}

@@ -1,0 +1,78 @@
+//! [`Dem::open`]: picks the reader from the file's magic bytes, then its extension.
+
+use std::fs::File;
+use std::io::Read;
+use std::path::Path;
+
+use crate::dem::Dem;
+use crate::error::DemError;
+use crate::limits::ReadLimits;
+use crate::{ascii_grid, geotiff, hgt};
+
+impl Dem {
+    /// Opens a GeoTIFF (`II*\0`/`MM\0*` magic), an SRTM `.hgt` or an Esri ASCII grid
+    /// (`.asc`, or text starting with `ncols`/`nrows`), with the default [`ReadLimits`].
+    pub fn open(path: impl AsRef<Path>) -> Result<Dem, DemError> {
+        Self::open_with_limits(path, &ReadLimits::default())
+    }
+
+    /// [`Dem::open`] with explicit resource limits.
+    pub fn open_with_limits(path: impl AsRef<Path>, limits: &ReadLimits) -> Result<Dem, DemError> {
+        let path = path.as_ref();
+        let mut head = [0u8; 8];
+        let n = {
+            let mut f = File::open(path).map_err(|source| DemError::Io {
+                path: path.into(),
+                source,
+            })?;
+            let mut n = 0;
+            while n < head.len() {
+                match f.read(&mut head[n..]) {
+                    Ok(0) => break,
+                    Ok(k) => n += k,
+                    Err(source) => {
+                        return Err(DemError::Io {
+                            path: path.into(),
+                            source,
+                        })
+                    }
+                }
+            }
+            n
+        };
+        let head = &head[..n];
+        let ext = path
+            .extension()
+            .map(|e| e.to_string_lossy().to_ascii_lowercase());
+        if head.starts_with(b"II*\0")
+            || head.starts_with(b"MM\0*")
+            || head.starts_with(b"II+\0")
+            || head.starts_with(b"MM\0+")
+        {
+            return geotiff::read_geotiff(path, limits);
+        }
+        match ext.as_deref() {
+            Some("hgt") => return hgt::read_hgt(path, limits),
+            Some("tif" | "tiff") => {
+                return Err(DemError::format(
+                    path,
+                    format!("first bytes {head:02x?}"),
+                    "a TIFF signature (II*\\0 or MM\\0*)",
+                ))
+            }
+            _ => {}
+        }
+        let text_start = String::from_utf8_lossy(head).to_ascii_lowercase();
+        if matches!(ext.as_deref(), Some("asc"))
+            || text_start.trim_start().starts_with("ncols")
+            || text_start.trim_start().starts_with("nrows")
+        {
+            return ascii_grid::read_ascii_grid(path, limits);
+        }
+        Err(DemError::Unsupported {
+            path: path.into(),
+            what: format!("file type (extension {ext:?}, first bytes {head:02x?})"),
+            supported: "GeoTIFF (.tif), Esri ASCII grid (.asc), SRTM (.hgt)".into(),
+        })
+    }
+}

@@ -110,8 +110,10 @@ pub fn read_geotiff_from<R: Read + Seek>(
     check_chunks_in_file(&mut dec, path, len)?;
 
     let bytes = cells.saturating_mul(usize::from(bits / 8));
+    // Our ReadLimits already bound the raster; the decoder's own limits (which also cap tag
+    // arrays) only need to admit a raster of that size.
     let mut dl = Limits::default();
-    dl.decoding_buffer_size = bytes.saturating_add(1024);
+    dl.decoding_buffer_size = dl.decoding_buffer_size.max(bytes.saturating_add(1024));
     dl.intermediate_buffer_size = dl.intermediate_buffer_size.max(bytes.saturating_add(1024));
     let mut dec = dec.with_limits(dl);
 

@@ -8,6 +8,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod cmd;
+mod csv_matrix;
 
 /// Plan 3D flight paths for firefighting drones with multi-objective optimizers.
 #[derive(Debug, Parser)]
@@ -18,7 +19,12 @@ struct Cli {
 }
 
 #[derive(Debug, Subcommand)]
-enum Command {}
+enum Command {
+    /// Evaluate decision vectors (one per CSV line) on a benchmark problem.
+    Evaluate(cmd::evaluate::Args),
+    /// Quality indicators (IGD, IGD+, GD, spacing, HV) of a front, as JSON.
+    Metrics(cmd::metrics::Args),
+}
 
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
@@ -29,7 +35,10 @@ fn main() -> ExitCode {
             return ExitCode::from(code);
         }
     };
-    let result: anyhow::Result<()> = match cli.command {};
+    let result: anyhow::Result<()> = match cli.command {
+        Command::Evaluate(args) => cmd::evaluate::run(args),
+        Command::Metrics(args) => cmd::metrics::run(args),
+    };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

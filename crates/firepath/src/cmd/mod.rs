@@ -1,1 +1,4 @@
 //! One module per subcommand; each exposes `Args` (clap) and `run(args)`.
+
+pub mod evaluate;
+pub mod metrics;

@@ -1,0 +1,277 @@
+//! Numeric CSV matrices: the decision-vector and objective files of
+//! `firepath evaluate` and `firepath metrics`, in the format of
+//! `shared/data/pf/README.md` (one point per line, comma-separated, no
+//! header).
+//!
+//! Reading: blank lines are skipped; every other line must hold the same
+//! number of cells, each a finite decimal number (whitespace around a cell
+//! is ignored). Any deviation is an error naming the file, the 1-based
+//! line and column and the bad cell, so the user can fix the file without
+//! guessing. Writing: one row per line, every value in Rust's shortest
+//! round-trip form (at most 17 significant digits, parsing back to the same
+//! `f64`), files replaced atomically (temporary file in the same folder,
+//! then rename).
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use thiserror::Error;
+
+/// Why a matrix file could not be read or written.
+#[derive(Debug, Error)]
+pub enum CsvError {
+    /// The file could not be opened or read.
+    #[error("cannot read {}: {error}", path.display())]
+    Read {
+        path: PathBuf,
+        error: std::io::Error,
+    },
+    /// The file could not be written (`outfile`'s message names the path).
+    #[error("{error}")]
+    Write {
+        path: PathBuf,
+        error: std::io::Error,
+    },
+    /// No non-blank line.
+    #[error("{}: no data rows (the file is empty or blank); expected lines of comma-separated numbers", path.display())]
+    Empty { path: PathBuf },
+    /// A cell is empty (e.g. `1,,2` or a trailing comma).
+    #[error("{}: line {line}, column {column}: empty cell; expected a number", path.display())]
+    EmptyCell {
+        path: PathBuf,
+        line: usize,
+        column: usize,
+    },
+    /// A cell does not parse as a number.
+    #[error("{}: line {line}, column {column}: `{cell}` is not a number", path.display())]
+    NotANumber {
+        path: PathBuf,
+        line: usize,
+        column: usize,
+        cell: String,
+    },
+    /// A cell is NaN or infinite.
+    #[error("{}: line {line}, column {column}: `{cell}` is not finite; expected a finite number", path.display())]
+    NonFinite {
+        path: PathBuf,
+        line: usize,
+        column: usize,
+        cell: String,
+    },
+    /// A line has a different number of cells than required.
+    #[error("{}: line {line} has {found} values; expected {expected} ({why})", path.display())]
+    ColumnCount {
+        path: PathBuf,
+        line: usize,
+        found: usize,
+        expected: usize,
+        why: String,
+    },
+}
+
+/// The column count a reader requires, and why (for the message).
+#[derive(Debug, Clone)]
+pub struct Width {
+    /// Required number of cells per line.
+    pub columns: usize,
+    /// What the columns are, e.g. `"the 30 decision variables of UF3"`.
+    pub why: String,
+}
+
+/// A matrix read from a file: its rows and the line each came from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Matrix {
+    /// The file it was read from.
+    pub path: PathBuf,
+    /// One row per non-blank line, all of the same length.
+    pub rows: Vec<Vec<f64>>,
+    /// The 1-based line number of each row (blank lines are skipped).
+    pub lines: Vec<usize>,
+}
+
+/// Reads the matrix in `path`. With `width`, every line must have
+/// `width.columns` cells; without, every line must match the first.
+pub fn read_matrix(path: &Path, width: Option<&Width>) -> Result<Matrix, CsvError> {
+    let text = std::fs::read_to_string(path).map_err(|error| CsvError::Read {
+        path: path.to_path_buf(),
+        error,
+    })?;
+    parse_matrix(&text, path, width)
+}
+
+/// Parses `text` as if read from `path` (see [`read_matrix`]).
+pub fn parse_matrix(text: &str, path: &Path, width: Option<&Width>) -> Result<Matrix, CsvError> {
+    let mut rows: Vec<Vec<f64>> = Vec::new();
+    let mut lines = Vec::new();
+    let mut first_line = 0;
+    for (index, raw) in text.lines().enumerate() {
+        let line = index + 1;
+        if raw.trim().is_empty() {
+            continue;
+        }
+        let row = parse_row(raw, path, line)?;
+        let (expected, why) = match (width, rows.first()) {
+            (Some(w), _) => (w.columns, w.why.clone()),
+            (None, Some(first)) => (first.len(), format!("as on line {first_line}")),
+            (None, None) => (row.len(), String::new()),
+        };
+        if row.len() != expected {
+            return Err(CsvError::ColumnCount {
+                path: path.to_path_buf(),
+                line,
+                found: row.len(),
+                expected,
+                why,
+            });
+        }
+        if rows.is_empty() {
+            first_line = line;
+        }
+        rows.push(row);
+        lines.push(line);
+    }
+    if rows.is_empty() {
+        return Err(CsvError::Empty {
+            path: path.to_path_buf(),
+        });
+    }
+    Ok(Matrix {
+        path: path.to_path_buf(),
+        rows,
+        lines,
+    })
+}
+
+fn parse_row(raw: &str, path: &Path, line: usize) -> Result<Vec<f64>, CsvError> {
+    raw.split(',')
+        .enumerate()
+        .map(|(index, cell)| {
+            let column = index + 1;
+            let cell = cell.trim();
+            if cell.is_empty() {
+                return Err(CsvError::EmptyCell {
+                    path: path.to_path_buf(),
+                    line,
+                    column,
+                });
+            }
+            let value: f64 = cell.parse().map_err(|_| CsvError::NotANumber {
+                path: path.to_path_buf(),
+                line,
+                column,
+                cell: cell.to_string(),
+            })?;
+            if !value.is_finite() {
+                return Err(CsvError::NonFinite {
+                    path: path.to_path_buf(),
+                    line,
+                    column,
+                    cell: cell.to_string(),
+                });
+            }
+            Ok(value)
+        })
+        .collect()
+}
+
+/// The rows as CSV text, one line each, values in shortest round-trip form.
+pub fn format_matrix<R: AsRef<[f64]>>(rows: &[R]) -> String {
+    let mut out = String::new();
+    for row in rows {
+        for (k, value) in row.as_ref().iter().enumerate() {
+            if k > 0 {
+                out.push(',');
+            }
+            // `{:?}` is the shortest representation that parses back to the
+            // same f64 (≤ 17 significant digits), with an exponent for very
+            // large or small magnitudes instead of hundreds of zeros.
+            let _ = write!(out, "{value:?}");
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// Writes the rows to `path` atomically through the shared `outfile`
+/// crate: a temporary file in the same folder, synced, then renamed over
+/// `path`.
+pub fn write_matrix<R: AsRef<[f64]>>(path: &Path, rows: &[R]) -> Result<(), CsvError> {
+    outfile::write_atomic(path, format_matrix(rows)).map_err(|error| CsvError::Write {
+        path: path.to_path_buf(),
+        error,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(text: &str) -> Result<Matrix, CsvError> {
+        parse_matrix(text, Path::new("X.csv"), None)
+    }
+
+    #[test]
+    fn parses_and_skips_blank_lines() {
+        let m = parse("1,2\n\n 3 , -4e-3 \r\n\n").unwrap();
+        assert_eq!(m.rows, vec![vec![1.0, 2.0], vec![3.0, -0.004]]);
+        assert_eq!(m.lines, vec![1, 3]);
+    }
+
+    #[test]
+    fn errors_name_file_line_column_and_cell() {
+        let e = parse("1,2\n3,abc\n").unwrap_err().to_string();
+        assert_eq!(e, "X.csv: line 2, column 2: `abc` is not a number");
+        let e = parse("1,2\n\n3,NaN\n").unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "X.csv: line 3, column 2: `NaN` is not finite; expected a finite number"
+        );
+        let e = parse("1,2\n3,inf\n").unwrap_err().to_string();
+        assert!(e.contains("line 2, column 2: `inf` is not finite"), "{e}");
+        let e = parse("1,2,\n").unwrap_err().to_string();
+        assert_eq!(e, "X.csv: line 1, column 3: empty cell; expected a number");
+        let e = parse("\n1,2\n3\n").unwrap_err().to_string();
+        assert_eq!(e, "X.csv: line 3 has 1 values; expected 2 (as on line 2)");
+        let e = parse(" \n\n").unwrap_err().to_string();
+        assert!(e.starts_with("X.csv: no data rows"), "{e}");
+        let width = Width {
+            columns: 3,
+            why: "the 3 decision variables of UF1".into(),
+        };
+        let e = parse_matrix("1,2\n", Path::new("X.csv"), Some(&width))
+            .unwrap_err()
+            .to_string();
+        assert_eq!(
+            e,
+            "X.csv: line 1 has 2 values; expected 3 (the 3 decision variables of UF1)"
+        );
+    }
+
+    #[test]
+    fn formatting_round_trips_bit_for_bit() {
+        let rows = vec![
+            vec![0.1, 1.0 / 3.0, -0.0],
+            vec![1e-300, 6.02214076e23, f64::MIN_POSITIVE],
+        ];
+        let text = format_matrix(&rows);
+        assert!(text.starts_with("0.1,0.3333333333333333,-0.0\n"), "{text}");
+        let back = parse(&text).unwrap();
+        for (a, b) in back.rows.iter().flatten().zip(rows.iter().flatten()) {
+            assert_eq!(a.to_bits(), b.to_bits());
+        }
+    }
+
+    #[test]
+    fn write_replaces_the_file_atomically() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("F.csv");
+        std::fs::write(&path, "old\n").unwrap();
+        write_matrix(&path, &[[1.5, 2.0]]).unwrap();
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), "1.5,2.0\n");
+        // Only the target remains: the temporary file was renamed.
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+        let missing = dir.path().join("no/such/dir/F.csv");
+        let e = write_matrix(&missing, &[[1.0]]).unwrap_err().to_string();
+        assert!(e.starts_with("cannot write "), "{e}");
+    }
+}

@@ -13,6 +13,8 @@
 
 pub mod algorithm;
 pub mod algorithms;
+pub mod archive;
+pub mod crowding;
 pub mod dominance;
 pub mod error;
 pub mod executor;

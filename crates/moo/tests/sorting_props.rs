@@ -44,7 +44,10 @@ fn peel_ranks(points: &[Vec<f64>], violations: Option<&[f64]>) -> Vec<usize> {
 /// Point sets with M objectives: continuous values, a coarse integer grid
 /// (many ties and duplicates) or a two-level grid (massive ties); some
 /// points are copied over others to force exact duplicates.
-fn point_set(m: std::ops::RangeInclusive<usize>, max_n: usize) -> impl Strategy<Value = Vec<Vec<f64>>> {
+fn point_set(
+    m: std::ops::RangeInclusive<usize>,
+    max_n: usize,
+) -> impl Strategy<Value = Vec<Vec<f64>>> {
     (m, 0..=max_n, 0u8..4).prop_flat_map(|(m, n, kind)| {
         let value = match kind {
             0 => (0.0..1.0f64).boxed(),
@@ -163,7 +166,11 @@ fn identical_points_share_front_zero() {
     for m in 1..=5 {
         let pts = vec![vec![0.5; m]; 70];
         for method in METHODS {
-            assert_eq!(rank_with(method, &pts, None), vec![0; 70], "{method:?} M={m}");
+            assert_eq!(
+                rank_with(method, &pts, None),
+                vec![0; 70],
+                "{method:?} M={m}"
+            );
         }
     }
 }
@@ -172,7 +179,14 @@ fn identical_points_share_front_zero() {
 fn all_infeasible_one_front_per_distinct_violation() {
     // Objectives are ignored among infeasible points: (0,0) with violation 2
     // comes after (9,9) with violation 1.
-    let pts = [[0.0, 0.0], [9.0, 9.0], [5.0, 1.0], [1.0, 5.0], [0.0, 0.0], [3.0, 3.0]];
+    let pts = [
+        [0.0, 0.0],
+        [9.0, 9.0],
+        [5.0, 1.0],
+        [1.0, 5.0],
+        [0.0, 0.0],
+        [3.0, 3.0],
+    ];
     let v = [2.0, 1.0, 1.0, 3.0, 2.0, 1.0];
     let expected = vec![1, 0, 0, 2, 1, 0];
     for method in METHODS {
@@ -187,7 +201,11 @@ fn infeasible_fronts_follow_every_feasible_front() {
     let pts = [[2.0, 4.0], [0.0, 0.0], [0.0, 2.0], [1.0, 3.0], [0.0, 0.0]];
     let v = [0.0, 0.5, 0.0, 0.0, 0.1];
     for method in METHODS {
-        assert_eq!(rank_with(method, &pts, Some(&v)), vec![2, 4, 0, 1, 3], "{method:?}");
+        assert_eq!(
+            rank_with(method, &pts, Some(&v)),
+            vec![2, 4, 0, 1, 3],
+            "{method:?}"
+        );
     }
 }
 
@@ -204,7 +222,9 @@ fn large_input_crosses_the_auto_threshold_and_parallel_rows() {
             ]
         })
         .collect();
-    let v: Vec<f64> = (0..700u32).map(|i| if i % 9 == 0 { f64::from(i % 4) } else { 0.0 }).collect();
+    let v: Vec<f64> = (0..700u32)
+        .map(|i| if i % 9 == 0 { f64::from(i % 4) } else { 0.0 })
+        .collect();
     let expected = reference_ranks(&pts, Some(&v));
     for method in METHODS {
         assert_eq!(rank_with(method, &pts, Some(&v)), expected, "{method:?}");
@@ -214,7 +234,13 @@ fn large_input_crosses_the_auto_threshold_and_parallel_rows() {
 #[test]
 fn dominance_matrix_is_thread_count_independent() {
     let pts: Vec<Vec<f64>> = (0..600u32)
-        .map(|i| vec![f64::from(i * 13 % 29), f64::from(i * 17 % 31), f64::from(i % 7)])
+        .map(|i| {
+            vec![
+                f64::from(i * 13 % 29),
+                f64::from(i * 17 % 31),
+                f64::from(i % 7),
+            ]
+        })
         .collect();
     let run = |threads: usize| {
         rayon::ThreadPoolBuilder::new()

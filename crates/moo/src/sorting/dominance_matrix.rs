@@ -146,7 +146,13 @@ mod tests {
 
     #[test]
     fn matrix_bits_match_the_definition() {
-        let t = table(&[&[1.0, 1.0], &[2.0, 2.0], &[1.0, 1.0], &[0.0, 3.0], &[3.0, 3.0]]);
+        let t = table(&[
+            &[1.0, 1.0],
+            &[2.0, 2.0],
+            &[1.0, 1.0],
+            &[0.0, 3.0],
+            &[3.0, 3.0],
+        ]);
         let d = DominanceMatrix::build(&t);
         let bit = |i: usize, j: usize| d.row(i)[j / 64] >> (j % 64) & 1 == 1;
         for i in 0..t.len() {

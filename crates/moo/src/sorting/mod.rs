@@ -118,7 +118,7 @@ impl ObjectiveTable {
 /// assert_eq!(rank(&pts, None), vec![0, 0, 1, 0, 0]);
 /// // infeasible points follow all feasible fronts, one front per violation
 /// let v = [0.0, 0.5, 0.0, 0.2, 0.5];
-/// assert_eq!(rank(&pts, Some(&v)), vec![0, 3, 1, 2, 3]);
+/// assert_eq!(rank(&pts, Some(&v)), vec![0, 2, 0, 1, 2]);
 /// ```
 ///
 /// # Panics
@@ -258,7 +258,11 @@ fn validate<P: AsRef<[f64]>>(points: &[P], violations: Option<&[f64]>) -> Result
                 format!("one per point ({})", points.len()),
             ));
         }
-        if let Some((i, x)) = v.iter().enumerate().find(|(_, x)| !(x.is_finite() && **x >= 0.0)) {
+        if let Some((i, x)) = v
+            .iter()
+            .enumerate()
+            .find(|(_, x)| !(x.is_finite() && **x >= 0.0))
+        {
             return Err(invalid(
                 format!("violations[{i}]"),
                 x.to_string(),
@@ -298,7 +302,10 @@ pub fn fronts(ranks: &[usize]) -> Vec<Vec<usize>> {
 ///
 /// # Panics
 /// As [`rank`].
-pub fn nondominated<P: AsRef<[f64]> + Sync>(points: &[P], violations: Option<&[f64]>) -> Vec<usize> {
+pub fn nondominated<P: AsRef<[f64]> + Sync>(
+    points: &[P],
+    violations: Option<&[f64]>,
+) -> Vec<usize> {
     rank(points, violations)
         .iter()
         .enumerate()

@@ -72,7 +72,14 @@ mod tests {
     fn ties_in_f1_are_dominated_and_duplicates_share_a_front() {
         // (1,2) ≺ (1,3) ≺ (1,4); (0,5) and (0,5) are duplicates; (2,2) is
         // dominated by (1,2) only.
-        let t = table(&[[1.0, 3.0], [1.0, 2.0], [0.0, 5.0], [1.0, 4.0], [0.0, 5.0], [2.0, 2.0]]);
+        let t = table(&[
+            [1.0, 3.0],
+            [1.0, 2.0],
+            [0.0, 5.0],
+            [1.0, 4.0],
+            [0.0, 5.0],
+            [2.0, 2.0],
+        ]);
         assert_eq!(rank(&t), vec![1, 0, 0, 2, 0, 1]);
     }
 

@@ -14,6 +14,7 @@
 //! Frames are types: [`RasterCell`] (row 0 = north edge) and [`LocalPoint`] (model frame).
 
 pub mod ascii_grid;
+pub mod clearance;
 mod dem;
 mod error;
 mod frames;
@@ -23,6 +24,7 @@ pub mod geotiff_write;
 pub mod hgt;
 mod limits;
 mod open;
+pub mod synthetic;
 pub mod tm;
 mod write;
 

@@ -1,0 +1,414 @@
+//! Terrain clearance along a 3-D segment, naive and with a max-height pyramid (spec
+//! `uav-model.md` §4 "clearance": sampled at most one DEM cell apart, deficits below the
+//! required clearance summed; a block is skipped when the segment's lowest absolute altitude
+//! over it minus the block maximum exceeds the clearance).
+//!
+//! **Samples.** A segment a→b whose horizontal length is L gets n = max(1, ⌈L / s⌉) intervals,
+//! s = min(cell width, cell height), and n + 1 samples at t = i/n (both ends included). At each
+//! sample, AGL = z(t) − h(t) with h bilinear ([`Dem::sample_bilinear`]) and
+//! `deficit_sum_m = Σ max(0, required_m − AGL)`.
+//!
+//! **Pyramid.** [`MaxPyramid`] holds per-block maxima for blocks of 4, 8, 16, … cells (each
+//! level the 2×2 maximum of the previous one), a NoData cell making its blocks +∞ so they are
+//! never skipped. The fast method bisects the sample index range: for a run of samples it takes
+//! the cell rectangle around the run's end points, widened by 2 cells (1 for the bilinear
+//! footprint, 1 of slack for rounding), bounds the terrain by the ≤ 4 blocks of the smallest
+//! level that cover it, and skips the run when `min(z) − bound > required_m + 1e-6`; otherwise
+//! it halves the run, down to a few samples evaluated exactly. The samples evaluated are the
+//! naive method's samples (same formula), visited in the same order, so the deficit sum is
+//! bit-identical and any NoData error is the same one. Skipped samples have AGL above the
+//! requirement, so their deficit is exactly zero.
+//!
+//! **Minimum AGL.** The naive method reports the exact minimum. The fast method reports the
+//! minimum over evaluated samples and the lower bounds of skipped runs: exact whenever it is
+//! below `required_m` (such a sample is never skipped), otherwise a lower bound that is still
+//! ≥ `required_m`; [`SegmentClearance::min_agl_exact`] says which.
+
+use crate::dem::Dem;
+use crate::error::DemError;
+use crate::frames::LocalPoint;
+
+/// A point in the model frame with **absolute** altitude (metres above the DEM datum).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Point3 {
+    /// Metres east of the DEM's south-west corner.
+    pub x_m: f64,
+    /// Metres north of the DEM's south-west corner.
+    pub y_m: f64,
+    /// Absolute altitude in metres (not AGL).
+    pub z_m: f64,
+}
+
+impl Point3 {
+    /// A point at `(x_m, y_m, z_m)`.
+    pub const fn new(x_m: f64, y_m: f64, z_m: f64) -> Self {
+        Self { x_m, y_m, z_m }
+    }
+}
+
+/// Clearance of one segment.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SegmentClearance {
+    /// Lowest height above ground along the segment (m); see the module docs for the fast
+    /// method's lower-bound semantics.
+    pub min_agl_m: f64,
+    /// True when `min_agl_m` is the exact minimum over all samples.
+    pub min_agl_exact: bool,
+    /// `Σ max(0, required_m − AGL)` over the samples (m).
+    pub deficit_sum_m: f64,
+    /// Number of sample positions along the segment (n + 1).
+    pub samples: usize,
+    /// Number of samples whose terrain height was actually computed.
+    pub evaluated: usize,
+}
+
+/// Number of intervals between samples on a→b (at most one cell apart).
+fn intervals(dem: &Dem, a: Point3, b: Point3) -> usize {
+    let step = dem.cell_width_m().min(dem.cell_height_m());
+    let len = (b.x_m - a.x_m).hypot(b.y_m - a.y_m);
+    // Cap keeps a wild segment (e.g. 1e12 m) from looping for ever; it is far beyond any DEM.
+    ((len / step).ceil() as usize).clamp(1, 1 << 30)
+}
+
+#[inline]
+fn sample_at(a: Point3, b: Point3, i: usize, n: usize) -> Point3 {
+    let t = i as f64 / n as f64;
+    Point3::new(
+        a.x_m + (b.x_m - a.x_m) * t,
+        a.y_m + (b.y_m - a.y_m) * t,
+        a.z_m + (b.z_m - a.z_m) * t,
+    )
+}
+
+fn check_inputs(a: Point3, b: Point3, required_m: f64) -> Result<(), DemError> {
+    for (name, p) in [("start", a), ("end", b)] {
+        if !(p.x_m.is_finite() && p.y_m.is_finite() && p.z_m.is_finite()) {
+            return Err(DemError::invalid(
+                format!("segment {name} point"),
+                format!("({}, {}, {})", p.x_m, p.y_m, p.z_m),
+                "finite model-frame coordinates and altitude",
+            ));
+        }
+    }
+    if !required_m.is_finite() {
+        return Err(DemError::invalid(
+            "required clearance (m)",
+            required_m,
+            "a finite number",
+        ));
+    }
+    Ok(())
+}
+
+/// Exact evaluation of one sample: (AGL, deficit).
+#[inline]
+fn eval(dem: &Dem, p: Point3, required_m: f64) -> Result<(f64, f64), DemError> {
+    let h = dem.sample_bilinear(LocalPoint::new(p.x_m, p.y_m))?;
+    let agl = p.z_m - h;
+    Ok((agl, (required_m - agl).max(0.0)))
+}
+
+/// Clearance of a→b by sampling every position (the reference the fast method must match).
+pub fn segment_clearance_naive(
+    dem: &Dem,
+    a: Point3,
+    b: Point3,
+    required_m: f64,
+) -> Result<SegmentClearance, DemError> {
+    check_inputs(a, b, required_m)?;
+    let n = intervals(dem, a, b);
+    let mut min_agl = f64::INFINITY;
+    let mut deficit = 0.0;
+    for i in 0..=n {
+        let (agl, d) = eval(dem, sample_at(a, b, i, n), required_m)?;
+        min_agl = min_agl.min(agl);
+        deficit += d;
+    }
+    Ok(SegmentClearance {
+        min_agl_m: min_agl,
+        min_agl_exact: true,
+        deficit_sum_m: deficit,
+        samples: n + 1,
+        evaluated: n + 1,
+    })
+}
+
+/// Smallest block side of the pyramid (cells).
+const BASE_BLOCK: usize = 4;
+/// Runs of at most this many samples are evaluated exactly instead of being split again.
+const LEAF_SAMPLES: usize = 4;
+/// Safety margin (m) for rounding in the bilinear bound and in z(t).
+const SKIP_MARGIN_M: f64 = 1e-6;
+
+/// Per-block maximum heights of a DEM at several block sizes (4, 8, 16, … cells).
+#[derive(Debug, Clone)]
+pub struct MaxPyramid {
+    rows: usize,
+    cols: usize,
+    /// `levels[k]`: block side `4·2^k`, row-major `(block rows, block cols, maxima)`.
+    levels: Vec<(usize, usize, Vec<f32>)>,
+}
+
+impl MaxPyramid {
+    /// Builds the pyramid of `dem` (O(cells) time, about cells/12 floats of memory).
+    pub fn new(dem: &Dem) -> Self {
+        let (rows, cols) = (dem.rows(), dem.cols());
+        let h = dem.heights();
+        let br = rows.div_ceil(BASE_BLOCK);
+        let bc = cols.div_ceil(BASE_BLOCK);
+        let mut base = vec![f32::NEG_INFINITY; br * bc];
+        for r in 0..rows {
+            let row = &h[r * cols..(r + 1) * cols];
+            let out = &mut base[(r / BASE_BLOCK) * bc..(r / BASE_BLOCK + 1) * bc];
+            for (c, &v) in row.iter().enumerate() {
+                let v = if dem.is_nodata_value(v) {
+                    f32::INFINITY
+                } else {
+                    v
+                };
+                let m = &mut out[c / BASE_BLOCK];
+                if v > *m {
+                    *m = v;
+                }
+            }
+        }
+        let mut levels = vec![(br, bc, base)];
+        loop {
+            let next = {
+                let (pr, pc, prev) = &levels[levels.len() - 1];
+                let (pr, pc) = (*pr, *pc);
+                if pr == 1 && pc == 1 {
+                    break;
+                }
+                let (nr, nc) = (pr.div_ceil(2), pc.div_ceil(2));
+                let mut next = vec![f32::NEG_INFINITY; nr * nc];
+                for r in 0..pr {
+                    for c in 0..pc {
+                        let v = prev[r * pc + c];
+                        let m = &mut next[(r / 2) * nc + c / 2];
+                        if v > *m {
+                            *m = v;
+                        }
+                    }
+                }
+                (nr, nc, next)
+            };
+            levels.push(next);
+        }
+        Self { rows, cols, levels }
+    }
+
+    /// Number of levels (block sides 4, 8, …, up to one block covering the DEM).
+    pub fn levels(&self) -> usize {
+        self.levels.len()
+    }
+
+    /// An upper bound of the heights in cell rows `r0..=r1`, columns `c0..=c1` (clamped to the
+    /// raster): the maximum of at most four blocks of the smallest level that covers it.
+    /// `+∞` when a NoData cell may be inside.
+    pub fn max_in(&self, r0: usize, r1: usize, c0: usize, c1: usize) -> f32 {
+        let (r1, c1) = (r1.min(self.rows - 1), c1.min(self.cols - 1));
+        let (r0, c0) = (r0.min(r1), c0.min(c1));
+        let need = (r1 - r0 + 1).max(c1 - c0 + 1);
+        let mut k = 0;
+        while BASE_BLOCK << k < need && k + 1 < self.levels.len() {
+            k += 1;
+        }
+        let side = BASE_BLOCK << k;
+        let (_, bc, v) = &self.levels[k];
+        let mut m = f32::NEG_INFINITY;
+        for br in r0 / side..=r1 / side {
+            for b in c0 / side..=c1 / side {
+                m = m.max(v[br * bc + b]);
+            }
+        }
+        m
+    }
+
+    /// Clearance of a→b, equal to [`segment_clearance_naive`] in `deficit_sum_m` and `samples`
+    /// (bit for bit) and in `min_agl_m` whenever that is below `required_m`.
+    pub fn segment_clearance(
+        &self,
+        dem: &Dem,
+        a: Point3,
+        b: Point3,
+        required_m: f64,
+    ) -> Result<SegmentClearance, DemError> {
+        if (dem.rows(), dem.cols()) != (self.rows, self.cols) {
+            return Err(DemError::invalid(
+                "max-height pyramid",
+                format!("built for {} x {} cells", self.cols, self.rows),
+                format!(
+                    "a pyramid of this DEM ({} x {} cells)",
+                    dem.cols(),
+                    dem.rows()
+                ),
+            ));
+        }
+        check_inputs(a, b, required_m)?;
+        let n = intervals(dem, a, b);
+        let mut st = Walk {
+            dem,
+            pyr: self,
+            a,
+            b,
+            n,
+            required_m,
+            min_sampled: f64::INFINITY,
+            min_bound: f64::INFINITY,
+            deficit: 0.0,
+            evaluated: 0,
+        };
+        st.run(0, n)?;
+        let exact = st.min_sampled <= st.min_bound;
+        Ok(SegmentClearance {
+            min_agl_m: st.min_sampled.min(st.min_bound),
+            min_agl_exact: exact,
+            deficit_sum_m: st.deficit,
+            samples: n + 1,
+            evaluated: st.evaluated,
+        })
+    }
+}
+
+struct Walk<'a> {
+    dem: &'a Dem,
+    pyr: &'a MaxPyramid,
+    a: Point3,
+    b: Point3,
+    n: usize,
+    required_m: f64,
+    min_sampled: f64,
+    min_bound: f64,
+    deficit: f64,
+    evaluated: usize,
+}
+
+impl Walk<'_> {
+    /// Raster cell (row from north, col) index range, clamped, of a model-frame x or y.
+    fn cell_range(&self, p: Point3, q: Point3) -> (usize, usize, usize, usize) {
+        let dem = self.dem;
+        let (rows, cols) = (dem.rows() as f64, dem.cols() as f64);
+        let cx = |x: f64| (x / dem.cell_width_m()).floor();
+        let ry = |y: f64| (rows - y / dem.cell_height_m()).floor();
+        let (c_lo, c_hi) = (cx(p.x_m.min(q.x_m)) - 2.0, cx(p.x_m.max(q.x_m)) + 2.0);
+        let (r_lo, r_hi) = (ry(p.y_m.max(q.y_m)) - 2.0, ry(p.y_m.min(q.y_m)) + 2.0);
+        let clamp_c = |v: f64| v.clamp(0.0, cols - 1.0) as usize;
+        let clamp_r = |v: f64| v.clamp(0.0, rows - 1.0) as usize;
+        (clamp_r(r_lo), clamp_r(r_hi), clamp_c(c_lo), clamp_c(c_hi))
+    }
+
+    fn run(&mut self, i0: usize, i1: usize) -> Result<(), DemError> {
+        let p = sample_at(self.a, self.b, i0, self.n);
+        let q = sample_at(self.a, self.b, i1, self.n);
+        let (r0, r1, c0, c1) = self.cell_range(p, q);
+        let bound = f64::from(self.pyr.max_in(r0, r1, c0, c1));
+        let lowest = p.z_m.min(q.z_m) - bound;
+        if lowest > self.required_m + SKIP_MARGIN_M {
+            self.min_bound = self.min_bound.min(lowest);
+            return Ok(());
+        }
+        if i1 - i0 < LEAF_SAMPLES {
+            for i in i0..=i1 {
+                let (agl, d) = eval(
+                    self.dem,
+                    sample_at(self.a, self.b, i, self.n),
+                    self.required_m,
+                )?;
+                self.min_sampled = self.min_sampled.min(agl);
+                self.deficit += d;
+                self.evaluated += 1;
+            }
+            return Ok(());
+        }
+        let mid = i0 + (i1 - i0) / 2;
+        self.run(i0, mid)?;
+        self.run(mid + 1, i1)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::synthetic::{generate, SyntheticParams};
+
+    #[test]
+    fn flat_terrain_known_values() {
+        let dem = Dem::new(10, 10, 2.0, 2.0, vec![5.0; 100], None).unwrap();
+        // 20 m long at z 12 → AGL 7, 10 intervals, 11 samples, deficit 3 each.
+        let a = Point3::new(0.0, 1.0, 12.0);
+        let b = Point3::new(20.0, 1.0, 12.0);
+        let c = segment_clearance_naive(&dem, a, b, 10.0).unwrap();
+        assert_eq!((c.samples, c.min_agl_m, c.deficit_sum_m), (11, 7.0, 33.0));
+        let pyr = MaxPyramid::new(&dem);
+        assert_eq!(
+            pyr.segment_clearance(&dem, a, b, 10.0)
+                .unwrap()
+                .deficit_sum_m,
+            33.0
+        );
+        // High above: everything skipped, bound reported as a lower bound ≥ required.
+        let hi = pyr
+            .segment_clearance(
+                &dem,
+                Point3 { z_m: 100.0, ..a },
+                Point3 { z_m: 100.0, ..b },
+                10.0,
+            )
+            .unwrap();
+        assert_eq!((hi.deficit_sum_m, hi.evaluated, hi.samples), (0.0, 0, 11));
+        assert_eq!(hi.min_agl_m, 95.0);
+        assert!(!hi.min_agl_exact || hi.min_agl_m == 95.0);
+    }
+
+    #[test]
+    fn pyramid_levels_and_bounds() {
+        let dem = generate(&SyntheticParams {
+            rows: 37,
+            cols: 70,
+            ..SyntheticParams::default()
+        })
+        .unwrap();
+        let pyr = MaxPyramid::new(&dem);
+        // 4, 8, 16, 32, 64, 128 → 70 columns need blocks up to 128 (one block wide).
+        assert_eq!(pyr.levels(), 6);
+        for (r0, r1, c0, c1) in [
+            (0, 0, 0, 0),
+            (3, 9, 10, 40),
+            (0, 36, 0, 69),
+            (20, 36, 60, 69),
+        ] {
+            let truth = (r0..=r1)
+                .flat_map(|r| (c0..=c1).map(move |c| (r, c)))
+                .map(|(r, c)| dem.heights()[r * 70 + c])
+                .fold(f32::NEG_INFINITY, f32::max);
+            let b = pyr.max_in(r0, r1, c0, c1);
+            assert!(b >= truth, "{b} < {truth}");
+        }
+        assert_eq!(
+            pyr.max_in(0, 36, 0, 69),
+            dem.heights().iter().copied().fold(f32::MIN, f32::max)
+        );
+    }
+
+    #[test]
+    fn nodata_errors_match() {
+        let mut h = vec![0.0f32; 400];
+        h[10 * 20 + 10] = -1.0;
+        let dem = Dem::new(20, 20, 1.0, 1.0, h, Some(-1.0)).unwrap();
+        let pyr = MaxPyramid::new(&dem);
+        let (a, b) = (Point3::new(0.5, 9.5, 500.0), Point3::new(19.5, 9.5, 500.0));
+        let e1 = segment_clearance_naive(&dem, a, b, 10.0)
+            .unwrap_err()
+            .to_string();
+        let e2 = pyr
+            .segment_clearance(&dem, a, b, 10.0)
+            .unwrap_err()
+            .to_string();
+        assert_eq!(e1, e2);
+        assert!(e1.contains("row 10, col 10"), "{e1}");
+        let other = Dem::new(3, 3, 1.0, 1.0, vec![0.0; 9], None).unwrap();
+        assert!(pyr.segment_clearance(&other, a, b, 1.0).is_err());
+        assert!(segment_clearance_naive(&dem, Point3::new(f64::NAN, 0.0, 0.0), b, 1.0).is_err());
+    }
+}

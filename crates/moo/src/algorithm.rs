@@ -87,3 +87,41 @@ pub trait Algorithm: Send {
         Vec::new()
     }
 }
+
+/// A boxed algorithm is an algorithm, so registries can hand out
+/// `Box<dyn Algorithm>` chosen by name at run time.
+impl<A: Algorithm + ?Sized> Algorithm for Box<A> {
+    fn name(&self) -> &str {
+        (**self).name()
+    }
+    fn population_size(&self) -> usize {
+        (**self).population_size()
+    }
+    fn evaluations_per_iteration(&self) -> usize {
+        (**self).evaluations_per_iteration()
+    }
+    fn validate(&self, problem: &dyn Problem) -> Result<(), MooError> {
+        (**self).validate(problem)
+    }
+    fn ask(&mut self, ctx: &Context<'_>) -> Vec<Vec<f64>> {
+        (**self).ask(ctx)
+    }
+    fn tell(&mut self, ctx: &Context<'_>, evaluated: Vec<Solution>) {
+        (**self).tell(ctx, evaluated)
+    }
+    fn is_initialized(&self) -> bool {
+        (**self).is_initialized()
+    }
+    fn iteration(&self) -> usize {
+        (**self).iteration()
+    }
+    fn population(&self) -> &[Solution] {
+        (**self).population()
+    }
+    fn pareto_set(&self) -> Vec<Solution> {
+        (**self).pareto_set()
+    }
+    fn parameters(&self) -> Vec<(String, String)> {
+        (**self).parameters()
+    }
+}

@@ -169,3 +169,21 @@ fn bad_configurations_are_typed_errors() {
         "{err}"
     );
 }
+
+#[test]
+fn boxed_algorithms_run_like_concrete_ones() {
+    let problem = Schaffer2::new(2);
+    let boxed: Box<dyn moo::Algorithm> = Box::new(RandomSearch::new(16));
+    let a = Executor::new(&problem, boxed)
+        .seed(3)
+        .termination(Termination::MaxIterations(5))
+        .run()
+        .unwrap();
+    let b = Executor::new(&problem, RandomSearch::new(16))
+        .seed(3)
+        .termination(Termination::MaxIterations(5))
+        .run()
+        .unwrap();
+    assert_eq!(a.algorithm, "random-search");
+    assert_eq!(bits(&a), bits(&b));
+}

@@ -59,7 +59,7 @@ pub enum CsvError {
         cell: String,
     },
     /// A line has a different number of cells than required.
-    #[error("{}: line {line} has {found} values; expected {expected} ({why})", path.display())]
+    #[error("{}: line {line} has {}; expected {expected} ({why})", path.display(), values(*found))]
     ColumnCount {
         path: PathBuf,
         line: usize,
@@ -67,6 +67,15 @@ pub enum CsvError {
         expected: usize,
         why: String,
     },
+}
+
+/// `"1 value"`, `"3 values"`.
+pub fn values(n: usize) -> String {
+    if n == 1 {
+        "1 value".to_string()
+    } else {
+        format!("{n} values")
+    }
 }
 
 /// The column count a reader requires, and why (for the message).
@@ -231,7 +240,7 @@ mod tests {
         let e = parse("1,2,\n").unwrap_err().to_string();
         assert_eq!(e, "X.csv: line 1, column 3: empty cell; expected a number");
         let e = parse("\n1,2\n3\n").unwrap_err().to_string();
-        assert_eq!(e, "X.csv: line 3 has 1 values; expected 2 (as on line 2)");
+        assert_eq!(e, "X.csv: line 3 has 1 value; expected 2 (as on line 2)");
         let e = parse(" \n\n").unwrap_err().to_string();
         assert!(e.starts_with("X.csv: no data rows"), "{e}");
         let width = Width {

@@ -423,7 +423,7 @@ fn metrics_errors_are_one_clear_line_with_exit_code_2() {
         "--hv-reference",
         "1.1",
     ]);
-    assert_error(&run, &["--hv-reference has 1 values", "expected 2"]);
+    assert_error(&run, &["--hv-reference has 1 value;", "expected 2"]);
 
     let ragged = d.join("ragged.csv");
     std::fs::write(&ragged, "0,1\n1,0,5\n").unwrap();

@@ -22,7 +22,7 @@ use pareto::indicators::{
 };
 use serde::Serialize;
 
-use crate::csv_matrix::{read_matrix, Width};
+use crate::csv_matrix::{read_matrix, values, Width};
 
 /// Compute quality indicators of a front.
 #[derive(Debug, clap::Args)]
@@ -93,8 +93,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         Some(r) => {
             if r.len() != n_obj {
                 bail!(
-                    "--hv-reference has {} values; expected {n_obj} (one per objective of {})",
-                    r.len(),
+                    "--hv-reference has {}; expected {n_obj} (one per objective of {})",
+                    values(r.len()),
                     front.path.display()
                 );
             }

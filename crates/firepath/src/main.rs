@@ -20,6 +20,8 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// Work with digital elevation models (`dem info FILE`).
+    Dem(cmd::dem::Args),
     /// Evaluate decision vectors (one per CSV line) on a benchmark problem.
     Evaluate(cmd::evaluate::Args),
     /// Quality indicators (IGD, IGD+, GD, spacing, HV) of a front, as JSON.
@@ -36,6 +38,7 @@ fn main() -> ExitCode {
         }
     };
     let result: anyhow::Result<()> = match cli.command {
+        Command::Dem(args) => cmd::dem::run(args),
         Command::Evaluate(args) => cmd::evaluate::run(args),
         Command::Metrics(args) => cmd::metrics::run(args),
     };

@@ -1,4 +1,5 @@
 //! One module per subcommand; each exposes `Args` (clap) and `run(args)`.
 
+pub mod dem;
 pub mod evaluate;
 pub mod metrics;

@@ -1,0 +1,227 @@
+//! `firepath dem info FILE [--json]`: describe a DEM (size, cell size, CRS with its EPSG
+//! equivalence, extent in metres and lat/lon, height statistics, NoData), using the `terrain`
+//! crate's readers (`uav-model.md` §1). Errors are one line naming the file; exit code 2.
+
+use std::path::PathBuf;
+
+use serde::Serialize;
+use terrain::{Dem, LatLon, LocalPoint, RasterType};
+
+/// Work with digital elevation models.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[command(subcommand)]
+    pub command: DemCommand,
+}
+
+/// `firepath dem` subcommands.
+#[derive(Debug, clap::Subcommand)]
+pub enum DemCommand {
+    /// Describe a DEM file (GeoTIFF, Esri ASCII grid, SRTM .hgt).
+    Info(InfoArgs),
+}
+
+/// Arguments of `firepath dem info`.
+#[derive(Debug, clap::Args)]
+pub struct InfoArgs {
+    /// The DEM file.
+    #[arg(value_name = "FILE")]
+    pub file: PathBuf,
+    /// Print one JSON object instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// What `dem info` reports (also its JSON form).
+#[derive(Debug, Serialize)]
+struct Info {
+    file: String,
+    cols: usize,
+    rows: usize,
+    cell_width_m: f64,
+    cell_height_m: f64,
+    width_m: f64,
+    height_m: f64,
+    crs: Option<String>,
+    epsg: Option<u16>,
+    crs_user_defined: bool,
+    datum_note: Option<String>,
+    raster_type: Option<&'static str>,
+    map_extent: Option<MapExtent>,
+    wgs84_extent: Option<GeoExtent>,
+    min_m: Option<f64>,
+    max_m: Option<f64>,
+    mean_m: Option<f64>,
+    valid_cells: usize,
+    nodata_value: Option<f32>,
+    nodata_cells: usize,
+}
+
+#[derive(Debug, Serialize)]
+struct MapExtent {
+    min_x: f64,
+    max_x: f64,
+    min_y: f64,
+    max_y: f64,
+}
+
+#[derive(Debug, Serialize)]
+struct GeoExtent {
+    south_deg: f64,
+    north_deg: f64,
+    west_deg: f64,
+    east_deg: f64,
+}
+
+/// Runs `firepath dem …`.
+pub fn run(args: Args) -> anyhow::Result<()> {
+    match args.command {
+        DemCommand::Info(a) => info(a),
+    }
+}
+
+fn finite(v: f64) -> Option<f64> {
+    v.is_finite().then_some(v)
+}
+
+fn info(args: InfoArgs) -> anyhow::Result<()> {
+    // The DemError message already names the file; keep it one line.
+    let dem = Dem::open(&args.file).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let ext = dem.extent_m();
+    let corners = [
+        ext.min,
+        LocalPoint::new(ext.max.x_m, ext.min.y_m),
+        ext.max,
+        LocalPoint::new(ext.min.x_m, ext.max.y_m),
+    ];
+    let g = dem.georef();
+    let map_extent = g.map(|_| {
+        let pts: Vec<(f64, f64)> = corners.iter().filter_map(|&p| dem.to_map(p)).collect();
+        MapExtent {
+            min_x: pts.iter().map(|p| p.0).fold(f64::INFINITY, f64::min),
+            max_x: pts.iter().map(|p| p.0).fold(f64::NEG_INFINITY, f64::max),
+            min_y: pts.iter().map(|p| p.1).fold(f64::INFINITY, f64::min),
+            max_y: pts.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max),
+        }
+    });
+    let ll: Option<Vec<LatLon>> = corners.iter().map(|&p| dem.to_wgs84(p)).collect();
+    let wgs84_extent = ll.map(|v| GeoExtent {
+        south_deg: v.iter().map(|p| p.lat_deg).fold(f64::INFINITY, f64::min),
+        north_deg: v
+            .iter()
+            .map(|p| p.lat_deg)
+            .fold(f64::NEG_INFINITY, f64::max),
+        west_deg: v.iter().map(|p| p.lon_deg).fold(f64::INFINITY, f64::min),
+        east_deg: v
+            .iter()
+            .map(|p| p.lon_deg)
+            .fold(f64::NEG_INFINITY, f64::max),
+    });
+    let s = dem.stats();
+    let info = Info {
+        file: args.file.display().to_string(),
+        cols: dem.cols(),
+        rows: dem.rows(),
+        cell_width_m: dem.cell_width_m(),
+        cell_height_m: dem.cell_height_m(),
+        width_m: ext.width_m(),
+        height_m: ext.height_m(),
+        crs: g.map(|g| g.crs.describe()),
+        epsg: g.and_then(|g| g.crs.epsg()),
+        crs_user_defined: matches!(
+            g.map(|g| &g.crs),
+            Some(terrain::Crs::UserDefinedProjected { .. })
+        ),
+        datum_note: g.and_then(|g| g.crs.datum_note()).map(str::to_string),
+        raster_type: g.map(|g| match g.raster_type {
+            RasterType::PixelIsArea => "PixelIsArea",
+            RasterType::PixelIsPoint => "PixelIsPoint",
+        }),
+        map_extent,
+        wgs84_extent,
+        min_m: finite(s.min_m),
+        max_m: finite(s.max_m),
+        mean_m: finite(s.mean_m),
+        valid_cells: s.valid_count,
+        nodata_value: dem.nodata(),
+        nodata_cells: s.nodata_count,
+    };
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&info)?);
+    } else {
+        print!("{}", text(&info));
+    }
+    Ok(())
+}
+
+fn hemi(v: f64, pos: char, neg: char) -> String {
+    format!("{:.5}°{}", v.abs(), if v < 0.0 { neg } else { pos })
+}
+
+fn text(i: &Info) -> String {
+    let mut out = String::new();
+    let mut line = |k: &str, v: String| out.push_str(&format!("{k:<12} {v}\n"));
+    line("file:", i.file.clone());
+    line(
+        "size:",
+        format!(
+            "{} columns x {} rows ({} cells)",
+            i.cols,
+            i.rows,
+            i.cols * i.rows
+        ),
+    );
+    line(
+        "cell size:",
+        format!("{} m x {} m", i.cell_width_m, i.cell_height_m),
+    );
+    line(
+        "CRS:",
+        i.crs
+            .clone()
+            .unwrap_or_else(|| "none (not georeferenced)".into()),
+    );
+    if let Some(n) = &i.datum_note {
+        line("datum:", n.clone());
+    }
+    if let Some(r) = i.raster_type {
+        line("raster type:", r.to_string());
+    }
+    line(
+        "extent:",
+        format!("{} m x {} m (model frame)", i.width_m, i.height_m),
+    );
+    if let Some(m) = &i.map_extent {
+        line(
+            "map extent:",
+            format!("x {} .. {}, y {} .. {}", m.min_x, m.max_x, m.min_y, m.max_y),
+        );
+    }
+    if let Some(g) = &i.wgs84_extent {
+        line(
+            "lat/lon:",
+            format!(
+                "{} .. {}, {} .. {} (WGS84)",
+                hemi(g.south_deg, 'N', 'S'),
+                hemi(g.north_deg, 'N', 'S'),
+                hemi(g.west_deg, 'E', 'W'),
+                hemi(g.east_deg, 'E', 'W')
+            ),
+        );
+    }
+    match (i.min_m, i.max_m, i.mean_m) {
+        (Some(lo), Some(hi), Some(mean)) => line(
+            "heights:",
+            format!("min {lo:.2} m, max {hi:.2} m, mean {mean:.2} m"),
+        ),
+        _ => line("heights:", "no valid cell".into()),
+    }
+    line(
+        "NoData:",
+        match i.nodata_value {
+            Some(v) => format!("value {v:e}, {} cells", i.nodata_cells),
+            None => format!("no value declared, {} non-finite cells", i.nodata_cells),
+        },
+    );
+    out
+}

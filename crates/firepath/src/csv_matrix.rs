@@ -113,16 +113,18 @@ pub fn parse_matrix(text: &str, path: &Path, width: Option<&Width>) -> Result<Ma
     let mut rows: Vec<Vec<f64>> = Vec::new();
     let mut lines = Vec::new();
     let mut first_line = 0;
+    // A byte-order mark (spreadsheet exports) is not part of the first cell.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     for (index, raw) in text.lines().enumerate() {
         let line = index + 1;
         if raw.trim().is_empty() {
             continue;
         }
         let row = parse_row(raw, path, line)?;
-        let (expected, why) = match (width, rows.first()) {
-            (Some(w), _) => (w.columns, w.why.clone()),
-            (None, Some(first)) => (first.len(), format!("as on line {first_line}")),
-            (None, None) => (row.len(), String::new()),
+        let expected = match (width, rows.first()) {
+            (Some(w), _) => w.columns,
+            (None, Some(first)) => first.len(),
+            (None, None) => row.len(),
         };
         if row.len() != expected {
             return Err(CsvError::ColumnCount {
@@ -130,7 +132,10 @@ pub fn parse_matrix(text: &str, path: &Path, width: Option<&Width>) -> Result<Ma
                 line,
                 found: row.len(),
                 expected,
-                why,
+                why: match width {
+                    Some(w) => w.why.clone(),
+                    None => format!("as on line {first_line}"),
+                },
             });
         }
         if rows.is_empty() {
@@ -221,7 +226,7 @@ mod tests {
 
     #[test]
     fn parses_and_skips_blank_lines() {
-        let m = parse("1,2\n\n 3 , -4e-3 \r\n\n").unwrap();
+        let m = parse("\u{feff}1,2\n\n 3 , -4e-3 \r\n\n").unwrap();
         assert_eq!(m.rows, vec![vec![1.0, 2.0], vec![3.0, -0.004]]);
         assert_eq!(m.lines, vec![1, 3]);
     }

@@ -30,7 +30,8 @@ pub struct Args {
     /// 30 for UF).
     #[arg(long, value_name = "N")]
     pub n_var: Option<usize>,
-    /// Decision vectors: one per line, comma-separated, no header.
+    /// Decision vectors: one per line, comma-separated, no header; every
+    /// value inside the problem's box (bounds included), else an error.
     #[arg(long, value_name = "X.csv")]
     pub input: PathBuf,
     /// Where to write the objectives (default: stdout).

@@ -237,27 +237,38 @@ impl Dem {
         let tr = fr - r0 as f64;
         let c1 = (c0 + 1).min(self.cols - 1);
         let r1 = (r0 + 1).min(self.rows - 1);
-        // Skip zero-weight neighbours so a NoData cell next to (but not under) the point is fine.
-        let row_mix = |r: usize| -> Result<f64, DemError> {
-            let a = if tc < 1.0 { self.valid(r, c0, p)? } else { 0.0 };
-            let b = if tc > 0.0 { self.valid(r, c1, p)? } else { 0.0 };
-            Ok(if tc == 0.0 {
-                a
-            } else if tc == 1.0 {
-                b
-            } else {
-                a + (b - a) * tc
-            })
-        };
-        let top = if tr < 1.0 { row_mix(r0)? } else { 0.0 };
-        let bottom = if tr > 0.0 { row_mix(r1)? } else { 0.0 };
-        Ok(if tr == 0.0 {
-            top
-        } else if tr == 1.0 {
-            bottom
-        } else {
-            top + (bottom - top) * tr
-        })
+        let at = |r: usize, c: usize| self.heights[r * self.cols + c];
+        let mut v = [at(r0, c0), at(r0, c1), at(r1, c0), at(r1, c1)];
+        if v.iter().any(|&h| self.is_nodata_value(h)) {
+            // A NoData neighbour is an error only when it has weight (the point is not exactly
+            // on the row/column of valid centres next to it).
+            let cells = [(r0, c0), (r0, c1), (r1, c0), (r1, c1)];
+            let weighted = [
+                tr < 1.0 && tc < 1.0,
+                tr < 1.0 && tc > 0.0,
+                tr > 0.0 && tc < 1.0,
+                tr > 0.0 && tc > 0.0,
+            ];
+            for k in 0..4 {
+                if self.is_nodata_value(v[k]) {
+                    if weighted[k] {
+                        let (row, col) = cells[k];
+                        return Err(DemError::NoData {
+                            x_m: p.x_m,
+                            y_m: p.y_m,
+                            row,
+                            col,
+                        });
+                    }
+                    v[k] = 0.0;
+                }
+            }
+        }
+        // (1 − t)·a + t·b is exact at t = 0 and t = 1, so pixel centres return stored values.
+        let [v00, v01, v10, v11] = v.map(f64::from);
+        let top = (1.0 - tc) * v00 + tc * v01;
+        let bottom = (1.0 - tc) * v10 + tc * v11;
+        Ok((1.0 - tr) * top + tr * bottom)
     }
 
     /// The cell containing a model-frame point, clamped to the raster.

@@ -4,7 +4,8 @@
 //! (`algorithms.md` §6.5, M = 3).
 //!
 //! Points are visited in ascending `f3`. A balanced search tree
-//! (`BTreeMap` keyed by `f1` under IEEE total order) holds the 2-D staircase
+//! ([`TreeStairs`]: a `BTreeMap` keyed by `f1` under IEEE total order) holds
+//! the 2-D staircase
 //! of the `(f1, f2)` projections seen so far — `f1` ascending, `f2` strictly
 //! descending — together with the area it dominates inside `[·, r1] × [·, r2]`.
 //! Between two consecutive `f3` values the swept volume grows by
@@ -48,13 +49,129 @@ impl Ord for Key {
     }
 }
 
+/// The 2-D staircase of a dimension sweep: the non-dominated `(f1, f2)`
+/// projections inserted so far and the area they dominate below `(r1, r2)`.
+pub(crate) trait Staircase {
+    /// An empty staircase bounded by `(r1, r2)`.
+    fn bounded_by(r1: f64, r2: f64) -> Self;
+    /// Inserts `(x, y)` (both below the bound) and returns the area it adds:
+    /// 0 when a staircase point weakly dominates it.
+    fn insert(&mut self, x: f64, y: f64) -> f64;
+}
+
+/// Balanced-tree staircase: `O(log n)` per query, amortised `O(log n)` per
+/// removal. Used for the 3-D sweep and for large 4-D contribution sweeps.
+#[derive(Debug)]
+pub(crate) struct TreeStairs {
+    front: BTreeMap<Key, f64>,
+    dominated: Vec<Key>,
+    r: [f64; 2],
+}
+
+impl Staircase for TreeStairs {
+    fn bounded_by(r1: f64, r2: f64) -> Self {
+        Self {
+            front: BTreeMap::new(),
+            dominated: Vec::new(),
+            r: [r1, r2],
+        }
+    }
+
+    fn insert(&mut self, x: f64, y: f64) -> f64 {
+        let key = Key::new(x);
+        // The staircase point with the largest f1 ≤ x has the smallest f2
+        // among all with f1 ≤ x: it alone decides weak dominance.
+        if let Some((_, &y_left)) = self.front.range(..=key).next_back() {
+            if y_left <= y {
+                return 0.0;
+            }
+        }
+        let mut ceiling = self
+            .front
+            .range(..key)
+            .next_back()
+            .map_or(self.r[1], |(_, &yl)| yl);
+        let mut from_x = x;
+        let mut added = 0.0;
+        let mut closed = false;
+        self.dominated.clear();
+        for (k, &qy) in self.front.range(key..) {
+            added += (k.0 - from_x) * (ceiling - y);
+            if qy < y {
+                closed = true;
+                break;
+            }
+            self.dominated.push(*k);
+            from_x = k.0;
+            ceiling = qy;
+        }
+        if !closed {
+            added += (self.r[0] - from_x) * (ceiling - y);
+        }
+        for k in &self.dominated {
+            self.front.remove(k);
+        }
+        self.front.insert(key, y);
+        added
+    }
+}
+
+/// Sorted-vector staircase: binary search plus a memmove of the tail, i.e.
+/// `O(n)` per insertion in the worst case but several times faster than the
+/// tree for the few hundred points of a 4-D contribution.
+#[derive(Debug)]
+pub(crate) struct VecStairs {
+    /// `f1` ascending, `f2` strictly descending.
+    points: Vec<[f64; 2]>,
+    r: [f64; 2],
+}
+
+impl Staircase for VecStairs {
+    fn bounded_by(r1: f64, r2: f64) -> Self {
+        Self {
+            points: Vec::new(),
+            r: [r1, r2],
+        }
+    }
+
+    fn insert(&mut self, x: f64, y: f64) -> f64 {
+        let pts = &mut self.points;
+        let after = pts.partition_point(|q| q[0] <= x);
+        if after > 0 && pts[after - 1][1] <= y {
+            return 0.0;
+        }
+        let start = pts.partition_point(|q| q[0] < x);
+        let mut ceiling = if start > 0 {
+            pts[start - 1][1]
+        } else {
+            self.r[1]
+        };
+        let mut from_x = x;
+        let mut added = 0.0;
+        let mut end = start;
+        while let Some(q) = pts.get(end) {
+            added += (q[0] - from_x) * (ceiling - y);
+            if q[1] < y {
+                break;
+            }
+            from_x = q[0];
+            ceiling = q[1];
+            end += 1;
+        }
+        if end == pts.len() {
+            added += (self.r[0] - from_x) * (ceiling - y);
+        }
+        pts.splice(start..end, std::iter::once([x, y]));
+        added
+    }
+}
+
 /// HV of `points` (row-major, 3 values a row), every row strictly
 /// dominating `r`.
 pub(crate) fn hv3d(points: &[f64], r: &[f64]) -> f64 {
     let mut rows: Vec<[f64; 3]> = points.chunks_exact(3).map(|p| [p[0], p[1], p[2]]).collect();
     rows.sort_unstable_by(|a, b| a[2].total_cmp(&b[2]));
-    let mut front: BTreeMap<Key, f64> = BTreeMap::new();
-    let mut dominated: Vec<Key> = Vec::new();
+    let mut stairs = TreeStairs::bounded_by(r[0], r[1]);
     let mut area = 0.0;
     let mut volume = 0.0;
     let mut last_f3 = match rows.first() {
@@ -64,37 +181,7 @@ pub(crate) fn hv3d(points: &[f64], r: &[f64]) -> f64 {
     for [x, y, z] in rows {
         volume += area * (z - last_f3);
         last_f3 = z;
-        let key = Key::new(x);
-        // The staircase point with the largest f1 ≤ x has the smallest f2
-        // among all with f1 ≤ x: it alone decides weak dominance.
-        if let Some((_, &y_left)) = front.range(..=key).next_back() {
-            if y_left <= y {
-                continue;
-            }
-        }
-        let mut ceiling = front.range(..key).next_back().map_or(r[1], |(_, &yl)| yl);
-        let mut from_x = x;
-        let mut added = 0.0;
-        let mut closed = false;
-        dominated.clear();
-        for (k, &qy) in front.range(key..) {
-            added += (k.0 - from_x) * (ceiling - y);
-            if qy < y {
-                closed = true;
-                break;
-            }
-            dominated.push(*k);
-            from_x = k.0;
-            ceiling = qy;
-        }
-        if !closed {
-            added += (r[0] - from_x) * (ceiling - y);
-        }
-        for k in &dominated {
-            front.remove(k);
-        }
-        front.insert(key, y);
-        area += added;
+        area += stairs.insert(x, y);
     }
     volume + area * (r[2] - last_f3)
 }
@@ -110,6 +197,20 @@ mod tests {
         // union of three boxes of volume 0.25 each, pairwise overlaps 0.125,
         // triple overlap 0.125: 0.75 − 0.375 + 0.125 = 0.5
         assert_eq!(hv3d(&p, &[1.0, 1.0, 1.0]), 0.5);
+    }
+
+    #[test]
+    fn tree_and_vector_staircases_agree() {
+        let mut tree = TreeStairs::bounded_by(1.0, 1.0);
+        let mut vec = VecStairs::bounded_by(1.0, 1.0);
+        for i in 0..200u32 {
+            // a deterministic scatter on a 1/16 grid: many ties and repeats
+            let x = f64::from((i * 7) % 16) / 16.0;
+            let y = f64::from((i * 11 + 3) % 16) / 16.0;
+            assert_eq!(tree.insert(x, y), vec.insert(x, y), "point {i}");
+        }
+        assert_eq!(vec.insert(0.0, 0.0), tree.insert(0.0, 0.0));
+        assert_eq!(vec.points, vec![[0.0, 0.0]]);
     }
 
     #[test]

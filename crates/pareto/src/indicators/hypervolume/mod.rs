@@ -9,15 +9,17 @@
 //! | M | algorithm | time |
 //! |---|---|---|
 //! | 1 | `r − min a` | `O(n)` |
-//! | 2 | staircase sweep ([`hv2d`]) | `O(n log n)` |
-//! | 3 | Beume et al. 2009 dimension sweep with a balanced tree ([`hv3d`]) | `O(n log n)` |
-//! | ≥ 4 | non-dominated filter, then WFG (While, Bradstreet, Barone 2012) with the 3-D sweep as base case ([`wfg`]) | `O(n² log n)` for M = 4; exponential in M in the worst case |
+//! | 2 | staircase sweep (`hv2d`) | `O(n log n)` |
+//! | 3 | Beume et al. 2009 dimension sweep with a balanced tree (`hv3d`) | `O(n log n)` |
+//! | 4 | dimension sweep over `f4` with incremental 3-D contributions (HV4D sweep, Guerreiro & Fonseca 2018) (`hv4d`) | `O(n² log n)` |
+//! | ≥ 5 | non-dominated filter, then WFG (While, Bradstreet, Barone 2012) with the 4-D sweep as base case ([`wfg`]) | `O(n³ log n)` for M = 5; exponential in M in the worst case |
 //!
 //! Every algorithm is exact up to floating-point rounding of sums of
 //! products; no sampling.
 
 mod hv2d;
 mod hv3d;
+mod hv4d;
 pub mod wfg;
 
 pub use wfg::hypervolume_wfg;
@@ -84,6 +86,7 @@ pub fn try_hypervolume<A: AsRef<[f64]>>(
         1 => hv1d(&flat, r),
         2 => hv2d::hv2d(&flat, r),
         3 => hv3d::hv3d(&flat, r),
-        _ => wfg::wfg(&wfg::nondominated(&flat, m), m, r, wfg::Base::ThreeD),
+        4 => hv4d::hv4d(&flat, r),
+        _ => wfg::wfg(&wfg::nondominated(&flat, m), m, r, wfg::Base::Sweep),
     })
 }

@@ -9,23 +9,26 @@
 //! `limit_k` has the same last coordinate as `p_k`, so the term factors into
 //! `(r_M − p_kM) · [inclhv'(p_k) − HV'(nd(limit_k'))]` in M − 1 dimensions
 //! (primes: last objective dropped, `nd`: weakly dominated points removed).
-//! The recursion bottoms out in an exact sweep: the 3-D
-//! [`super::hv3d`] (production path) or the 2-D [`super::hv2d`]
-//! ([`hypervolume_wfg`], a second, independent route used to test `hv3d`).
-//! Worst case exponential in M (exact HV is #P-hard in M, Bringmann &
-//! Friedrich 2010); with the 3-D base, `O(n² log n)` for M = 4. Memory
-//! `O(n · M)` per recursion level.
+//! The recursion bottoms out in an exact sweep: the 4-D
+//! [`super::hv4d`] (production path, M ≥ 5) or the 2-D [`super::hv2d`]
+//! ([`hypervolume_wfg`], a second, independent route used to test the
+//! sweeps). Worst case exponential in M (exact HV is #P-hard in M, Bringmann
+//! & Friedrich 2010); with the 4-D base, `n` calls of the `O(n² log n)` 4-D
+//! sweep for M = 5 (in practice the limit sets shrink sharply after the
+//! non-dominated filter). Memory `O(n · M)` per recursion level.
 
 use super::hv2d::hv2d;
 use super::hv3d::hv3d;
+use super::hv4d::hv4d;
 use crate::error::IndicatorError;
 
 /// Which exact sweep ends the WFG recursion.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Base {
-    /// Stop at 3 objectives with the Beume et al. sweep.
-    ThreeD,
-    /// Stop at 2 objectives with the staircase sweep.
+    /// Stop at 4 objectives with the [`super::hv4d`] sweep (3 and 2 when the
+    /// input has fewer objectives).
+    Sweep,
+    /// Stop at 2 objectives with the staircase sweep: pure WFG.
     TwoD,
 }
 
@@ -68,15 +71,19 @@ pub(crate) fn wfg(points: &[f64], m: usize, r: &[f64], base: Base) -> f64 {
     }
     match (m, base) {
         (2, _) => return hv2d(points, r),
-        (3, Base::ThreeD) => return hv3d(points, r),
+        (3, Base::Sweep) => return hv3d(points, r),
+        (4, Base::Sweep) => return hv4d(points, r),
         _ => {}
     }
     let last = m - 1;
     let mut order: Vec<&[f64]> = points.chunks_exact(m).collect();
     order.sort_unstable_by(|a, b| b[last].total_cmp(&a[last]));
     let sub_r = &r[..last];
-    // The level below needs a non-dominated set unless it is a sweep.
-    let filter_below = !matches!((last, base), (2, _) | (3, Base::ThreeD));
+    // Only the cheap 2-D/3-D sweeps take the raw limit set: they skip a
+    // dominated point in O(log n). WFG levels need a non-dominated set, and
+    // the 4-D sweep would spend a whole contribution scan on each dominated
+    // point, so those get the filtered set.
+    let filter_below = !matches!((last, base), (2, _) | (3, Base::Sweep));
     let mut limit: Vec<f64> = Vec::with_capacity(n * last);
     let mut volume = 0.0;
     for (k, p) in order.iter().enumerate() {
@@ -134,13 +141,13 @@ mod tests {
     #[test]
     fn four_d_single_and_pair() {
         let r = [1.0; 4];
-        assert_eq!(wfg(&[0.5; 4], 4, &r, Base::ThreeD), 0.0625);
+        assert_eq!(wfg(&[0.5; 4], 4, &r, Base::Sweep), 0.0625);
         // two boxes of 0.0625 overlapping in [0.5,1]^3 × [0.75,1]... by hand:
         // p = (0.5,0.5,0.5,0.5), q = (0,0.75,0.75,0.75)
         // |p| = 0.0625, |q| = 1·0.25³ = 0.015625, |p∩q| = 0.5·0.25³ = 0.0078125
         let pq = [0.5, 0.5, 0.5, 0.5, 0.0, 0.75, 0.75, 0.75];
         let expected = 0.0625 + 0.015625 - 0.0078125;
-        assert_eq!(wfg(&pq, 4, &r, Base::ThreeD), expected);
+        assert_eq!(wfg(&pq, 4, &r, Base::Sweep), expected);
         assert_eq!(wfg(&pq, 4, &r, Base::TwoD), expected);
     }
 }

@@ -1,0 +1,100 @@
+#!/usr/bin/env python3
+"""Times firepath's hypervolume and IGD against moocore on the same point sets.
+
+Run by hand (never in CI; it installs moocore and numpy from PyPI into a
+virtual environment under /tmp):
+
+    python3 crates/pareto/benches/moocore_compare.py
+
+Steps: create /tmp/firepath-moocore-venv (if missing) and pip install moocore
+numpy into it; build and run the `indicator_timing` example in release mode to
+write the seeded point sets (200 points on the unit sphere in 3, 4, 5
+objectives; 100 vs 10,000 points for IGD) as CSV; time firepath on those files
+(`indicator_timing time`); time moocore on the same files with the same
+protocol (median of 5 batches, each >= 0.2 s); print one table with both
+times, the ratio firepath / moocore and both values.
+"""
+
+import os
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+VENV = Path("/tmp/firepath-moocore-venv")
+CRATE = Path(__file__).resolve().parent.parent
+WORKSPACE = CRATE.parent.parent
+
+MOOCORE_TIMER = r"""
+import sys, time
+import numpy as np
+import moocore
+
+def timed(f):
+    value = f()
+    per_call = []
+    for _ in range(5):
+        start = time.perf_counter()
+        reps = 0
+        while reps < 3 or time.perf_counter() - start < 0.2:
+            f()
+            reps += 1
+        per_call.append((time.perf_counter() - start) / reps)
+    per_call.sort()
+    return per_call[2], value
+
+d = sys.argv[1]
+for m in (3, 4, 5):
+    pts = np.loadtxt(f"{d}/hv_m{m}.csv", delimiter=",", ndmin=2)
+    ref = np.full(m, 1.1)
+    t, v = timed(lambda: moocore.hypervolume(pts, ref=ref))
+    print(f"hv_m{m}\t{t!r}\t{float(v)!r}")
+front = np.loadtxt(f"{d}/igd_front.csv", delimiter=",", ndmin=2)
+reference = np.loadtxt(f"{d}/igd_reference.csv", delimiter=",", ndmin=2)
+t, v = timed(lambda: moocore.igd(front, ref=reference))
+print(f"igd_100_vs_10000\t{t!r}\t{float(v)!r}")
+print(f"# moocore {moocore.__version__}, numpy {np.__version__}", file=sys.stderr)
+"""
+
+
+def run(cmd, **kw):
+    print("+", " ".join(str(c) for c in cmd), file=sys.stderr)
+    return subprocess.run(cmd, check=True, text=True, **kw)
+
+
+def parse(text):
+    rows = {}
+    for line in text.strip().splitlines():
+        name, seconds, value = line.split("\t")
+        rows[name] = (float(seconds), float(value))
+    return rows
+
+
+def main():
+    python = VENV / "bin" / "python"
+    if not python.exists():
+        run([sys.executable, "-m", "venv", str(VENV)])
+    run([str(python), "-m", "pip", "install", "--quiet", "moocore", "numpy"])
+
+    example = ["cargo", "run", "--quiet", "--release", "-p", "pareto", "--example", "indicator_timing", "--"]
+    with tempfile.TemporaryDirectory(prefix="firepath-hv-sets-") as d:
+        run(example + ["write", d], cwd=WORKSPACE)
+        ours = parse(run(example + ["time", d], cwd=WORKSPACE, capture_output=True).stdout)
+        theirs_out = run([str(python), "-c", MOOCORE_TIMER, d], capture_output=True)
+        sys.stderr.write(theirs_out.stderr)
+        theirs = parse(theirs_out.stdout)
+
+    print()
+    print(f"{'case':<18} {'firepath':>12} {'moocore':>12} {'ratio fp/mc':>12}  {'firepath value':>22} {'moocore value':>22} {'rel diff':>9}")
+    for name, (t_ours, v_ours) in ours.items():
+        t_theirs, v_theirs = theirs[name]
+        rel = abs(v_ours - v_theirs) / abs(v_theirs) if v_theirs else abs(v_ours)
+        print(
+            f"{name:<18} {t_ours * 1e3:>10.4f}ms {t_theirs * 1e3:>10.4f}ms {t_ours / t_theirs:>12.3f}  "
+            f"{v_ours:>22.17g} {v_theirs:>22.17g} {rel:>9.1e}"
+        )
+
+
+if __name__ == "__main__":
+    os.environ.setdefault("PYTHONHASHSEED", "0")
+    main()

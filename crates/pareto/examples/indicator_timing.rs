@@ -1,0 +1,112 @@
+//! Writes the benchmark point sets to CSV and times firepath's indicators on
+//! them, for `benches/moocore_compare.py` (which times moocore on the very
+//! same files, in the same run).
+//!
+//! ```text
+//! cargo run --release -p pareto --example indicator_timing -- write DIR
+//! cargo run --release -p pareto --example indicator_timing -- time DIR
+//! ```
+//!
+//! `time` prints one line per measurement: `name<TAB>seconds per call<TAB>value`.
+//! Each figure is the median of 5 batches; a batch repeats the call until it
+//! has run for at least 0.2 s.
+
+use pareto::indicators::{hypervolume, igd};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+#[path = "../benches/support/sets.rs"]
+mod sets;
+
+fn write_csv(path: &Path, rows: &[Vec<f64>]) -> std::io::Result<()> {
+    // temp file in the same folder, then rename: readers never see half a file
+    let tmp = path.with_extension("csv.tmp");
+    {
+        let mut out = std::io::BufWriter::new(std::fs::File::create(&tmp)?);
+        for row in rows {
+            let line: Vec<String> = row.iter().map(|x| format!("{x:?}")).collect();
+            writeln!(out, "{}", line.join(","))?;
+        }
+        out.flush()?;
+    }
+    std::fs::rename(&tmp, path)
+}
+
+fn read_csv(path: &Path) -> Result<Vec<Vec<f64>>, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    text.lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty())
+        .map(|(n, l)| {
+            l.split(',')
+                .map(|x| {
+                    x.trim()
+                        .parse::<f64>()
+                        .map_err(|e| format!("{}:{}: {x:?}: {e}", path.display(), n + 1))
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// Median over 5 batches of the mean time per call, and the value.
+fn time<F: FnMut() -> f64>(mut f: F) -> (f64, f64) {
+    let value = f();
+    let mut per_call: Vec<f64> = (0..5)
+        .map(|_| {
+            let start = Instant::now();
+            let mut reps = 0u32;
+            while reps < 3 || start.elapsed().as_secs_f64() < 0.2 {
+                std::hint::black_box(f());
+                reps += 1;
+            }
+            start.elapsed().as_secs_f64() / f64::from(reps)
+        })
+        .collect();
+    per_call.sort_by(f64::total_cmp);
+    (per_call[2], value)
+}
+
+fn run() -> Result<(), String> {
+    let args: Vec<String> = std::env::args().collect();
+    let (Some(mode), Some(dir)) = (args.get(1), args.get(2)) else {
+        return Err("usage: indicator_timing (write|time) DIR".into());
+    };
+    let dir = PathBuf::from(dir);
+    match mode.as_str() {
+        "write" => {
+            std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+            let io = |p: PathBuf, rows: &[Vec<f64>]| {
+                write_csv(&p, rows).map_err(|e| format!("{}: {e}", p.display()))
+            };
+            for (name, points, _) in sets::hv_sets() {
+                io(dir.join(format!("{name}.csv")), &points)?;
+            }
+            let (front, reference) = sets::igd_sets();
+            io(dir.join("igd_front.csv"), &front)?;
+            io(dir.join("igd_reference.csv"), &reference)?;
+            Ok(())
+        }
+        "time" => {
+            for (name, _, r) in sets::hv_sets() {
+                let points = read_csv(&dir.join(format!("{name}.csv")))?;
+                let (t, v) = time(|| hypervolume(&points, &r));
+                println!("{name}\t{t:e}\t{v:?}");
+            }
+            let front = read_csv(&dir.join("igd_front.csv"))?;
+            let reference = read_csv(&dir.join("igd_reference.csv"))?;
+            let (t, v) = time(|| igd(&front, &reference));
+            println!("igd_100_vs_10000\t{t:e}\t{v:?}");
+            Ok(())
+        }
+        other => Err(format!("unknown mode {other:?}, expected write or time")),
+    }
+}
+
+fn main() {
+    if let Err(e) = run() {
+        eprintln!("indicator_timing: {e}");
+        std::process::exit(1);
+    }
+}

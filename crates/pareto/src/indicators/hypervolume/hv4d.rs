@@ -1,0 +1,141 @@
+//! Exact 4-D hypervolume by a dimension sweep over the fourth objective with
+//! incremental 3-D contributions (the sweep structure of HV4D, Guerreiro &
+//! Fonseca, "Computing and updating hypervolume contributions in up to four
+//! dimensions", IEEE TEVC 22(3), 2018; `algorithms.md` §6.5, M = 4).
+//!
+//! Points are visited in ascending `f4`. Between two consecutive `f4` values
+//! the volume grows by `HV3(S) · Δf4`, where `S` holds the non-dominated
+//! `(f1, f2, f3)` projections seen so far, kept sorted by `f3`. Inserting a
+//! point p adds its exclusive 3-D contribution to `HV3(S)`: the limit points
+//! `max(p, q)`, `q ∈ S`, arrive already sorted by `f3` (the map is monotone),
+//! so one 2-D staircase sweep over them ([`super::hv3d::Staircase`]) measures
+//! the part of p's box they cover, slab by slab; the sweep stops as soon as a
+//! limit point covers p's whole `(f1, f2)` box. Then the points of `S` that p
+//! weakly dominates are dropped. Weakly dominated inputs and duplicates
+//! contribute 0 and need no pre-filtering.
+//!
+//! Time `O(n · s · log s)` with the tree staircase, for `s = max |S| ≤ n`
+//! (`O(n² log n)`); for `s` up to [`VEC_STAIRS_MAX`] a sorted-vector
+//! staircase is used instead (`O(n · s²)` worst case, much smaller
+//! constants). Memory `O(n)`. Guerreiro & Fonseca reach `O(n²)` with linked
+//! lists and precomputed neighbours; this simpler version keeps the same
+//! sweep.
+
+use super::hv3d::{Staircase, TreeStairs, VecStairs};
+
+/// Largest `|S|` for which the sorted-vector staircase is used.
+const VEC_STAIRS_MAX: usize = 512;
+
+/// HV of `points` (row-major, 4 values a row), every row strictly
+/// dominating `r`.
+pub(crate) fn hv4d(points: &[f64], r: &[f64]) -> f64 {
+    sweep(points, r, VEC_STAIRS_MAX)
+}
+
+/// The sweep, with the vector staircase used while `|S| ≤ vec_max`.
+fn sweep(points: &[f64], r: &[f64], vec_max: usize) -> f64 {
+    let mut rows: Vec<[f64; 4]> = points
+        .chunks_exact(4)
+        .map(|p| [p[0], p[1], p[2], p[3]])
+        .collect();
+    rows.sort_unstable_by(|a, b| a[3].total_cmp(&b[3]));
+    let Some(first) = rows.first() else {
+        return 0.0;
+    };
+    let mut last_f4 = first[3];
+    let mut front: Vec<[f64; 3]> = Vec::new();
+    let mut hv3 = 0.0;
+    let mut volume = 0.0;
+    for p in &rows {
+        volume += hv3 * (p[3] - last_f4);
+        last_f4 = p[3];
+        let p3 = [p[0], p[1], p[2]];
+        let added = if front.len() <= vec_max {
+            contribution::<VecStairs>(&front, p3, r)
+        } else {
+            contribution::<TreeStairs>(&front, p3, r)
+        };
+        let Some(added) = added else {
+            continue;
+        };
+        hv3 += added;
+        front.retain(|q| !(p3[0] <= q[0] && p3[1] <= q[1] && p3[2] <= q[2]));
+        let at = front.partition_point(|q| q[2] <= p3[2]);
+        front.insert(at, p3);
+    }
+    volume + hv3 * (r[3] - last_f4)
+}
+
+/// Exclusive 3-D contribution of `p` to `front` (non-dominated, sorted by
+/// `f3`), or `None` when a point of `front` weakly dominates `p`.
+fn contribution<S: Staircase>(front: &[[f64; 3]], p: [f64; 3], r: &[f64]) -> Option<f64> {
+    let box_area = (r[0] - p[0]) * (r[1] - p[1]);
+    let mut stairs = S::bounded_by(r[0], r[1]);
+    let mut covered = 0.0;
+    let mut uncovered_volume = 0.0;
+    let mut last_f3 = p[2];
+    for q in front {
+        let x = p[0].max(q[0]);
+        let y = p[1].max(q[1]);
+        let z = p[2].max(q[2]);
+        if z > last_f3 {
+            uncovered_volume += (box_area - covered).max(0.0) * (z - last_f3);
+            last_f3 = z;
+        }
+        covered += stairs.insert(x, y);
+        if x == p[0] && y == p[1] {
+            // q covers p's whole (f1, f2) box from z upwards
+            return (z > p[2]).then_some(uncovered_volume);
+        }
+    }
+    Some(uncovered_volume + (box_area - covered).max(0.0) * (r[2] - last_f3))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn by_hand() {
+        let r = [1.0; 4];
+        assert_eq!(hv4d(&[0.5; 4], &r), 0.0625);
+        // |p| = 0.0625, |q| = 0.015625, |p ∩ q| = 0.0078125
+        let pq = [0.5, 0.5, 0.5, 0.5, 0.0, 0.75, 0.75, 0.75];
+        assert_eq!(hv4d(&pq, &r), 0.0625 + 0.015625 - 0.0078125);
+        // dominated points and duplicates add nothing
+        let more = [
+            0.5, 0.5, 0.5, 0.5, 0.0, 0.75, 0.75, 0.75, 0.5, 0.5, 0.5, 0.5, 0.6, 0.6, 0.5, 0.9,
+        ];
+        assert_eq!(hv4d(&more, &r), 0.0625 + 0.015625 - 0.0078125);
+        assert_eq!(hv4d(&[], &r), 0.0);
+    }
+
+    #[test]
+    fn tree_and_vector_staircases_give_the_same_volume() {
+        // a deterministic scatter with ties (coordinates on a 1/32 grid)
+        let points: Vec<f64> = (0..300u32)
+            .flat_map(|i| {
+                let t = f64::from(i);
+                [1.3, 2.9, 4.1, 5.3].map(|w: f64| ((t * w).sin().abs() * 32.0).floor() / 32.0)
+            })
+            .collect();
+        let r = [1.0; 4];
+        let vec_only = sweep(&points, &r, usize::MAX);
+        let tree_only = sweep(&points, &r, 0);
+        assert!(vec_only > 0.0);
+        assert!(
+            (vec_only - tree_only).abs() <= 1e-14 * vec_only,
+            "{vec_only} {tree_only}"
+        );
+        let wfg = super::super::wfg::wfg(
+            &super::super::wfg::nondominated(&points, 4),
+            4,
+            &r,
+            super::super::wfg::Base::TwoD,
+        );
+        assert!(
+            (vec_only - wfg).abs() <= 1e-12 * vec_only,
+            "{vec_only} {wfg}"
+        );
+    }
+}

@@ -1,0 +1,52 @@
+//! The scenarios shipped inside the binary (spec `uav-model.md` §8), embedded from
+//! `crates/uav/scenarios/*.toml` with `include_str!` so `firepath` runs them with no file.
+//!
+//! | name | terrain | what |
+//! |---|---|---|
+//! | `default` | synthetic, 1 km², Kinglake National Park (Victoria, Australia) | paper's threats ×0.95, two UAVs, 2×2 wind |
+//! | `paper-run-1..3` | `ChrismasTerrain.tif`, `cell_size_m = 1`, no geography | Table 3 runs, Table 1 threats |
+//! | `christmas-island` | `ChrismasTerrain.tif`, true 5 m cells, georeferenced | the same layout ×5 |
+//! | `spso` | `ChrismasTerrain.tif` | SPSO's scenario, parity cost model |
+//!
+//! The DEM-based ones name `ChrismasTerrain.tif` relative to the scenario file; bundled, they
+//! find it through `--dem PATH`, `FIREPATH_DEM`, or in the current folder.
+
+/// Bundled scenario names, in the order `firepath` lists them.
+pub const NAMES: [&str; 6] = [
+    "default",
+    "paper-run-1",
+    "paper-run-2",
+    "paper-run-3",
+    "christmas-island",
+    "spso",
+];
+
+const TEXTS: [&str; 6] = [
+    include_str!("../../scenarios/default.toml"),
+    include_str!("../../scenarios/paper-run-1.toml"),
+    include_str!("../../scenarios/paper-run-2.toml"),
+    include_str!("../../scenarios/paper-run-3.toml"),
+    include_str!("../../scenarios/christmas-island.toml"),
+    include_str!("../../scenarios/spso.toml"),
+];
+
+/// The (static name, TOML text) of a bundled scenario; `None` for an unknown name.
+///
+/// ```
+/// let (name, text) = uav::scenario::bundled::get("spso").unwrap();
+/// assert_eq!(name, "spso");
+/// assert!(text.contains("spso-parity"));
+/// assert!(uav::scenario::bundled::get("nope").is_none());
+/// ```
+pub fn get(name: &str) -> Option<(&'static str, &'static str)> {
+    NAMES
+        .iter()
+        .zip(TEXTS)
+        .find(|(n, _)| **n == name)
+        .map(|(n, t)| (*n, t))
+}
+
+/// True when the bundled scenario's terrain is a DEM file (it needs `--dem`/`FIREPATH_DEM`).
+pub fn needs_dem_file(name: &str) -> bool {
+    get(name).is_some_and(|(_, t)| t.contains("\ndem = "))
+}

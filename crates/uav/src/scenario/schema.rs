@@ -1,0 +1,224 @@
+//! The scenario file format (TOML), as serde types: exactly what a file may contain, with
+//! `deny_unknown_fields` everywhere so a misspelt key is an error, never silently ignored.
+//!
+//! These are the *raw* values as written; [`crate::scenario::validate`] checks them and turns
+//! them into a [`crate::scenario::Scenario`] in the model frame (spec `uav-model.md` §1, §8).
+//! Optional fields are `Option` so validation can tell "absent" (take the spec default) from
+//! "given"; the defaults are listed on each field.
+
+use serde::{Deserialize, Serialize};
+pub use terrain::synthetic::SyntheticParams;
+
+/// A whole scenario file.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioFile {
+    /// Short name for reports [the file stem].
+    pub name: Option<String>,
+    /// Free text.
+    pub description: Option<String>,
+    /// `"firepath"` [default] or `"spso-parity"` (spec §5).
+    #[serde(default)]
+    pub cost_model: CostModelName,
+    /// Frame of every horizontal coordinate in the file: `"metres"` [default] or `"raster"`.
+    #[serde(default)]
+    pub coordinates: Coordinates,
+    /// Where the ground heights come from.
+    pub terrain: TerrainSpec,
+    /// Altitude band and clearance.
+    #[serde(default)]
+    pub altitude: AltitudeSpec,
+    /// Threat cylinders (`[[threat]]`).
+    #[serde(default, rename = "threat")]
+    pub threats: Vec<ThreatSpec>,
+    /// Wind regions; absent means calm air.
+    pub wind: Option<WindSpec>,
+    /// UAV physical parameters and hard limits shared by the fleet.
+    #[serde(default)]
+    pub vehicle: VehicleSpec,
+    /// The fleet (`[[uav]]`), in priority order.
+    #[serde(default, rename = "uav")]
+    pub uavs: Vec<UavEntry>,
+    /// Scalar-cost weights `b` (spec §7).
+    #[serde(default)]
+    pub weights: WeightsSpec,
+    /// F4 weights `a1`, `a2` (spec §3).
+    #[serde(default)]
+    pub smoothness: SmoothnessSpec,
+    /// Optimizer settings.
+    #[serde(default)]
+    pub optimizer: OptimizerSpec,
+}
+
+/// `cost_model = "firepath" | "spso-parity"`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum CostModelName {
+    /// The paper's five objectives in real metres.
+    #[default]
+    Firepath,
+    /// SPSO's `MyCost.m`, bit for bit.
+    SpsoParity,
+}
+
+/// `coordinates = "metres" | "raster"` (spec §1 "Input coordinates").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Coordinates {
+    /// Model frame: metres east/north of the DEM's south-west corner.
+    #[default]
+    Metres,
+    /// x = column, y = row, 1-based pixel centres, row 1 = north; lengths without `_m` in
+    /// cells.
+    Raster,
+}
+
+/// `[terrain]`: exactly one of `dem` and `[terrain.synthetic]`.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct TerrainSpec {
+    /// DEM file (GeoTIFF, `.asc`, `.hgt`), relative to the scenario file's folder.
+    pub dem: Option<String>,
+    /// Seeded synthetic terrain instead of a file: the fields of
+    /// [`terrain::synthetic::SyntheticParams`] (`seed`, `rows`, `cols`, `cell_m`, …, `origin`),
+    /// each defaulting to the generator's default.
+    pub synthetic: Option<SyntheticParams>,
+    /// Overrides the DEM's cell size (metres, both directions) in the model frame.
+    pub cell_size_m: Option<f64>,
+    /// Keep the DEM's georeference for lat/lon exports [true]. `false` drops it (the paper
+    /// runs, whose 1 m cells are not the DEM's true 5 m).
+    pub geographic: Option<bool>,
+}
+
+/// `[altitude]`: band of the free nodes (AGL) and terrain clearance.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct AltitudeSpec {
+    /// Lowest allowed height above ground, metres [100].
+    pub h_min_m: Option<f64>,
+    /// Highest allowed height above ground, metres [200].
+    pub h_max_m: Option<f64>,
+    /// Minimum terrain clearance along segments, metres [10].
+    pub min_clearance_m: Option<f64>,
+}
+
+/// `[[threat]]`: a vertical no-fly cylinder.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct ThreatSpec {
+    /// Label for reports.
+    pub name: Option<String>,
+    /// Centre east (metres) or column (raster).
+    pub x: f64,
+    /// Centre north (metres) or row (raster).
+    pub y: f64,
+    /// Radius in the file's units (metres, or cells in a raster file). Exactly one of
+    /// `radius` and `radius_m`.
+    pub radius: Option<f64>,
+    /// Radius in metres, whatever the coordinates.
+    pub radius_m: Option<f64>,
+    /// Drawing height, metres (never enters the cost).
+    pub height_m: Option<f64>,
+}
+
+/// `[wind]`: a grid of regions over the map.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct WindSpec {
+    /// `rows × cols` vectors `[east_mps, north_mps]` (the direction the air moves), row 0 at
+    /// the north; every row must have the same length.
+    pub regions_mps: Vec<Vec<[f64; 2]>>,
+}
+
+/// `[vehicle]`: UAV parameters shared by the fleet.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct VehicleSpec {
+    /// UAV diameter D, metres [1].
+    pub diameter_m: Option<f64>,
+    /// Safety distance S around threats, metres [10].
+    pub safety_distance_m: Option<f64>,
+    /// Default airspeed, m/s [15] (a `[[uav]]` may override it).
+    pub airspeed_mps: Option<f64>,
+    /// Largest turning angle at a node, degrees [45].
+    pub max_turn_deg: Option<f64>,
+    /// Largest |climb angle| of a segment, degrees [45].
+    pub max_climb_deg: Option<f64>,
+    /// Largest wind heading deviation per segment, degrees [30].
+    pub max_wind_deviation_deg: Option<f64>,
+    /// Required UAV–UAV distance in the file's units (cells in a raster file). Exclusive with
+    /// `separation_m`.
+    pub separation: Option<f64>,
+    /// Required UAV–UAV distance in metres [30].
+    pub separation_m: Option<f64>,
+}
+
+/// `[[uav]]`: one drone of the fleet.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct UavEntry {
+    /// Unique identifier (used by `--uav`).
+    pub id: String,
+    /// Fixed start point.
+    pub start: PointSpec,
+    /// Fixed goal point.
+    pub goal: PointSpec,
+    /// Number of free nodes n [12].
+    pub nodes: Option<usize>,
+    /// Airspeed, m/s [the vehicle's].
+    pub airspeed_mps: Option<f64>,
+}
+
+/// `{ x = …, y = …, agl_m = … }`: a fixed path point.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct PointSpec {
+    /// East (metres) or column (raster).
+    pub x: f64,
+    /// North (metres) or row (raster).
+    pub y: f64,
+    /// Height above ground level, metres.
+    pub agl_m: f64,
+}
+
+/// `[weights]`: the scalar-cost weights `b1..b5` (spec §7).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct WeightsSpec {
+    /// b1, path length [0.25].
+    pub length: Option<f64>,
+    /// b2, threat cost [0.25].
+    pub threat: Option<f64>,
+    /// b3, altitude cost [0.15].
+    pub altitude: Option<f64>,
+    /// b4, smoothness [0.15].
+    pub smoothness: Option<f64>,
+    /// b5, wind heading deviation [0.20].
+    pub wind: Option<f64>,
+}
+
+/// `[smoothness]`: F4 weights.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct SmoothnessSpec {
+    /// a1, weight of the turning angles [1].
+    pub turn: Option<f64>,
+    /// a2, weight of the climb-angle changes [1].
+    pub climb: Option<f64>,
+}
+
+/// `[optimizer]`: how the fleet is planned.
+#[derive(Debug, Clone, PartialEq, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct OptimizerSpec {
+    /// One of `pvde-mojs` [default], `mojs`, `mojs-tuned`, `mopso`, `nsga2`, `js`.
+    pub algorithm: Option<String>,
+    /// Population (swarm) size N [100].
+    pub population: Option<usize>,
+    /// Main-loop iterations T [50 when `evaluations` is absent].
+    pub iterations: Option<usize>,
+    /// Evaluation budget E (exclusive with `iterations`).
+    pub evaluations: Option<usize>,
+    /// Run seed [1].
+    pub seed: Option<u64>,
+}

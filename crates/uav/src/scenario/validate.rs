@@ -1,0 +1,672 @@
+//! Validation of a parsed scenario file into a [`Scenario`] (spec `uav-model.md` §1–§8).
+//!
+//! Order matters for safety: the text size is checked before parsing, and the counts that drive
+//! allocations (UAVs, nodes per UAV, threats, wind regions, synthetic raster size) are checked
+//! against [`ScenarioLimits`] before anything is built. Then every scalar is checked (finite,
+//! in range), the terrain is loaded (DEM override → `FIREPATH_DEM` → path relative to the
+//! scenario file), raster input coordinates are converted to the model frame (§1:
+//! `x_m = (col − 0.5)·cell`, `y_m = (rows − row + 0.5)·cell`, lengths without `_m` × cell), and
+//! finally the geometry is checked against the map (start and goal inside the pixel-centre
+//! extent, outside every threat's collision radius `R + D`, start ≠ goal).
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use terrain::{Dem, LocalPoint};
+
+use super::error::ScenarioError;
+use super::schema::{
+    CostModelName, Coordinates, PointSpec, ScenarioFile, SyntheticParams, ThreatSpec, UavEntry,
+};
+use super::{
+    OptimizerBudget, OptimizerSettings, RasterPos, Scenario, ScenarioOrigin, ScenarioPoint,
+    ScenarioThreat, TerrainSource, UavSpec, DEM_ENV_VAR, KNOWN_ALGORITHMS,
+};
+use crate::config::{
+    AltitudeBand, CostModel, ObjectiveWeights, UavParams, WindField, WindVector,
+};
+
+/// Documented size limits, checked before any large allocation. Raise them explicitly (in code,
+/// or with the CLI's options) for unusually large missions.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ScenarioLimits {
+    /// Largest scenario file, bytes [4 MiB].
+    pub max_file_bytes: u64,
+    /// Most UAVs in the fleet [100].
+    pub max_uavs: usize,
+    /// Most free nodes per UAV [1000].
+    pub max_nodes_per_uav: usize,
+    /// Most threats [10 000].
+    pub max_threats: usize,
+    /// Most wind regions (rows × cols) [10 000].
+    pub max_wind_regions: usize,
+    /// Most cells of a synthetic terrain [16 777 216 = 4096²].
+    pub max_synthetic_cells: usize,
+}
+
+impl Default for ScenarioLimits {
+    fn default() -> Self {
+        Self {
+            max_file_bytes: 4 << 20,
+            max_uavs: 100,
+            max_nodes_per_uav: 1000,
+            max_threats: 10_000,
+            max_wind_regions: 10_000,
+            max_synthetic_cells: 4096 * 4096,
+        }
+    }
+}
+
+/// How to load a scenario: DEM overrides and limits.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct LoadOptions {
+    /// `--dem PATH`: replaces the scenario's terrain, file or synthetic.
+    pub dem_override: Option<PathBuf>,
+    /// `FIREPATH_DEM`: replaces the DEM file of scenarios whose terrain is a file (a synthetic
+    /// terrain is kept, so a global setting cannot silently change the `default` scenario).
+    pub env_dem: Option<PathBuf>,
+    /// Size limits.
+    pub limits: ScenarioLimits,
+}
+
+impl LoadOptions {
+    /// Default limits, no `--dem`, and `FIREPATH_DEM` from the environment (when non-empty).
+    pub fn from_env() -> Self {
+        Self {
+            env_dem: std::env::var_os(DEM_ENV_VAR)
+                .filter(|v| !v.is_empty())
+                .map(PathBuf::from),
+            ..Self::default()
+        }
+    }
+
+    /// Sets `--dem PATH`.
+    pub fn with_dem(mut self, dem: impl Into<PathBuf>) -> Self {
+        self.dem_override = Some(dem.into());
+        self
+    }
+}
+
+pub(crate) fn load_file(path: &Path, options: &LoadOptions) -> Result<Scenario, ScenarioError> {
+    let io = |source| ScenarioError::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    let meta = std::fs::metadata(path).map_err(io)?;
+    let label = path.display().to_string();
+    if meta.len() > options.limits.max_file_bytes {
+        return Err(ScenarioError::Limit {
+            file: label,
+            field: "file size".into(),
+            value: format!("{} bytes", meta.len()),
+            limit: format!("{} bytes", options.limits.max_file_bytes),
+            limit_name: "max_file_bytes",
+        });
+    }
+    let text = std::fs::read_to_string(path).map_err(io)?;
+    let base = path
+        .parent()
+        .map(Path::to_path_buf)
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or_else(|| PathBuf::from("."));
+    let mut scenario = from_text(
+        &text,
+        ScenarioOrigin::File(path.to_path_buf()),
+        label,
+        &base,
+        options,
+    )?;
+    if scenario.file.name.is_none() {
+        if let Some(stem) = path.file_stem() {
+            scenario.name = stem.to_string_lossy().into_owned();
+        }
+    }
+    Ok(scenario)
+}
+
+pub(crate) fn from_text(
+    text: &str,
+    origin: ScenarioOrigin,
+    label: String,
+    base_dir: &Path,
+    options: &LoadOptions,
+) -> Result<Scenario, ScenarioError> {
+    let limits = &options.limits;
+    if text.len() as u64 > limits.max_file_bytes {
+        return Err(ScenarioError::Limit {
+            file: label,
+            field: "file size".into(),
+            value: format!("{} bytes", text.len()),
+            limit: format!("{} bytes", limits.max_file_bytes),
+            limit_name: "max_file_bytes",
+        });
+    }
+    let file: ScenarioFile = toml::from_str(text).map_err(|e| ScenarioError::Parse {
+        file: label.clone(),
+        message: e.to_string().trim_end().replace('\n', " | "),
+    })?;
+    let v = Validator {
+        label: &label,
+        raster: file.coordinates == Coordinates::Raster,
+    };
+    v.check_limits(&file, limits)?;
+
+    let band = v.band(&file)?;
+    let vehicle = v.vehicle(&file)?;
+    let weights = v.weights(&file)?;
+    let optimizer = v.optimizer(&file)?;
+    v.uav_ids(&file.uavs)?;
+    let (dem, terrain_source) = v.terrain(&file, base_dir, options)?;
+    let cell = dem.cell_width_m();
+
+    // Lengths in the file's units → metres and cells.
+    let (separation_m, separation_cells) =
+        v.length_pair("vehicle", "separation", file.vehicle.separation, file.vehicle.separation_m, 30.0, cell)?;
+    let threats = file
+        .threats
+        .iter()
+        .enumerate()
+        .map(|(i, t)| v.threat(i, t, &dem))
+        .collect::<Result<Vec<_>, _>>()?;
+    let wind = v.wind(&file)?;
+    let mut uavs = Vec::with_capacity(file.uavs.len());
+    for (i, u) in file.uavs.iter().enumerate() {
+        uavs.push(v.uav(i, u, &dem, &threats, &vehicle, &band)?);
+    }
+    let name = file.name.clone().unwrap_or_else(|| match &origin {
+        ScenarioOrigin::Bundled(n) => (*n).to_string(),
+        _ => "scenario".to_string(),
+    });
+    Ok(Scenario {
+        name,
+        origin,
+        label,
+        cost_model: match file.cost_model {
+            CostModelName::Firepath => CostModel::Firepath,
+            CostModelName::SpsoParity => CostModel::SpsoParity,
+        },
+        coordinates: file.coordinates,
+        terrain_source,
+        dem: Arc::new(dem),
+        band,
+        threats,
+        wind,
+        vehicle,
+        separation_m,
+        separation_cells,
+        uavs,
+        weights,
+        optimizer,
+        file,
+    })
+}
+
+struct Validator<'a> {
+    label: &'a str,
+    raster: bool,
+}
+
+fn fmt_f(v: f64) -> String {
+    format!("{v}")
+}
+
+impl Validator<'_> {
+    fn err(&self, field: impl Into<String>, value: impl std::fmt::Display, expected: impl Into<String>) -> ScenarioError {
+        ScenarioError::invalid(self.label, field, value, expected)
+    }
+
+    fn limit(&self, field: impl Into<String>, value: usize, limit: usize, limit_name: &'static str) -> Result<(), ScenarioError> {
+        if value > limit {
+            return Err(ScenarioError::Limit {
+                file: self.label.to_string(),
+                field: field.into(),
+                value: value.to_string(),
+                limit: limit.to_string(),
+                limit_name,
+            });
+        }
+        Ok(())
+    }
+
+    fn check_limits(&self, file: &ScenarioFile, limits: &ScenarioLimits) -> Result<(), ScenarioError> {
+        self.limit("uav (number of [[uav]] entries)", file.uavs.len(), limits.max_uavs, "max_uavs")?;
+        for (i, u) in file.uavs.iter().enumerate() {
+            if let Some(n) = u.nodes {
+                self.limit(format!("uav[{}].nodes", i + 1), n, limits.max_nodes_per_uav, "max_nodes_per_uav")?;
+            }
+        }
+        self.limit("threat (number of [[threat]] entries)", file.threats.len(), limits.max_threats, "max_threats")?;
+        if let Some(w) = &file.wind {
+            let cols = w.regions_mps.first().map_or(0, Vec::len);
+            self.limit(
+                "wind.regions_mps (rows x cols)",
+                w.regions_mps.len().saturating_mul(cols),
+                limits.max_wind_regions,
+                "max_wind_regions",
+            )?;
+        }
+        if let Some(s) = &file.terrain.synthetic {
+            self.limit(
+                "terrain.synthetic (rows x cols)",
+                s.rows.saturating_mul(s.cols),
+                limits.max_synthetic_cells,
+                "max_synthetic_cells",
+            )?;
+        }
+        Ok(())
+    }
+
+    fn finite(&self, field: &str, v: f64) -> Result<f64, ScenarioError> {
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(self.err(field, fmt_f(v), "a finite number"))
+        }
+    }
+
+    /// A finite value `> 0` (`strict`) or `≥ 0`.
+    fn non_negative(&self, field: &str, v: f64, strict: bool) -> Result<f64, ScenarioError> {
+        self.finite(field, v)?;
+        if v < 0.0 || (strict && v == 0.0) {
+            let what = if strict { "a finite number > 0" } else { "a finite number >= 0" };
+            return Err(self.err(field, fmt_f(v), what));
+        }
+        Ok(v)
+    }
+
+    fn angle_deg(&self, field: &str, v: Option<f64>, default_deg: f64) -> Result<f64, ScenarioError> {
+        let d = v.unwrap_or(default_deg);
+        self.finite(field, d)?;
+        if !(d > 0.0 && d <= 180.0) {
+            return Err(self.err(field, fmt_f(d), "an angle in degrees in (0, 180]"));
+        }
+        Ok(d.to_radians())
+    }
+
+    fn band(&self, file: &ScenarioFile) -> Result<AltitudeBand, ScenarioError> {
+        let a = &file.altitude;
+        let h_min = self.non_negative("altitude.h_min_m", a.h_min_m.unwrap_or(100.0), false)?;
+        let h_max = self.finite("altitude.h_max_m", a.h_max_m.unwrap_or(200.0))?;
+        if h_min >= h_max {
+            return Err(self.err(
+                "altitude.h_min_m",
+                format!("{h_min} (h_max_m = {h_max})"),
+                "h_min_m < h_max_m",
+            ));
+        }
+        Ok(AltitudeBand { h_min_m: h_min, h_max_m: h_max })
+    }
+
+    fn vehicle(&self, file: &ScenarioFile) -> Result<UavParams, ScenarioError> {
+        let s = &file.vehicle;
+        let d = UavParams::default();
+        Ok(UavParams {
+            diameter_m: self.non_negative("vehicle.diameter_m", s.diameter_m.unwrap_or(d.diameter_m), false)?,
+            safety_distance_m: self.non_negative(
+                "vehicle.safety_distance_m",
+                s.safety_distance_m.unwrap_or(d.safety_distance_m),
+                false,
+            )?,
+            airspeed_mps: self.non_negative("vehicle.airspeed_mps", s.airspeed_mps.unwrap_or(d.airspeed_mps), true)?,
+            min_clearance_m: self.non_negative(
+                "altitude.min_clearance_m",
+                file.altitude.min_clearance_m.unwrap_or(d.min_clearance_m),
+                false,
+            )?,
+            max_turn_rad: self.angle_deg("vehicle.max_turn_deg", s.max_turn_deg, 45.0)?,
+            max_climb_rad: self.angle_deg("vehicle.max_climb_deg", s.max_climb_deg, 45.0)?,
+            max_wind_deviation_rad: self.angle_deg("vehicle.max_wind_deviation_deg", s.max_wind_deviation_deg, 30.0)?,
+        })
+    }
+
+    fn weights(&self, file: &ScenarioFile) -> Result<ObjectiveWeights, ScenarioError> {
+        let d = ObjectiveWeights::default();
+        let w = &file.weights;
+        let given = [w.length, w.threat, w.altitude, w.smoothness, w.wind];
+        let names = ["weights.length", "weights.threat", "weights.altitude", "weights.smoothness", "weights.wind"];
+        let mut b = d.b;
+        for k in 0..5 {
+            b[k] = self.non_negative(names[k], given[k].unwrap_or(d.b[k]), false)?;
+        }
+        if b.iter().all(|&x| x == 0.0) {
+            return Err(self.err("weights", "all zero", "at least one weight > 0"));
+        }
+        Ok(ObjectiveWeights {
+            b,
+            turn_a1: self.non_negative("smoothness.turn", file.smoothness.turn.unwrap_or(d.turn_a1), false)?,
+            climb_a2: self.non_negative("smoothness.climb", file.smoothness.climb.unwrap_or(d.climb_a2), false)?,
+        })
+    }
+
+    fn optimizer(&self, file: &ScenarioFile) -> Result<OptimizerSettings, ScenarioError> {
+        let o = &file.optimizer;
+        let algorithm = o.algorithm.clone().unwrap_or_else(|| "pvde-mojs".to_string());
+        if !KNOWN_ALGORITHMS.contains(&algorithm.as_str()) {
+            return Err(self.err(
+                "optimizer.algorithm",
+                format!("\"{algorithm}\""),
+                format!("one of {}", KNOWN_ALGORITHMS.join(", ")),
+            ));
+        }
+        let population = o.population.unwrap_or(100);
+        if population == 0 {
+            return Err(self.err("optimizer.population", 0, "at least 1"));
+        }
+        let budget = match (o.iterations, o.evaluations) {
+            (Some(_), Some(_)) => {
+                return Err(self.err(
+                    "optimizer.evaluations",
+                    "given together with optimizer.iterations",
+                    "at most one of iterations and evaluations",
+                ))
+            }
+            (Some(t), None) => OptimizerBudget::Iterations(t),
+            (None, Some(0)) => return Err(self.err("optimizer.evaluations", 0, "at least 1")),
+            (None, Some(e)) => OptimizerBudget::Evaluations(e),
+            (None, None) => OptimizerBudget::Iterations(50),
+        };
+        Ok(OptimizerSettings {
+            algorithm,
+            population,
+            budget,
+            seed: o.seed.unwrap_or(1),
+        })
+    }
+
+    fn uav_ids(&self, uavs: &[UavEntry]) -> Result<(), ScenarioError> {
+        if uavs.is_empty() {
+            return Err(self.err("uav", "no [[uav]] entries", "at least one [[uav]] with id, start and goal"));
+        }
+        for (i, u) in uavs.iter().enumerate() {
+            if u.id.trim().is_empty() {
+                return Err(self.err(format!("uav[{}].id", i + 1), "\"\"", "a non-empty identifier"));
+            }
+            if let Some(j) = uavs[..i].iter().position(|w| w.id == u.id) {
+                return Err(self.err(
+                    format!("uav[{}].id", i + 1),
+                    format!("\"{}\"", u.id),
+                    format!("an id not already used (uav[{}] has it)", j + 1),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// A length given in the file's units (`unit_field`) or in metres (`unit_field_m`):
+    /// returns (metres, cells).
+    fn length_pair(
+        &self,
+        section: &str,
+        name: &str,
+        in_units: Option<f64>,
+        in_m: Option<f64>,
+        default_m: f64,
+        cell_m: f64,
+    ) -> Result<(f64, f64), ScenarioError> {
+        match (in_units, in_m) {
+            (Some(_), Some(_)) => Err(self.err(
+                format!("{section}.{name}"),
+                format!("given together with {name}_m"),
+                format!("at most one of {name} and {name}_m"),
+            )),
+            (Some(u), None) => {
+                let u = self.non_negative(&format!("{section}.{name}"), u, false)?;
+                Ok(if self.raster { (u * cell_m, u) } else { (u, u / cell_m) })
+            }
+            (None, m) => {
+                let m = self.non_negative(&format!("{section}.{name}_m"), m.unwrap_or(default_m), false)?;
+                Ok((m, m / cell_m))
+            }
+        }
+    }
+
+    fn position(&self, field: &str, x: f64, y: f64, dem: &Dem) -> Result<(LocalPoint, RasterPos), ScenarioError> {
+        self.finite(&format!("{field}.x"), x)?;
+        self.finite(&format!("{field}.y"), y)?;
+        Ok(if self.raster {
+            let r = RasterPos { col: x, row: y };
+            (r.to_local(dem), r)
+        } else {
+            let p = LocalPoint::new(x, y);
+            (p, RasterPos::from_local(p, dem))
+        })
+    }
+
+    fn threat(&self, i: usize, t: &ThreatSpec, dem: &Dem) -> Result<ScenarioThreat, ScenarioError> {
+        let field = format!("threat[{}]", i + 1);
+        let (centre, centre_raster) = self.position(&field, t.x, t.y, dem)?;
+        let cell = dem.cell_width_m();
+        let (radius_m, radius_cells) = match (t.radius, t.radius_m) {
+            (None, None) => {
+                return Err(self.err(
+                    format!("{field}.radius"),
+                    "missing",
+                    "one of radius (file units) or radius_m (metres)",
+                ))
+            }
+            (r, m) => self.length_pair(&field, "radius", r, m, f64::NAN, cell)?,
+        };
+        if let Some(h) = t.height_m {
+            self.non_negative(&format!("{field}.height_m"), h, false)?;
+        }
+        Ok(ScenarioThreat {
+            name: t.name.clone().unwrap_or_else(|| format!("threat {}", i + 1)),
+            centre,
+            centre_raster,
+            radius_m,
+            radius_cells,
+            height_m: t.height_m,
+        })
+    }
+
+    fn wind(&self, file: &ScenarioFile) -> Result<WindField, ScenarioError> {
+        let Some(w) = &file.wind else {
+            return Ok(WindField::calm());
+        };
+        let rows = w.regions_mps.len();
+        let cols = w.regions_mps.first().map_or(0, Vec::len);
+        if rows == 0 || cols == 0 {
+            return Err(self.err("wind.regions_mps", "an empty grid", "at least one row of at least one [east_mps, north_mps] pair"));
+        }
+        let mut vectors = Vec::with_capacity(rows * cols);
+        for (r, row) in w.regions_mps.iter().enumerate() {
+            if row.len() != cols {
+                return Err(self.err(
+                    format!("wind.regions_mps[{}]", r + 1),
+                    format!("{} regions", row.len()),
+                    format!("{cols} regions, like the first row"),
+                ));
+            }
+            for (c, &[e, n]) in row.iter().enumerate() {
+                let f = format!("wind.regions_mps[{}][{}]", r + 1, c + 1);
+                self.finite(&f, e)?;
+                self.finite(&f, n)?;
+                vectors.push(WindVector { east_mps: e, north_mps: n });
+            }
+        }
+        Ok(WindField { rows, cols, vectors })
+    }
+
+    fn point(
+        &self,
+        field: &str,
+        p: &PointSpec,
+        dem: &Dem,
+        threats: &[ScenarioThreat],
+        diameter_m: f64,
+    ) -> Result<ScenarioPoint, ScenarioError> {
+        let (local, raster) = self.position(field, p.x, p.y, dem)?;
+        let agl_m = self.non_negative(&format!("{field}.agl_m"), p.agl_m, false)?;
+        // Inside the pixel-centre extent: the box decoding clamps nodes into (§2).
+        let (cw, ch) = (dem.cell_width_m(), dem.cell_height_m());
+        let (x_lo, x_hi) = (0.5 * cw, (dem.cols() as f64 - 0.5) * cw);
+        let (y_lo, y_hi) = (0.5 * ch, (dem.rows() as f64 - 0.5) * ch);
+        let tol = 1e-9 * (x_hi + y_hi);
+        let inside = local.x_m >= x_lo - tol && local.x_m <= x_hi + tol && local.y_m >= y_lo - tol && local.y_m <= y_hi + tol;
+        if !inside {
+            let expected = if self.raster {
+                format!("a position on the map: x (column) in [1, {}], y (row) in [1, {}]", dem.cols(), dem.rows())
+            } else {
+                format!("a position on the map: x in [{x_lo}, {x_hi}] m, y in [{y_lo}, {y_hi}] m")
+            };
+            return Err(self.err(field, format!("(x, y) = ({}, {})", p.x, p.y), expected));
+        }
+        for t in threats {
+            let d = ((local.x_m - t.centre.x_m).powi(2) + (local.y_m - t.centre.y_m).powi(2)).sqrt();
+            let collide = t.radius_m + diameter_m;
+            if d < collide {
+                return Err(self.err(
+                    field,
+                    format!("(x, y) = ({}, {})", p.x, p.y),
+                    format!(
+                        "a point outside {} (centre ({}, {}), radius {} m): its distance {:.3} m \
+                         is below R + D = {} m",
+                        t.name, t.centre.x_m, t.centre.y_m, t.radius_m, d, collide
+                    ),
+                ));
+            }
+        }
+        Ok(ScenarioPoint { local, raster, agl_m })
+    }
+
+    fn uav(
+        &self,
+        i: usize,
+        u: &UavEntry,
+        dem: &Dem,
+        threats: &[ScenarioThreat],
+        vehicle: &UavParams,
+        _band: &AltitudeBand,
+    ) -> Result<UavSpec, ScenarioError> {
+        let f = format!("uav[{}]", i + 1);
+        let n_nodes = u.nodes.unwrap_or(12);
+        if n_nodes == 0 {
+            return Err(self.err(format!("{f}.nodes"), 0, "at least 1 free node"));
+        }
+        let airspeed_mps = match u.airspeed_mps {
+            Some(a) => self.non_negative(&format!("{f}.airspeed_mps"), a, true)?,
+            None => vehicle.airspeed_mps,
+        };
+        let start = self.point(&format!("{f}.start"), &u.start, dem, threats, vehicle.diameter_m)?;
+        let goal = self.point(&format!("{f}.goal"), &u.goal, dem, threats, vehicle.diameter_m)?;
+        if start.local == goal.local && start.agl_m == goal.agl_m {
+            return Err(self.err(
+                format!("{f}.goal"),
+                format!("({}, {}, {}) (same as the start)", u.goal.x, u.goal.y, u.goal.agl_m),
+                "a goal different from the start",
+            ));
+        }
+        Ok(UavSpec {
+            id: u.id.clone(),
+            start,
+            goal,
+            n_nodes,
+            airspeed_mps,
+        })
+    }
+
+    fn terrain(
+        &self,
+        file: &ScenarioFile,
+        base_dir: &Path,
+        options: &LoadOptions,
+    ) -> Result<(Dem, TerrainSource), ScenarioError> {
+        let t = &file.terrain;
+        let dem_err = |source| ScenarioError::Dem {
+            file: self.label.to_string(),
+            source,
+        };
+        let (mut dem, source) = match (&t.dem, &t.synthetic, &options.dem_override) {
+            (Some(_), Some(_), _) => {
+                return Err(self.err(
+                    "terrain",
+                    "both dem and [terrain.synthetic]",
+                    "exactly one of dem = \"FILE\" and [terrain.synthetic]",
+                ))
+            }
+            (None, None, None) => {
+                return Err(self.err(
+                    "terrain",
+                    "neither dem nor [terrain.synthetic]",
+                    "exactly one of dem = \"FILE\" and [terrain.synthetic]",
+                ))
+            }
+            (_, _, Some(over)) => (self.open_dem(over, over, false)?, TerrainSource::File(over.clone())),
+            (Some(named), None, None) => {
+                let path = match &options.env_dem {
+                    Some(env) => env.clone(),
+                    None => {
+                        let p = Path::new(named);
+                        if p.is_absolute() { p.to_path_buf() } else { base_dir.join(p) }
+                    }
+                };
+                let from_env = options.env_dem.is_some();
+                (self.open_dem(Path::new(named), &path, from_env)?, TerrainSource::File(path))
+            }
+            (None, Some(s), None) => (self.synthetic(s)?, TerrainSource::Synthetic(s.clone())),
+        };
+        if let Some(c) = t.cell_size_m {
+            self.non_negative("terrain.cell_size_m", c, true)?;
+            dem = dem.with_cell_size_m(c).map_err(dem_err)?;
+        }
+        if t.geographic == Some(false) && dem.georef().is_some() {
+            // Rebuild without the georeference: exports then carry no lat/lon (spec §8).
+            dem = Dem::new(
+                dem.rows(),
+                dem.cols(),
+                dem.cell_width_m(),
+                dem.cell_height_m(),
+                dem.heights().to_vec(),
+                dem.nodata(),
+            )
+            .map_err(dem_err)?;
+        }
+        Ok((dem, source))
+    }
+
+    fn open_dem(&self, named: &Path, path: &Path, from_env: bool) -> Result<Dem, ScenarioError> {
+        if !path.is_file() {
+            let file_name = named
+                .file_name()
+                .map_or_else(|| named.display().to_string(), |n| n.to_string_lossy().into_owned());
+            let tried = if from_env {
+                format!("{} (from {DEM_ENV_VAR})", path.display())
+            } else {
+                path.display().to_string()
+            };
+            return Err(ScenarioError::DemMissing {
+                file: self.label.to_string(),
+                dem: named.display().to_string(),
+                file_name,
+                tried,
+            });
+        }
+        Dem::open(path).map_err(|source| ScenarioError::Dem {
+            file: self.label.to_string(),
+            source,
+        })
+    }
+
+    fn synthetic(&self, s: &SyntheticParams) -> Result<Dem, ScenarioError> {
+        if s.rows == 0 || s.cols == 0 {
+            return Err(self.err(
+                "terrain.synthetic.rows",
+                format!("{} rows x {} cols", s.rows, s.cols),
+                "at least one row and one column",
+            ));
+        }
+        self.non_negative("terrain.synthetic.cell_m", s.cell_m, true)?;
+        if let Some(o) = s.origin {
+            if !(o.lat_deg.is_finite() && (-90.0..=90.0).contains(&o.lat_deg)) {
+                return Err(self.err("terrain.synthetic.origin.lat_deg", o.lat_deg, "degrees in [-90, 90]"));
+            }
+            if !(o.lon_deg.is_finite() && (-180.0..=180.0).contains(&o.lon_deg)) {
+                return Err(self.err("terrain.synthetic.origin.lon_deg", o.lon_deg, "degrees in [-180, 180]"));
+            }
+        }
+        terrain::synthetic::generate(s).map_err(|source| ScenarioError::Dem {
+            file: self.label.to_string(),
+            source,
+        })
+    }
+}

@@ -13,8 +13,8 @@
 //! hence `n ≥ 3` (UF1–UF7) and `n ≥ 5` (UF8–UF10).
 //!
 //! Operations are written in the order of the report's reference C code
-//! (`2·sum/|J|`, `jπ/n`), so the values agree with pygmo's `cec2009` to a
-//! few ulps (`shared/oracles/uf/`).
+//! (`2·sum/|J|`, `jπ/n`); on the 800 cases of `shared/oracles/uf/` the
+//! values equal pygmo's `cec2009` bit for bit.
 //!
 //! # Reference fronts
 //!

@@ -11,6 +11,11 @@
 //! decrementing `n_j` along the set bits of the rows just removed (the
 //! dominance-degree scheme of Zhou, Chen, Zhang, IEEE TEVC 21(1), 2017).
 //! `Θ(MN²)` time, `N²` bits of memory.
+//!
+//! "Vectorised" in the paper's sense (matrix operations instead of nested
+//! pairwise loops): the objectives are copied column-major, and a row word
+//! is the AND over objectives of 64-wide `≤` comparison masks, which the
+//! compiler emits as SIMD compares.
 
 use super::ObjectiveTable;
 use rayon::prelude::*;
@@ -23,17 +28,83 @@ const ROWS_PER_TASK: usize = 64;
 /// then takes less than a rayon task hand-off.
 const PARALLEL_MIN_N: usize = 256;
 
-/// `(a ≺ b, b ≺ a)` for two objective vectors, without early exit so the
-/// loop stays branch-free for the small M of interest.
-#[inline]
-fn dominance_pair(a: &[f64], b: &[f64]) -> (bool, bool) {
-    let mut a_le = true;
-    let mut b_le = true;
-    for (x, y) in a.iter().zip(b) {
-        a_le &= x <= y;
-        b_le &= y <= x;
+/// Bit `t` set iff `a <= block[t]`, and bit `t` set iff `block[t] <= a`,
+/// over one 64-wide column block. Fixed trip count and no branches, so the
+/// compiler turns it into SIMD compares and mask moves.
+#[inline(always)]
+fn compare_masks(a: f64, block: &[f64; 64]) -> (u64, u64) {
+    let mut le = 0u64;
+    let mut ge = 0u64;
+    for (t, &v) in block.iter().enumerate() {
+        le |= u64::from(a <= v) << t;
+        ge |= u64::from(v <= a) << t;
     }
-    (a_le && !b_le, b_le && !a_le)
+    (le, ge)
+}
+
+/// Objective columns, each padded with NaN to a multiple of 64 points. NaN
+/// compares false both ways, so padding never sets a bit.
+#[derive(Debug)]
+struct Columns {
+    padded_len: usize,
+    values: Vec<f64>,
+}
+
+impl Columns {
+    fn new(table: &ObjectiveTable) -> Self {
+        let padded_len = table.len().div_ceil(64) * 64;
+        let mut values = vec![f64::NAN; padded_len * table.n_obj()];
+        for i in 0..table.len() {
+            for (k, &v) in table.row(i).iter().enumerate() {
+                values[k * padded_len + i] = v;
+            }
+        }
+        Self { padded_len, values }
+    }
+
+    fn block(&self, k: usize, w: usize) -> &[f64; 64] {
+        let start = k * self.padded_len + w * 64;
+        self.values[start..start + 64]
+            .try_into()
+            .expect("block of 64")
+    }
+}
+
+/// Fills the matrix rows `first_row..` held in `rows` (and their degrees):
+/// for row `i` and each 64-point block, `i` weakly dominates the block's
+/// points where every objective's `≤` mask is set, and vice versa; `a ≺ b`
+/// is "a weakly dominates b and not the reverse".
+fn fill_rows(
+    table: &ObjectiveTable,
+    columns: &Columns,
+    words_per_row: usize,
+    first_row: usize,
+    rows: &mut [u64],
+    degrees: &mut [u32],
+) {
+    for (k, (row, deg)) in rows
+        .chunks_exact_mut(words_per_row)
+        .zip(degrees.iter_mut())
+        .enumerate()
+    {
+        let a = table.row(first_row + k);
+        let mut dominated_by = 0u32;
+        for (w, word) in row.iter_mut().enumerate() {
+            let mut a_le = !0u64;
+            let mut b_le = !0u64;
+            for (obj, &a_obj) in a.iter().enumerate() {
+                let (le, ge) = compare_masks(a_obj, columns.block(obj, w));
+                a_le &= le;
+                b_le &= ge;
+                if a_le == 0 && b_le == 0 {
+                    break;
+                }
+            }
+            *word = a_le & !b_le;
+            dominated_by += (b_le & !a_le).count_ones();
+        }
+        *deg = dominated_by;
+    }
 }
 
 /// The bit-packed dominance matrix and dominance degrees of a point set.
@@ -51,43 +122,25 @@ impl DominanceMatrix {
         let words_per_row = n.div_ceil(64);
         let mut bits = vec![0u64; n * words_per_row];
         let mut degree = vec![0u32; n];
-        if n == 0 {
+        let n_obj = table.n_obj();
+        if n == 0 || n_obj == 0 {
+            // Without objectives all points are equal: nobody dominates.
             return Self {
                 words_per_row,
                 bits,
                 degree,
             };
         }
-        let fill_rows = |first_row: usize, rows: &mut [u64], degrees: &mut [u32]| {
-            for (k, (row, deg)) in rows
-                .chunks_exact_mut(words_per_row)
-                .zip(degrees.iter_mut())
-                .enumerate()
-            {
-                let i = first_row + k;
-                let a = table.row(i);
-                let mut dominated_by = 0u32;
-                for (w, word) in row.iter_mut().enumerate() {
-                    let mut acc = 0u64;
-                    let start = w * 64;
-                    for j in start..(start + 64).min(n) {
-                        let (a_dom, b_dom) = dominance_pair(a, table.row(j));
-                        acc |= u64::from(a_dom) << (j - start);
-                        dominated_by += u32::from(b_dom);
-                    }
-                    *word = acc;
-                }
-                *deg = dominated_by;
-            }
-        };
+        let columns = Columns::new(table);
         if n < PARALLEL_MIN_N {
-            fill_rows(0, &mut bits, &mut degree);
+            fill_rows(table, &columns, words_per_row, 0, &mut bits, &mut degree);
         } else {
             bits.par_chunks_mut(words_per_row * ROWS_PER_TASK)
                 .zip(degree.par_chunks_mut(ROWS_PER_TASK))
                 .enumerate()
                 .for_each(|(task, (rows, degrees))| {
-                    fill_rows(task * ROWS_PER_TASK, rows, degrees);
+                    let first_row = task * ROWS_PER_TASK;
+                    fill_rows(table, &columns, words_per_row, first_row, rows, degrees);
                 });
         }
         Self {

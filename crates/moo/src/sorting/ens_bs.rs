@@ -17,24 +17,95 @@
 //! (and are not stored, so no stored member ever equals `p`). Front members
 //! store only those trailing objectives, contiguously, for cache locality.
 //!
+//! For M = 3 a front is kept as a 2-D staircase of its members' `(f2, f3)`
+//! (sorted by `f2`, `f3` strictly decreasing; Kung, Luccio, Preparata 1975),
+//! so "does front `k` dominate `p`" is one binary search instead of a scan
+//! of the front: `O(N log N · log F)` for F fronts. For M ≥ 4 the members are
+//! scanned, newest first.
+//!
 //! Time: `O(MN log N)` best case, `O(MN²)` when nearly everything is in one
-//! front; memory `O(MN)`.
+//! front (M ≥ 4); memory `O(MN)`.
 
 use super::ObjectiveTable;
 
-/// Pareto ranks of the table (any number of objectives ≥ 1).
-pub(super) fn rank(table: &ObjectiveTable) -> Vec<usize> {
-    let n = table.len();
-    let mut ranks = vec![0; n];
-    if table.n_obj() == 0 {
-        return ranks;
+/// What ENS needs from a front: "does a member dominate `p`" and "add `p`",
+/// both on the trailing objectives `p_2..p_M`.
+trait Front {
+    fn dominates(&self, tail: &[f64]) -> bool;
+    fn add(&mut self, tail: &[f64]);
+}
+
+/// The members' trailing objectives, `width` values each (M ≥ 4, or M = 1
+/// with `width` 0).
+#[derive(Debug)]
+struct MemberList {
+    width: usize,
+    values: Vec<f64>,
+}
+
+impl Front for MemberList {
+    fn dominates(&self, tail: &[f64]) -> bool {
+        if self.width == 0 {
+            // One objective: every earlier distinct value is smaller.
+            return true;
+        }
+        self.values
+            .chunks_exact(self.width)
+            .rev()
+            .any(|q| q.iter().zip(tail).all(|(a, b)| a <= b))
     }
-    let tail = table.n_obj() - 1;
-    let order = table.lexicographic_order();
-    // Trailing objectives of each front's members, `tail` values per member.
-    let mut fronts: Vec<Vec<f64>> = Vec::new();
+
+    fn add(&mut self, tail: &[f64]) {
+        self.values.extend_from_slice(tail);
+    }
+}
+
+/// The 2-D non-dominated `(f2, f3)` points of a front's members: `f2`
+/// ascending, `f3` strictly decreasing. Every member is weakly dominated in
+/// `(f2, f3)` by some step, so a member weakly dominates `p` there iff a step
+/// does.
+#[derive(Debug, Default)]
+struct Staircase {
+    steps: Vec<(f64, f64)>,
+}
+
+impl Front for Staircase {
+    fn dominates(&self, tail: &[f64]) -> bool {
+        let (a, b) = (tail[0], tail[1]);
+        // The last step with f2 ≤ a has the smallest f3 among those steps.
+        let k = self.steps.partition_point(|&(x, _)| x <= a);
+        k > 0 && self.steps[k - 1].1 <= b
+    }
+
+    /// Only called for a point the front does not dominate, so the step
+    /// before the insertion point has `f3 > b`.
+    fn add(&mut self, tail: &[f64]) {
+        let (a, b) = (tail[0], tail[1]);
+        let start = self.steps.partition_point(|&(x, _)| x < a);
+        // Steps with f2 ≥ a and f3 ≥ b are now redundant; f3 decreases, so
+        // they are a run starting at `start`.
+        let end = start + self.steps[start..].partition_point(|&(_, y)| y >= b);
+        self.steps.splice(start..end, [(a, b)]);
+    }
+}
+
+/// Pareto ranks of the table (any number of objectives).
+pub(super) fn rank(table: &ObjectiveTable) -> Vec<usize> {
+    match table.n_obj() {
+        0 => vec![0; table.len()],
+        3 => rank_with_fronts(table, Staircase::default),
+        m => rank_with_fronts(table, || MemberList {
+            width: m - 1,
+            values: Vec::new(),
+        }),
+    }
+}
+
+fn rank_with_fronts<F: Front>(table: &ObjectiveTable, new_front: impl Fn() -> F) -> Vec<usize> {
+    let mut ranks = vec![0; table.len()];
+    let mut fronts: Vec<F> = Vec::new();
     let mut previous: Option<usize> = None;
-    for &i in &order {
+    for &i in &table.lexicographic_order() {
         let p = table.row(i);
         if let Some(q) = previous {
             if table.row(q) == p {
@@ -44,30 +115,20 @@ pub(super) fn rank(table: &ObjectiveTable) -> Vec<usize> {
             }
         }
         previous = Some(i);
-        let p_tail = &p[1..];
-        let front_dominates = |front: &[f64]| {
-            if tail == 0 {
-                // One objective: every earlier distinct value is smaller.
-                return true;
-            }
-            front
-                .chunks_exact(tail)
-                .rev()
-                .any(|q| q.iter().zip(p_tail).all(|(a, b)| a <= b))
-        };
+        let tail = &p[1..];
         let (mut lo, mut hi) = (0, fronts.len());
         while lo < hi {
             let mid = lo + (hi - lo) / 2;
-            if front_dominates(&fronts[mid]) {
+            if fronts[mid].dominates(tail) {
                 lo = mid + 1;
             } else {
                 hi = mid;
             }
         }
         if lo == fronts.len() {
-            fronts.push(Vec::new());
+            fronts.push(new_front());
         }
-        fronts[lo].extend_from_slice(p_tail);
+        fronts[lo].add(tail);
         ranks[i] = lo;
     }
     ranks
@@ -76,6 +137,24 @@ pub(super) fn rank(table: &ObjectiveTable) -> Vec<usize> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn staircase_keeps_only_non_dominated_steps() {
+        let mut s = Staircase::default();
+        for (a, b) in [(5.0, 5.0), (3.0, 7.0), (7.0, 2.0)] {
+            assert!(!s.dominates(&[a, b]));
+            s.add(&[a, b]);
+        }
+        assert_eq!(s.steps, vec![(3.0, 7.0), (5.0, 5.0), (7.0, 2.0)]);
+        assert!(s.dominates(&[5.0, 5.0]) && s.dominates(&[6.0, 6.0]) && s.dominates(&[9.0, 2.0]));
+        assert!(!s.dominates(&[4.0, 6.0]) && !s.dominates(&[2.0, 100.0]));
+        // (4, 4) makes (5, 5) redundant; (3, 7) and (7, 2) stay.
+        s.add(&[4.0, 4.0]);
+        assert_eq!(s.steps, vec![(3.0, 7.0), (4.0, 4.0), (7.0, 2.0)]);
+        // Equal f2 with a smaller f3 replaces the step.
+        s.add(&[3.0, 6.0]);
+        assert_eq!(s.steps, vec![(3.0, 6.0), (4.0, 4.0), (7.0, 2.0)]);
+    }
 
     #[test]
     fn three_objective_example() {

@@ -4,6 +4,18 @@
 //!   every other algorithm must beat, and the executor's test vehicle).
 //! - [`grid`]: the hypercube grid of MOPSO/MOJS (leader roulette, crowded-cell
 //!   deletion).
+//! - [`mopso`]: MOPSO (Coello, Pulido, Lechuga 2004; `algorithms.md` §4).
+//! - [`nsga2`]: NSGA-II (Deb et al. 2002; `algorithms.md` §5).
+//! - [`jellyfish`]: single-objective Jellyfish Search (`algorithms.md` §1).
+//! - [`mojs`]: MOJS (Chou & Truong 2020) and the tuned baseline (§2, §2.1).
+//! - [`pvde_mojs`]: PVDE-MOJS (Zeng, Luo, Liu 2025), §3.3–3.5 reconstruction.
+//! - [`operators`]: boundary, chaotic init, Lévy, DE shared by the family.
 
 pub mod grid;
+pub mod jellyfish;
+pub mod mojs;
+pub mod mopso;
+pub mod nsga2;
+pub mod operators;
+pub mod pvde_mojs;
 pub mod random_search;

@@ -270,6 +270,23 @@ mod tests {
     }
 
     #[test]
+    fn published_utm_example_off_the_central_meridian() {
+        // Eiffel Tower, 48.8582°N 2.2945°E → 31U 448252 5411933 (C. Veness, "Movable Type
+        // Scripts: UTM / WGS-84", worked example; rounded to the metre there).
+        let z = UtmZone {
+            zone: 31,
+            south: false,
+        };
+        let (e, n) = utm_forward(z, LatLon::new(48.8582, 2.2945));
+        assert!(
+            (e - 448_252.0).abs() < 0.5 && (n - 5_411_933.0).abs() < 0.5,
+            "{e} {n}"
+        );
+        let back = utm_inverse(z, e, n);
+        assert!((back.lat_deg - 48.8582).abs() < 1e-10 && (back.lon_deg - 2.2945).abs() < 1e-10);
+    }
+
+    #[test]
     fn symmetric_about_central_meridian_and_equator() {
         let (x1, y1) = tm_forward(0.0, K0, LatLon::new(-20.0, 2.5));
         let (x2, y2) = tm_forward(0.0, K0, LatLon::new(20.0, -2.5));

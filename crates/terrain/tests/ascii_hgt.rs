@@ -179,3 +179,21 @@ fn hgt_bad_size_and_names() {
         );
     }
 }
+
+mod fuzz {
+    use proptest::prelude::*;
+    use terrain::ascii_grid::read_ascii_grid_from;
+    use terrain::ReadLimits;
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+        /// Arbitrary text after a plausible header, or arbitrary bytes: Ok or Err, no panic.
+        #[test]
+        fn arbitrary_input_is_handled(body in "[ -~\n]{0,200}", raw in proptest::collection::vec(any::<u8>(), 0..200)) {
+            let text = format!("ncols 3\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n{body}");
+            let p = std::path::Path::new("<fuzz>");
+            let _ = read_ascii_grid_from(text.as_bytes(), p, &ReadLimits::default());
+            let _ = read_ascii_grid_from(&raw[..], p, &ReadLimits::default());
+        }
+    }
+}

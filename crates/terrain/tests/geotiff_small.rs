@@ -460,3 +460,42 @@ mod fuzz {
         }
     }
 }
+
+/// Every IFD entry of a strip file and of a tiled file, with its count or value replaced by
+/// extreme numbers (0, 1, 0xffff, 0xffffffff …): an error or a valid DEM, never a panic.
+#[test]
+fn extreme_ifd_values_never_panic() {
+    let dem = utm(sample_dem(20, 20, false), RasterType::PixelIsPoint);
+    for layout in [
+        Layout::Strips { rows_per_strip: 3 },
+        Layout::Tiles {
+            width: 16,
+            height: 16,
+        },
+    ] {
+        let opts = WriteOptions {
+            layout,
+            nodata_text: Some("-1".into()),
+            ..WriteOptions::default()
+        };
+        let good = encode_geotiff(&dem, &opts).unwrap();
+        let ifd = u32::from_le_bytes(good[4..8].try_into().unwrap()) as usize;
+        let n = u16::from_le_bytes(good[ifd..ifd + 2].try_into().unwrap()) as usize;
+        for i in 0..n {
+            let e = ifd + 2 + 12 * i;
+            for field in [4usize, 8] {
+                for v in [0u32, 1, 2, 0xffff, 0x1_0000, 0x7fff_ffff, 0xffff_ffff] {
+                    let mut b = good.clone();
+                    b[e + field..e + field + 4].copy_from_slice(&v.to_le_bytes());
+                    let _ = read_bytes(&b);
+                }
+            }
+            // The type field too.
+            for t in [0u16, 1, 2, 5, 12, 13, 16, 99] {
+                let mut b = good.clone();
+                b[e + 2..e + 4].copy_from_slice(&t.to_le_bytes());
+                let _ = read_bytes(&b);
+            }
+        }
+    }
+}

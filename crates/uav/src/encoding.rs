@@ -183,12 +183,7 @@ impl SphericalEncoding {
                     format!("({}, {}, {} m AGL)", p.x, p.y, p.agl_m),
                     format!(
                         "inside x [{}, {}], y [{}, {}], AGL [{}, {}]",
-                        c.x_min,
-                        c.x_max,
-                        c.y_min,
-                        c.y_max,
-                        self.band.h_min_m,
-                        self.band.h_max_m
+                        c.x_min, c.x_max, c.y_min, c.y_max, self.band.h_min_m, self.band.h_max_m
                     ),
                 ));
             }

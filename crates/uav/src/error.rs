@@ -16,9 +16,7 @@ pub enum ModelError {
         expected: String,
     },
     /// Start and goal coincide, so the path and its bounds are undefined.
-    #[error(
-        "start = goal = ({x}, {y}, {agl_m} m AGL): expected distinct start and goal points"
-    )]
+    #[error("start = goal = ({x}, {y}, {agl_m} m AGL): expected distinct start and goal points")]
     StartEqualsGoal {
         /// Horizontal x of both points (problem frame).
         x: f64,

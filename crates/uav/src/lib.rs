@@ -3,16 +3,39 @@
 //!
 //! - [`config`]: [`PathConfig`] and its parts — what a scenario is converted into (§1–§7);
 //! - [`encoding`]: the spherical-vector encoding, its bounds, decoding with repair (§2);
+//! - [`threat`], [`wind`]: threat cylinders (§3 F2) and wind regions (§3 F5);
+//! - [`objectives`]: F1–F5 of the firepath model and raw constraint amounts (§3–§4);
+//! - [`constraints`]: the named constraint groups and their breakdown (§4);
+//! - [`separation`]: exact closest approach of timed polylines (§6);
+//! - [`spso_parity`]: SPSO's `MyCost.m` reproduced bit for bit (§5);
+//! - [`problem`]: [`PathProblem`] (multi-objective) and [`ScalarPathProblem`] (scalar cost, §7)
+//!   implementing [`moo::Problem`], and [`PathEvaluation`] for reports.
 //!
 //! Errors are [`ModelError`]s naming the field and the value.
 
 pub mod config;
+pub mod constraints;
 pub mod encoding;
 mod error;
+pub mod fleet;
+pub mod objectives;
+pub mod problem;
+pub mod scenario;
+pub mod separation;
+pub mod spso_parity;
+pub mod threat;
+pub mod wind;
 
 pub use config::{
     AltitudeBand, CostModel, ObjectiveWeights, PathConfig, PlanPoint, Threat, TimedPath,
     TimedPoint, UavParams, WindField, WindVector,
 };
+pub use constraints::{ConstraintBreakdown, GroupAmount};
 pub use encoding::{AzimuthCentre, ClampBox, SphericalEncoding};
 pub use error::ModelError;
+pub use objectives::{ClearanceMethod, SegmentData};
+pub use problem::{
+    PathEvaluation, PathNode, PathProblem, ScalarPathProblem, SeparationReport,
+    FIREPATH_OBJECTIVES, PARITY_OBJECTIVES,
+};
+pub use spso_parity::SpsoTerms;

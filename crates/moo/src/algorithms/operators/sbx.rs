@@ -57,6 +57,12 @@ pub fn sbx<R: Rng + ?Sized>(
     let mut child1 = parent1.to_vec();
     let mut child2 = parent2.to_vec();
     let power = 1.0 / (eta + 1.0);
+    // `β^{−(η+1)}` is the hot spot of a whole NSGA-II run; the usual indices
+    // (15, 20) are integers, for which `powi` is exact enough and far cheaper.
+    let inverse_power = |beta: f64| match integer_exponent(eta + 1.0) {
+        Some(k) => beta.powi(k).recip(),
+        None => beta.powf(-(eta + 1.0)),
+    };
     for d in 0..parent1.len() {
         if rng.random::<f64>() >= prob_var {
             continue;
@@ -70,7 +76,7 @@ pub fn sbx<R: Rng + ?Sized>(
         let gap = y2 - y1;
         let u: f64 = rng.random();
         let spread = |beta: f64| {
-            let alpha = 2.0 - beta.powf(-(eta + 1.0));
+            let alpha = 2.0 - inverse_power(beta);
             if u <= 1.0 / alpha {
                 (u * alpha).powf(power)
             } else {
@@ -90,4 +96,9 @@ pub fn sbx<R: Rng + ?Sized>(
         }
     }
     (child1, child2)
+}
+
+/// `Some(k)` when `e` is a small non-negative integer (then `x^e = x.powi(k)`).
+pub(crate) fn integer_exponent(e: f64) -> Option<i32> {
+    (e.fract() == 0.0 && (0.0..=64.0).contains(&e)).then_some(e as i32)
 }

@@ -7,6 +7,7 @@
 //! cargo run --release -p pareto --example indicator_timing -- time DIR
 //! ```
 //!
+//! `time DIR NAME` times only the case NAME (`hv_m4`, …).
 //! `time` prints one line per measurement: `name<TAB>seconds per call<TAB>value`.
 //! Each figure is the median of 5 batches; a batch repeats the call until it
 //! has run for at least 0.2 s.
@@ -89,10 +90,19 @@ fn run() -> Result<(), String> {
             Ok(())
         }
         "time" => {
+            // an optional third argument times only the named case
+            let only = args.get(3).map(String::as_str);
+            let wanted = |name: &str| only.is_none_or(|o| o == name);
             for (name, _, r) in sets::hv_sets() {
+                if !wanted(&name) {
+                    continue;
+                }
                 let points = read_csv(&dir.join(format!("{name}.csv")))?;
                 let (t, v) = time(|| hypervolume(&points, &r));
                 println!("{name}\t{t:e}\t{v:?}");
+            }
+            if !wanted("igd_100_vs_10000") {
+                return Ok(());
             }
             let front = read_csv(&dir.join("igd_front.csv"))?;
             let reference = read_csv(&dir.join("igd_reference.csv"))?;

@@ -346,3 +346,40 @@ fn trait_objects_on_an_oracle_case() {
     assert_eq!(hv.compute(&borrowed), indicators::hypervolume(&a, &r));
     c.finish(id);
 }
+
+/// `pareto_rank` (moocore, 0-based) against `moo::sorting::rank`, for every
+/// case that carries it (all synthetic cases, the NSGA-II populations of the
+/// UF file), plus `n_nondominated`.
+#[test]
+fn pareto_ranks_match_moo_sorting() {
+    let mut checked = 0;
+    let mut files: Vec<String> = (2..=5)
+        .map(|m| format!("oracles/indicators/hv_igd_m{m}.json"))
+        .collect();
+    files.push("oracles/indicators/uf_igd.json".into());
+    for rel in &files {
+        let path = testkit::require_shared!(rel);
+        let doc = load(&path);
+        for case in doc["cases"].as_array().expect("cases array") {
+            let Some(want) = case.get("pareto_rank").and_then(Value::as_array) else {
+                continue;
+            };
+            let id = case["id"].as_str().expect("case id");
+            let want: Vec<usize> = want
+                .iter()
+                .map(|r| r.as_u64().unwrap_or_else(|| panic!("{id}: rank {r}")) as usize)
+                .collect();
+            let a = matrix(&case["points"], "points", id);
+            let got = moo::sorting::rank(&a, None);
+            assert_eq!(got, want, "{id}: pareto_rank");
+            let front0 = got.iter().filter(|&&r| r == 0).count() as u64;
+            assert_eq!(
+                Some(front0),
+                case["n_nondominated"].as_u64(),
+                "{id}: n_nondominated"
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 100 + 6, "only {checked} cases with pareto_rank");
+}

@@ -54,6 +54,8 @@ impl Ord for Key {
 pub(crate) trait Staircase {
     /// An empty staircase bounded by `(r1, r2)`.
     fn bounded_by(r1: f64, r2: f64) -> Self;
+    /// Empties the staircase, keeping its bound and its allocation.
+    fn clear(&mut self);
     /// Inserts `(x, y)` (both below the bound) and returns the area it adds:
     /// 0 when a staircase point weakly dominates it.
     fn insert(&mut self, x: f64, y: f64) -> f64;
@@ -75,6 +77,10 @@ impl Staircase for TreeStairs {
             dominated: Vec::new(),
             r: [r1, r2],
         }
+    }
+
+    fn clear(&mut self) {
+        self.front.clear();
     }
 
     fn insert(&mut self, x: f64, y: f64) -> f64 {
@@ -134,13 +140,22 @@ impl Staircase for VecStairs {
         }
     }
 
+    fn clear(&mut self) {
+        self.points.clear();
+    }
+
     fn insert(&mut self, x: f64, y: f64) -> f64 {
         let pts = &mut self.points;
-        let after = pts.partition_point(|q| q[0] <= x);
-        if after > 0 && pts[after - 1][1] <= y {
+        let start = pts.partition_point(|q| q[0] < x);
+        // weak dominance is decided by the point with the largest f1 ≤ x:
+        // pts[start] when its f1 equals x, else pts[start − 1]
+        let left = match pts.get(start) {
+            Some(q) if q[0] == x => Some(q),
+            _ => start.checked_sub(1).map(|i| &pts[i]),
+        };
+        if left.is_some_and(|q| q[1] <= y) {
             return 0.0;
         }
-        let start = pts.partition_point(|q| q[0] < x);
         let mut ceiling = if start > 0 {
             pts[start - 1][1]
         } else {
@@ -161,7 +176,12 @@ impl Staircase for VecStairs {
         if end == pts.len() {
             added += (self.r[0] - from_x) * (ceiling - y);
         }
-        pts.splice(start..end, std::iter::once([x, y]));
+        if end > start {
+            pts[start] = [x, y];
+            pts.drain(start + 1..end);
+        } else {
+            pts.insert(start, [x, y]);
+        }
         added
     }
 }

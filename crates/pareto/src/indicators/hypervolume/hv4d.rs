@@ -46,14 +46,16 @@ fn sweep(points: &[f64], r: &[f64], vec_max: usize) -> f64 {
     let mut front: Vec<[f64; 3]> = Vec::new();
     let mut hv3 = 0.0;
     let mut volume = 0.0;
+    let mut vec_stairs = VecStairs::bounded_by(r[0], r[1]);
+    let mut tree_stairs = TreeStairs::bounded_by(r[0], r[1]);
     for p in &rows {
         volume += hv3 * (p[3] - last_f4);
         last_f4 = p[3];
         let p3 = [p[0], p[1], p[2]];
         let added = if front.len() <= vec_max {
-            contribution::<VecStairs>(&front, p3, r)
+            contribution(&front, p3, r, &mut vec_stairs)
         } else {
-            contribution::<TreeStairs>(&front, p3, r)
+            contribution(&front, p3, r, &mut tree_stairs)
         };
         let Some(added) = added else {
             continue;
@@ -68,9 +70,14 @@ fn sweep(points: &[f64], r: &[f64], vec_max: usize) -> f64 {
 
 /// Exclusive 3-D contribution of `p` to `front` (non-dominated, sorted by
 /// `f3`), or `None` when a point of `front` weakly dominates `p`.
-fn contribution<S: Staircase>(front: &[[f64; 3]], p: [f64; 3], r: &[f64]) -> Option<f64> {
+fn contribution<S: Staircase>(
+    front: &[[f64; 3]],
+    p: [f64; 3],
+    r: &[f64],
+    stairs: &mut S,
+) -> Option<f64> {
     let box_area = (r[0] - p[0]) * (r[1] - p[1]);
-    let mut stairs = S::bounded_by(r[0], r[1]);
+    stairs.clear();
     let mut covered = 0.0;
     let mut uncovered_volume = 0.0;
     let mut last_f3 = p[2];

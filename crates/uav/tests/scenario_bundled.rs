@@ -40,8 +40,14 @@ fn default_runs_with_no_file_and_is_on_earth() {
     // Kinglake National Park, Victoria: the south-west corner is the configured origin.
     assert!(s.is_geographic());
     let sw = s.dem.to_wgs84(terrain::LocalPoint::new(0.0, 0.0)).unwrap();
-    assert!((sw.lat_deg + 37.49).abs() < 1e-9 && (sw.lon_deg - 145.26).abs() < 1e-9, "{sw:?}");
-    let ne = s.dem.to_wgs84(terrain::LocalPoint::new(1000.0, 1000.0)).unwrap();
+    assert!(
+        (sw.lat_deg + 37.49).abs() < 1e-9 && (sw.lon_deg - 145.26).abs() < 1e-9,
+        "{sw:?}"
+    );
+    let ne = s
+        .dem
+        .to_wgs84(terrain::LocalPoint::new(1000.0, 1000.0))
+        .unwrap();
     // 1 km north ≈ 0.009°, 1 km east at 37.5°S ≈ 0.0113°.
     assert!((ne.lat_deg - sw.lat_deg - 0.009).abs() < 3e-4, "{ne:?}");
     assert!((ne.lon_deg - sw.lon_deg - 0.0113).abs() < 3e-4, "{ne:?}");
@@ -57,11 +63,22 @@ fn default_runs_with_no_file_and_is_on_earth() {
 #[test]
 fn dem_scenarios_say_how_to_supply_the_dem() {
     // The test runs in crates/uav, which holds no ChrismasTerrain.tif.
-    for name in ["paper-run-1", "paper-run-2", "paper-run-3", "christmas-island", "spso"] {
-        let m = Scenario::bundled_with(name, &LoadOptions::default()).unwrap_err().to_string();
+    for name in [
+        "paper-run-1",
+        "paper-run-2",
+        "paper-run-3",
+        "christmas-island",
+        "spso",
+    ] {
+        let m = Scenario::bundled_with(name, &LoadOptions::default())
+            .unwrap_err()
+            .to_string();
         assert!(m.contains(&format!("bundled scenario \"{name}\"")), "{m}");
         assert!(m.contains("--dem PATH/TO/ChrismasTerrain.tif"), "{m}");
-        assert!(m.contains("FIREPATH_DEM=PATH/TO/ChrismasTerrain.tif"), "{m}");
+        assert!(
+            m.contains("FIREPATH_DEM=PATH/TO/ChrismasTerrain.tif"),
+            "{m}"
+        );
     }
 }
 
@@ -80,7 +97,10 @@ fn dem_scenarios_validate_on_the_shared_dem() {
     }
     let s = Scenario::bundled_with("paper-run-2", &dem_options(dem.clone())).unwrap();
     let u2 = s.uav("uav2").unwrap();
-    assert_eq!((u2.start.raster.col, u2.start.raster.row, u2.start.agl_m), (477.0, 117.0, 159.0));
+    assert_eq!(
+        (u2.start.raster.col, u2.start.raster.row, u2.start.agl_m),
+        (477.0, 117.0, 159.0)
+    );
     // 1 m cells: x_m = col - 0.5, y_m = 879 - row + 0.5.
     assert_eq!((u2.start.local.x_m, u2.start.local.y_m), (476.5, 762.5));
 
@@ -146,16 +166,28 @@ fn check_oracle(scenario: &str, uav_id: &str, oracle: &str) {
     let sc = &doc["scenario"];
     let start: Vec<f64> = sc["start"].as_array().unwrap().iter().map(num).collect();
     let goal: Vec<f64> = sc["goal"].as_array().unwrap().iter().map(num).collect();
-    assert_eq!(vec![u.start.raster.col, u.start.raster.row, u.start.agl_m], start);
-    assert_eq!(vec![u.goal.raster.col, u.goal.raster.row, u.goal.agl_m], goal);
+    assert_eq!(
+        vec![u.start.raster.col, u.start.raster.row, u.start.agl_m],
+        start
+    );
+    assert_eq!(
+        vec![u.goal.raster.col, u.goal.raster.row, u.goal.agl_m],
+        goal
+    );
     assert_eq!(u.n_nodes as f64, num(&sc["n"]));
     let threats = sc["threats"].as_array().unwrap();
     assert_eq!(threats.len(), s.threats.len());
     for (t, o) in s.threats.iter().zip(threats) {
         let o: Vec<f64> = o.as_array().unwrap().iter().map(num).collect();
-        assert_eq!([t.centre_raster.col, t.centre_raster.row, t.radius_cells], [o[0], o[1], o[3]]);
+        assert_eq!(
+            [t.centre_raster.col, t.centre_raster.row, t.radius_cells],
+            [o[0], o[1], o[3]]
+        );
     }
-    assert_eq!((s.band.h_min_m, s.band.h_max_m), (num(&sc["zmin"]), num(&sc["zmax"])));
+    assert_eq!(
+        (s.band.h_min_m, s.band.h_max_m),
+        (num(&sc["zmin"]), num(&sc["zmax"]))
+    );
 
     let cases = doc["cases"].as_array().unwrap();
     let rows: Vec<Vec<f64>> = cases
@@ -164,7 +196,9 @@ fn check_oracle(scenario: &str, uav_id: &str, oracle: &str) {
             let r = c["r"].as_array().unwrap();
             let psi = c["psi"].as_array().unwrap();
             let phi = c["phi"].as_array().unwrap();
-            (0..r.len()).flat_map(|j| [num(&r[j]), num(&psi[j]), num(&phi[j])]).collect()
+            (0..r.len())
+                .flat_map(|j| [num(&r[j]), num(&psi[j]), num(&phi[j])])
+                .collect()
         })
         .collect();
     let reports = evaluate_rows(&s, u, &rows, RowKind::DecisionVector, oracle).unwrap();
@@ -174,18 +208,34 @@ fn check_oracle(scenario: &str, uav_id: &str, oracle: &str) {
         let t = rep.spso.as_ref().expect("parity report");
         let cost = num(&c["cost"]);
         infinite += usize::from(cost.is_infinite());
-        assert!(close(spso_num(&t.cost), cost, 1e-12), "{id}: cost {:?} vs {cost}", t.cost);
+        assert!(
+            close(spso_num(&t.cost), cost, 1e-12),
+            "{id}: cost {:?} vs {cost}",
+            t.cost
+        );
         assert!(close(t.j1, num(&c["J1"]), 1e-12), "{id}: J1");
         assert!(close(spso_num(&t.j2), num(&c["J2"]), 1e-12), "{id}: J2");
         assert!(close(t.j3, num(&c["J3"]), 1e-12), "{id}: J3");
-        assert!(close(t.j4, num(&c["J4"]), 1e-12), "{id}: J4 {} vs {}", t.j4, num(&c["J4"]));
+        assert!(
+            close(t.j4, num(&c["J4"]), 1e-12),
+            "{id}: J4 {} vs {}",
+            t.j4,
+            num(&c["J4"])
+        );
         assert_eq!(rep.feasible, cost.is_finite(), "{id}");
-        let (xs, ys, zs) = (c["x"].as_array().unwrap(), c["y"].as_array().unwrap(), c["z_rel"].as_array().unwrap());
+        let (xs, ys, zs) = (
+            c["x"].as_array().unwrap(),
+            c["y"].as_array().unwrap(),
+            c["z_rel"].as_array().unwrap(),
+        );
         // nodes = start, n free nodes, goal.
         assert_eq!(rep.nodes.len(), xs.len() + 2);
         for j in 0..xs.len() {
             let n = &rep.nodes[j + 1];
-            assert!(close(n.x, num(&xs[j]), 1e-13) && close(n.y, num(&ys[j]), 1e-13), "{id} node {j}");
+            assert!(
+                close(n.x, num(&xs[j]), 1e-13) && close(n.y, num(&ys[j]), 1e-13),
+                "{id} node {j}"
+            );
             assert!(close(n.agl_m, num(&zs[j]), 1e-13), "{id} node {j} z");
         }
     }

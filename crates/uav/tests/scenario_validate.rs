@@ -69,29 +69,77 @@ fn base_scenario_validates_with_defaults() {
 #[test]
 fn start_or_goal_outside_the_map() {
     let m = err(&BASE.replace("goal = { x = 380.0", "goal = { x = 1000.0"));
-    assert_has(&m, &["<scenario text>", "uav[1].goal", "(x, y) = (1000, 480)", "x in [5, 395] m"]);
+    assert_has(
+        &m,
+        &[
+            "<scenario text>",
+            "uav[1].goal",
+            "(x, y) = (1000, 480)",
+            "x in [5, 395] m",
+        ],
+    );
     // A raster file states the range in columns and rows.
     let raster = BASE
-        .replace("name = \"small\"", "name = \"small\"\ncoordinates = \"raster\"")
+        .replace(
+            "name = \"small\"",
+            "name = \"small\"\ncoordinates = \"raster\"",
+        )
         .replace("radius_m = 50.0", "radius = 5")
-        .replace("start = { x = 20.0, y = 20.0", "start = { x = 0.5, y = 20.0")
-        .replace("goal = { x = 380.0, y = 480.0", "goal = { x = 30.0, y = 2.0");
+        .replace(
+            "start = { x = 20.0, y = 20.0",
+            "start = { x = 0.5, y = 20.0",
+        )
+        .replace(
+            "goal = { x = 380.0, y = 480.0",
+            "goal = { x = 30.0, y = 2.0",
+        );
     let m = err(&raster);
-    assert_has(&m, &["uav[1].start", "(x, y) = (0.5, 20)", "x (column) in [1, 40], y (row) in [1, 50]"]);
+    assert_has(
+        &m,
+        &[
+            "uav[1].start",
+            "(x, y) = (0.5, 20)",
+            "x (column) in [1, 40], y (row) in [1, 50]",
+        ],
+    );
 }
 
 #[test]
 fn start_or_goal_inside_a_threat() {
-    let m = err(&BASE.replace("start = { x = 20.0, y = 20.0", "start = { x = 230.0, y = 260.0"));
-    assert_has(&m, &["uav[1].start", "(x, y) = (230, 260)", "threat 1", "R + D = 51 m"]);
+    let m = err(&BASE.replace(
+        "start = { x = 20.0, y = 20.0",
+        "start = { x = 230.0, y = 260.0",
+    ));
+    assert_has(
+        &m,
+        &[
+            "uav[1].start",
+            "(x, y) = (230, 260)",
+            "threat 1",
+            "R + D = 51 m",
+        ],
+    );
     // Just outside R + D is fine.
-    load(&BASE.replace("start = { x = 20.0, y = 20.0", "start = { x = 251.5, y = 250.0")).unwrap();
+    load(&BASE.replace(
+        "start = { x = 20.0, y = 20.0",
+        "start = { x = 251.5, y = 250.0",
+    ))
+    .unwrap();
 }
 
 #[test]
 fn altitude_band_must_be_ordered() {
-    let m = err(&format!("{BASE}\n[altitude]\nh_min_m = 200.0\nh_max_m = 200.0\n"));
-    assert_has(&m, &["altitude.h_min_m", "200 (h_max_m = 200)", "h_min_m < h_max_m"]);
+    let m = err(&format!(
+        "{BASE}\n[altitude]\nh_min_m = 200.0\nh_max_m = 200.0\n"
+    ));
+    assert_has(
+        &m,
+        &[
+            "altitude.h_min_m",
+            "200 (h_max_m = 200)",
+            "h_min_m < h_max_m",
+        ],
+    );
     let m = err(&format!("{BASE}\n[altitude]\nh_min_m = 250.0\n"));
     assert_has(&m, &["altitude.h_min_m", "250"]);
 }
@@ -107,7 +155,10 @@ fn negative_radius_and_other_negative_lengths() {
     let m = err(&BASE.replace("radius_m = 50.0", ""));
     assert_has(&m, &["threat[1].radius", "missing"]);
     let m = err(&BASE.replace("radius_m = 50.0", "radius_m = 50.0\nradius = 5.0"));
-    assert_has(&m, &["threat[1].radius", "at most one of radius and radius_m"]);
+    assert_has(
+        &m,
+        &["threat[1].radius", "at most one of radius and radius_m"],
+    );
 }
 
 #[test]
@@ -126,24 +177,52 @@ fn nan_and_infinity_are_refused() {
 fn zero_nodes_and_start_equal_goal() {
     let m = err(&BASE.replace("nodes = 6", "nodes = 0"));
     assert_has(&m, &["uav[1].nodes", "= 0", "at least 1"]);
-    let m = err(&BASE.replace("goal = { x = 380.0, y = 480.0", "goal = { x = 20.0, y = 20.0"));
+    let m = err(&BASE.replace(
+        "goal = { x = 380.0, y = 480.0",
+        "goal = { x = 20.0, y = 20.0",
+    ));
     assert_has(&m, &["uav[1].goal", "(20, 20, 150) (same as the start)"]);
     // Same position at another height is a different point (a vertical take-off).
-    load(&BASE.replace("goal = { x = 380.0, y = 480.0, agl_m = 150.0", "goal = { x = 20.0, y = 20.0, agl_m = 180.0")).unwrap();
+    load(&BASE.replace(
+        "goal = { x = 380.0, y = 480.0, agl_m = 150.0",
+        "goal = { x = 20.0, y = 20.0, agl_m = 180.0",
+    ))
+    .unwrap();
 }
 
 #[test]
 fn unknown_algorithm_and_budget() {
     let m = err(&format!("{BASE}\n[optimizer]\nalgorithm = \"simplex\"\n"));
-    assert_has(&m, &["optimizer.algorithm", "\"simplex\"", "pvde-mojs, mojs, mojs-tuned, mopso, nsga2, js"]);
-    let m = err(&format!("{BASE}\n[optimizer]\niterations = 5\nevaluations = 500\n"));
-    assert_has(&m, &["optimizer.evaluations", "at most one of iterations and evaluations"]);
+    assert_has(
+        &m,
+        &[
+            "optimizer.algorithm",
+            "\"simplex\"",
+            "pvde-mojs, mojs, mojs-tuned, mopso, nsga2, js",
+        ],
+    );
+    let m = err(&format!(
+        "{BASE}\n[optimizer]\niterations = 5\nevaluations = 500\n"
+    ));
+    assert_has(
+        &m,
+        &[
+            "optimizer.evaluations",
+            "at most one of iterations and evaluations",
+        ],
+    );
     let m = err(&format!("{BASE}\n[optimizer]\npopulation = 0\n"));
     assert_has(&m, &["optimizer.population", "0"]);
     for name in ["pvde-mojs", "mojs", "mojs-tuned", "mopso", "nsga2", "js"] {
-        let s = load(&format!("{BASE}\n[optimizer]\nalgorithm = \"{name}\"\nevaluations = 700\n")).unwrap();
+        let s = load(&format!(
+            "{BASE}\n[optimizer]\nalgorithm = \"{name}\"\nevaluations = 700\n"
+        ))
+        .unwrap();
         assert_eq!(s.optimizer.algorithm, name);
-        assert_eq!(s.optimizer.budget, uav::scenario::OptimizerBudget::Evaluations(700));
+        assert_eq!(
+            s.optimizer.budget,
+            uav::scenario::OptimizerBudget::Evaluations(700)
+        );
     }
 }
 
@@ -153,7 +232,10 @@ fn duplicate_uav_ids() {
     let m = err(&format!("{BASE}{second}"));
     assert_has(&m, &["uav[2].id", "\"a\"", "uav[1] has it"]);
     let s = load(&format!("{BASE}{}", second.replace("\"a\"", "\"b\""))).unwrap();
-    assert_eq!(s.uavs.iter().map(|u| u.id.as_str()).collect::<Vec<_>>(), ["a", "b"]);
+    assert_eq!(
+        s.uavs.iter().map(|u| u.id.as_str()).collect::<Vec<_>>(),
+        ["a", "b"]
+    );
     assert_eq!(s.uav("b").unwrap().n_nodes, 12);
     let m = s.uav("zz").unwrap_err().to_string();
     assert_has(&m, &["zz", "a, b"]);
@@ -179,22 +261,38 @@ fn missing_dem_file_says_how_to_supply_it() {
             "FIREPATH_DEM=PATH/TO/ChrismasTerrain.tif",
         ],
     );
-    assert!(m.contains(&dir.path().join("no-such-dir").display().to_string()), "{m}");
+    assert!(
+        m.contains(&dir.path().join("no-such-dir").display().to_string()),
+        "{m}"
+    );
     // An environment DEM that does not exist is named as such.
     let o = LoadOptions {
         env_dem: Some("/nonexistent/x.tif".into()),
         ..opts()
     };
-    let m = Scenario::from_toml_str_with(&text, dir.path(), &o).unwrap_err().to_string();
+    let m = Scenario::from_toml_str_with(&text, dir.path(), &o)
+        .unwrap_err()
+        .to_string();
     assert_has(&m, &["/nonexistent/x.tif (from FIREPATH_DEM)"]);
 }
 
 #[test]
 fn oversized_inputs_are_refused_before_allocation() {
     let m = err(&BASE.replace("nodes = 6", "nodes = 1000000000"));
-    assert_has(&m, &["uav[1].nodes", "1000000000", "limit of 1000", "max_nodes_per_uav"]);
+    assert_has(
+        &m,
+        &[
+            "uav[1].nodes",
+            "1000000000",
+            "limit of 1000",
+            "max_nodes_per_uav",
+        ],
+    );
     let m = err(&BASE.replace("rows = 50\ncols = 40", "rows = 100000\ncols = 100000"));
-    assert_has(&m, &["terrain.synthetic", "10000000000", "max_synthetic_cells"]);
+    assert_has(
+        &m,
+        &["terrain.synthetic", "10000000000", "max_synthetic_cells"],
+    );
     let many: String = (0..101)
         .map(|i| format!("\n[[uav]]\nid = \"u{i}\"\nstart = {{ x = 20.0, y = 20.0, agl_m = 150.0 }}\ngoal = {{ x = 380.0, y = 480.0, agl_m = 150.0 }}\n"))
         .collect();
@@ -209,7 +307,13 @@ fn oversized_inputs_are_refused_before_allocation() {
         },
         ..opts()
     };
-    assert_eq!(Scenario::from_toml_str_with(&text, ".", &o).unwrap().uavs.len(), 101);
+    assert_eq!(
+        Scenario::from_toml_str_with(&text, ".", &o)
+            .unwrap()
+            .uavs
+            .len(),
+        101
+    );
     let o = LoadOptions {
         limits: ScenarioLimits {
             max_nodes_per_uav: 5,
@@ -217,7 +321,9 @@ fn oversized_inputs_are_refused_before_allocation() {
         },
         ..opts()
     };
-    let m = Scenario::from_toml_str_with(BASE, ".", &o).unwrap_err().to_string();
+    let m = Scenario::from_toml_str_with(BASE, ".", &o)
+        .unwrap_err()
+        .to_string();
     assert_has(&m, &["uav[1].nodes", "= 6", "limit of 5"]);
 }
 
@@ -287,7 +393,10 @@ goal = { x = 40, y = 1, agl_m = 130.0 }
     // The same scenario in metres gives the same model frame, and raster positions back.
     let metres = text
         .replace("coordinates = \"raster\"", "")
-        .replace("x = 20\ny = 25\nradius = 3", "x = 195.0\ny = 255.0\nradius_m = 30.0")
+        .replace(
+            "x = 20\ny = 25\nradius = 3",
+            "x = 195.0\ny = 255.0\nradius_m = 30.0",
+        )
         .replace("separation = 2.5", "separation_m = 25.0")
         .replace("{ x = 1, y = 50,", "{ x = 5.0, y = 5.0,")
         .replace("{ x = 40, y = 1,", "{ x = 395.0, y = 495.0,");
@@ -306,29 +415,57 @@ goal = { x = 40, y = 1, agl_m = 130.0 }
         .with_cost_model(uav::CostModel::SpsoParity)
         .path_config(u, Vec::new());
     assert_eq!((parity.start.x, parity.start.y), (1.0, 50.0));
-    assert_eq!((parity.threats[0].x, parity.threats[0].y, parity.threats[0].radius_m), (20.0, 25.0, 3.0));
+    assert_eq!(
+        (
+            parity.threats[0].x,
+            parity.threats[0].y,
+            parity.threats[0].radius_m
+        ),
+        (20.0, 25.0, 3.0)
+    );
     assert_eq!(parity.separation_m, 2.5);
     assert_eq!(parity.n_nodes, 12);
 }
 
 #[test]
 fn terrain_source_rules() {
-    let both = BASE.replace("[terrain.synthetic]", "[terrain]\ndem = \"x.tif\"\n[terrain.synthetic]");
+    let both = BASE.replace(
+        "[terrain.synthetic]",
+        "[terrain]\ndem = \"x.tif\"\n[terrain.synthetic]",
+    );
     assert_has(&err(&both), &["field `terrain`", "exactly one of"]);
     let neither = BASE.replace(
         "[terrain.synthetic]\nseed = 3\nrows = 50\ncols = 40\ncell_m = 10.0",
         "[terrain]\ncell_size_m = 2.0",
     );
     assert_has(&err(&neither), &["neither dem nor"]);
-    let m = err(&BASE.replace("cell_m = 10.0", "cell_m = 10.0\norigin = { lat_deg = 95.0, lon_deg = 0.0 }"));
+    let m = err(&BASE.replace(
+        "cell_m = 10.0",
+        "cell_m = 10.0\norigin = { lat_deg = 95.0, lon_deg = 0.0 }",
+    ));
     assert_has(&m, &["terrain.synthetic.origin.lat_deg", "95"]);
-    let geo = load(&BASE.replace("cell_m = 10.0", "cell_m = 10.0\norigin = { lat_deg = -37.49, lon_deg = 145.26 }")).unwrap();
+    let geo = load(&BASE.replace(
+        "cell_m = 10.0",
+        "cell_m = 10.0\norigin = { lat_deg = -37.49, lon_deg = 145.26 }",
+    ))
+    .unwrap();
     assert!(geo.is_geographic());
-    let sw = geo.dem.to_wgs84(terrain::LocalPoint::new(0.0, 0.0)).unwrap();
-    assert!((sw.lat_deg + 37.49).abs() < 1e-9 && (sw.lon_deg - 145.26).abs() < 1e-9, "{sw:?}");
-    let m = err(&format!("{BASE}\n[wind]\nregions_mps = [[[1.0, 0.0], [2.0, 0.0]], [[1.0, 0.0]]]\n"));
+    let sw = geo
+        .dem
+        .to_wgs84(terrain::LocalPoint::new(0.0, 0.0))
+        .unwrap();
+    assert!(
+        (sw.lat_deg + 37.49).abs() < 1e-9 && (sw.lon_deg - 145.26).abs() < 1e-9,
+        "{sw:?}"
+    );
+    let m = err(&format!(
+        "{BASE}\n[wind]\nregions_mps = [[[1.0, 0.0], [2.0, 0.0]], [[1.0, 0.0]]]\n"
+    ));
     assert_has(&m, &["wind.regions_mps[2]", "1 regions", "2 regions"]);
-    let s = load(&format!("{BASE}\n[wind]\nregions_mps = [[[1.0, 0.5], [2.0, 0.0]], [[-1.0, 3.0], [0.0, 0.0]]]\n")).unwrap();
+    let s = load(&format!(
+        "{BASE}\n[wind]\nregions_mps = [[[1.0, 0.5], [2.0, 0.0]], [[-1.0, 3.0], [0.0, 0.0]]]\n"
+    ))
+    .unwrap();
     assert_eq!((s.wind.rows, s.wind.cols), (2, 2));
     assert_eq!(s.wind.get(1, 0).unwrap().north_mps, 3.0);
 }
@@ -359,7 +496,10 @@ fn dem_files_resolve_relative_to_the_scenario_and_through_overrides() {
     let s = Scenario::load_with(&file, &opts()).unwrap();
     assert_eq!(s.name, "small");
     assert_eq!((s.dem.rows(), s.dem.cols()), (50, 40));
-    assert_eq!(s.terrain_source, uav::scenario::TerrainSource::File(sub.join("hills.asc")));
+    assert_eq!(
+        s.terrain_source,
+        uav::scenario::TerrainSource::File(sub.join("hills.asc"))
+    );
     // --dem wins over the file's DEM and over FIREPATH_DEM.
     let o = LoadOptions {
         env_dem: Some(sub.join("hills.asc")),
@@ -373,21 +513,54 @@ fn dem_files_resolve_relative_to_the_scenario_and_through_overrides() {
     };
     assert_eq!(Scenario::load_with(&file, &o).unwrap().dem.rows(), 60);
     // …but not a synthetic terrain; --dem replaces both.
-    assert_eq!(Scenario::from_toml_str_with(BASE, ".", &o).unwrap().dem.rows(), 50);
+    assert_eq!(
+        Scenario::from_toml_str_with(BASE, ".", &o)
+            .unwrap()
+            .dem
+            .rows(),
+        50
+    );
     let o = opts().with_dem(dir.path().join("other.asc"));
-    assert_eq!(Scenario::from_toml_str_with(BASE, ".", &o).unwrap().dem.rows(), 60);
+    assert_eq!(
+        Scenario::from_toml_str_with(BASE, ".", &o)
+            .unwrap()
+            .dem
+            .rows(),
+        60
+    );
     // cell_size_m overrides the file's cell size.
-    let scaled = text.replace("dem = \"maps/hills.asc\"", "dem = \"maps/hills.asc\"\ncell_size_m = 20.0");
+    let scaled = text.replace(
+        "dem = \"maps/hills.asc\"",
+        "dem = \"maps/hills.asc\"\ncell_size_m = 20.0",
+    );
     let s = Scenario::from_toml_str_with(&scaled, dir.path(), &opts()).unwrap();
     assert_eq!(s.dem.cell_width_m(), 20.0);
     // A file without a name takes its stem.
     let unnamed = dir.path().join("ridge-run.toml");
     std::fs::write(&unnamed, text.replace("name = \"small\"", "")).unwrap();
-    assert_eq!(Scenario::load_with(&unnamed, &opts()).unwrap().name, "ridge-run");
+    assert_eq!(
+        Scenario::load_with(&unnamed, &opts()).unwrap().name,
+        "ridge-run"
+    );
     // resolve: a path, else a bundled name, else a clear error.
-    assert_eq!(Scenario::resolve_with(file.to_str().unwrap(), &opts()).unwrap().name, "small");
-    let m = Scenario::resolve_with("no-such-scenario", &opts()).unwrap_err().to_string();
-    assert_has(&m, &["unknown scenario `no-such-scenario`", "default, paper-run-1"]);
-    let m = Scenario::load_with(dir.path().join("absent.toml"), &opts()).unwrap_err().to_string();
+    assert_eq!(
+        Scenario::resolve_with(file.to_str().unwrap(), &opts())
+            .unwrap()
+            .name,
+        "small"
+    );
+    let m = Scenario::resolve_with("no-such-scenario", &opts())
+        .unwrap_err()
+        .to_string();
+    assert_has(
+        &m,
+        &[
+            "unknown scenario `no-such-scenario`",
+            "default, paper-run-1",
+        ],
+    );
+    let m = Scenario::load_with(dir.path().join("absent.toml"), &opts())
+        .unwrap_err()
+        .to_string();
     assert_has(&m, &["absent.toml", "cannot read"]);
 }

@@ -94,21 +94,32 @@ mod tests {
 
     #[test]
     fn rejects_bad_values_with_line_and_column() {
-        let e = parse_rows("1,2,3\n1,x,3\n", 3, "f.csv").unwrap_err().to_string();
-        assert!(e.contains("f.csv line 2") && e.contains("column 2 is `x`"), "{e}");
+        let e = parse_rows("1,2,3\n1,x,3\n", 3, "f.csv")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("f.csv line 2") && e.contains("column 2 is `x`"),
+            "{e}"
+        );
         let e = parse_rows("1,2,inf\n", 3, "f.csv").unwrap_err().to_string();
         assert!(e.contains("finite"), "{e}");
         let e = parse_rows("NaN,2,3\n", 3, "f.csv").unwrap_err().to_string();
         assert!(e.contains("line 1"), "{e}");
-        let e = parse_rows("# only a comment\n", 3, "f.csv").unwrap_err().to_string();
+        let e = parse_rows("# only a comment\n", 3, "f.csv")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("no data rows"), "{e}");
-        let e = parse_rows("a,b\n1,2,3\n", 3, "f.csv").unwrap_err().to_string();
+        let e = parse_rows("a,b\n1,2,3\n", 3, "f.csv")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("header has 2 columns"), "{e}");
     }
 
     #[test]
     fn header_only_on_the_first_content_line() {
-        let e = parse_rows("1,2,3\na,b,c\n", 3, "f.csv").unwrap_err().to_string();
+        let e = parse_rows("1,2,3\na,b,c\n", 3, "f.csv")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("line 2"), "{e}");
         let rows = parse_rows(" 1e3 , -0.5,2 \r\n", 3, "f.csv").unwrap();
         assert_eq!(rows, vec![vec![1000.0, -0.5, 2.0]]);

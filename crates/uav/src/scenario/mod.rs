@@ -28,12 +28,12 @@ use std::sync::Arc;
 use terrain::{Dem, LocalPoint};
 
 pub use error::ScenarioError;
-pub use schema::{CostModelName, Coordinates, ScenarioFile};
+pub use schema::{Coordinates, CostModelName, ScenarioFile};
 pub use validate::{LoadOptions, ScenarioLimits};
 
 use crate::config::{
-    AltitudeBand, CostModel, ObjectiveWeights, PathConfig, PlanPoint, Threat, TimedPath,
-    UavParams, WindField,
+    AltitudeBand, CostModel, ObjectiveWeights, PathConfig, PlanPoint, Threat, TimedPath, UavParams,
+    WindField,
 };
 
 /// The environment variable that supplies a DEM file to scenarios whose terrain is a file

@@ -191,7 +191,9 @@ fn waypoints_to_problem_frame(scenario: &Scenario, row: &[f64]) -> Vec<PlanPoint
         .map(|w| {
             let (x, y, agl) = (w[0], w[1], w[2]);
             match (scenario.coordinates, parity) {
-                (Coordinates::Raster, true) | (Coordinates::Metres, false) => PlanPoint::new(x, y, agl),
+                (Coordinates::Raster, true) | (Coordinates::Metres, false) => {
+                    PlanPoint::new(x, y, agl)
+                }
                 (Coordinates::Raster, false) => {
                     let p = RasterPos { col: x, row: y }.to_local(&scenario.dem);
                     PlanPoint::new(p.x_m, p.y_m, agl)
@@ -278,7 +280,12 @@ pub fn to_csv(reports: &[RowReport]) -> String {
     let mut header: Vec<String> = vec!["row".into(), "uav".into()];
     header.extend(first.objective_names.iter().map(|n| n.to_string()));
     header.extend(["scalar_cost".into(), "violation".into(), "feasible".into()]);
-    header.extend(first.constraints.iter().map(|g| format!("{}_amount", g.group)));
+    header.extend(
+        first
+            .constraints
+            .iter()
+            .map(|g| format!("{}_amount", g.group)),
+    );
     let parity = first.spso.is_some();
     if parity {
         header.extend(["spso_cost", "J1", "J2", "J3", "J4"].map(String::from));
@@ -292,10 +299,20 @@ pub fn to_csv(reports: &[RowReport]) -> String {
     for r in reports {
         let mut f: Vec<String> = vec![r.row.to_string(), r.uav.clone()];
         f.extend(r.objectives.iter().map(|v| format!("{v}")));
-        f.extend([format!("{}", r.scalar_cost), format!("{}", r.violation), r.feasible.to_string()]);
+        f.extend([
+            format!("{}", r.scalar_cost),
+            format!("{}", r.violation),
+            r.feasible.to_string(),
+        ]);
         f.extend(r.constraints.iter().map(|g| format!("{}", g.amount)));
         if let Some(t) = &r.spso {
-            f.extend([num(&t.cost), format!("{}", t.j1), num(&t.j2), format!("{}", t.j3), format!("{}", t.j4)]);
+            f.extend([
+                num(&t.cost),
+                format!("{}", t.j1),
+                num(&t.j2),
+                format!("{}", t.j3),
+                format!("{}", t.j4),
+            ]);
         }
         s.push_str(&f.join(","));
         s.push('\n');

@@ -16,15 +16,13 @@ use terrain::{Dem, LocalPoint};
 
 use super::error::ScenarioError;
 use super::schema::{
-    CostModelName, Coordinates, PointSpec, ScenarioFile, SyntheticParams, ThreatSpec, UavEntry,
+    Coordinates, CostModelName, PointSpec, ScenarioFile, SyntheticParams, ThreatSpec, UavEntry,
 };
 use super::{
     OptimizerBudget, OptimizerSettings, RasterPos, Scenario, ScenarioOrigin, ScenarioPoint,
     ScenarioThreat, TerrainSource, UavSpec, DEM_ENV_VAR, KNOWN_ALGORITHMS,
 };
-use crate::config::{
-    AltitudeBand, CostModel, ObjectiveWeights, UavParams, WindField, WindVector,
-};
+use crate::config::{AltitudeBand, CostModel, ObjectiveWeights, UavParams, WindField, WindVector};
 
 /// Documented size limits, checked before any large allocation. Raise them explicitly (in code,
 /// or with the CLI's options) for unusually large missions.
@@ -160,8 +158,14 @@ pub(crate) fn from_text(
     let cell = dem.cell_width_m();
 
     // Lengths in the file's units → metres and cells.
-    let (separation_m, separation_cells) =
-        v.length_pair("vehicle", "separation", file.vehicle.separation, file.vehicle.separation_m, 30.0, cell)?;
+    let (separation_m, separation_cells) = v.length_pair(
+        "vehicle",
+        "separation",
+        file.vehicle.separation,
+        file.vehicle.separation_m,
+        30.0,
+        cell,
+    )?;
     let threats = file
         .threats
         .iter()
@@ -211,11 +215,22 @@ fn fmt_f(v: f64) -> String {
 }
 
 impl Validator<'_> {
-    fn err(&self, field: impl Into<String>, value: impl std::fmt::Display, expected: impl Into<String>) -> ScenarioError {
+    fn err(
+        &self,
+        field: impl Into<String>,
+        value: impl std::fmt::Display,
+        expected: impl Into<String>,
+    ) -> ScenarioError {
         ScenarioError::invalid(self.label, field, value, expected)
     }
 
-    fn limit(&self, field: impl Into<String>, value: usize, limit: usize, limit_name: &'static str) -> Result<(), ScenarioError> {
+    fn limit(
+        &self,
+        field: impl Into<String>,
+        value: usize,
+        limit: usize,
+        limit_name: &'static str,
+    ) -> Result<(), ScenarioError> {
         if value > limit {
             return Err(ScenarioError::Limit {
                 file: self.label.to_string(),
@@ -228,14 +243,33 @@ impl Validator<'_> {
         Ok(())
     }
 
-    fn check_limits(&self, file: &ScenarioFile, limits: &ScenarioLimits) -> Result<(), ScenarioError> {
-        self.limit("uav (number of [[uav]] entries)", file.uavs.len(), limits.max_uavs, "max_uavs")?;
+    fn check_limits(
+        &self,
+        file: &ScenarioFile,
+        limits: &ScenarioLimits,
+    ) -> Result<(), ScenarioError> {
+        self.limit(
+            "uav (number of [[uav]] entries)",
+            file.uavs.len(),
+            limits.max_uavs,
+            "max_uavs",
+        )?;
         for (i, u) in file.uavs.iter().enumerate() {
             if let Some(n) = u.nodes {
-                self.limit(format!("uav[{}].nodes", i + 1), n, limits.max_nodes_per_uav, "max_nodes_per_uav")?;
+                self.limit(
+                    format!("uav[{}].nodes", i + 1),
+                    n,
+                    limits.max_nodes_per_uav,
+                    "max_nodes_per_uav",
+                )?;
             }
         }
-        self.limit("threat (number of [[threat]] entries)", file.threats.len(), limits.max_threats, "max_threats")?;
+        self.limit(
+            "threat (number of [[threat]] entries)",
+            file.threats.len(),
+            limits.max_threats,
+            "max_threats",
+        )?;
         if let Some(w) = &file.wind {
             let cols = w.regions_mps.first().map_or(0, Vec::len);
             self.limit(
@@ -268,13 +302,22 @@ impl Validator<'_> {
     fn non_negative(&self, field: &str, v: f64, strict: bool) -> Result<f64, ScenarioError> {
         self.finite(field, v)?;
         if v < 0.0 || (strict && v == 0.0) {
-            let what = if strict { "a finite number > 0" } else { "a finite number >= 0" };
+            let what = if strict {
+                "a finite number > 0"
+            } else {
+                "a finite number >= 0"
+            };
             return Err(self.err(field, fmt_f(v), what));
         }
         Ok(v)
     }
 
-    fn angle_deg(&self, field: &str, v: Option<f64>, default_deg: f64) -> Result<f64, ScenarioError> {
+    fn angle_deg(
+        &self,
+        field: &str,
+        v: Option<f64>,
+        default_deg: f64,
+    ) -> Result<f64, ScenarioError> {
         let d = v.unwrap_or(default_deg);
         self.finite(field, d)?;
         if !(d > 0.0 && d <= 180.0) {
@@ -294,20 +337,31 @@ impl Validator<'_> {
                 "h_min_m < h_max_m",
             ));
         }
-        Ok(AltitudeBand { h_min_m: h_min, h_max_m: h_max })
+        Ok(AltitudeBand {
+            h_min_m: h_min,
+            h_max_m: h_max,
+        })
     }
 
     fn vehicle(&self, file: &ScenarioFile) -> Result<UavParams, ScenarioError> {
         let s = &file.vehicle;
         let d = UavParams::default();
         Ok(UavParams {
-            diameter_m: self.non_negative("vehicle.diameter_m", s.diameter_m.unwrap_or(d.diameter_m), false)?,
+            diameter_m: self.non_negative(
+                "vehicle.diameter_m",
+                s.diameter_m.unwrap_or(d.diameter_m),
+                false,
+            )?,
             safety_distance_m: self.non_negative(
                 "vehicle.safety_distance_m",
                 s.safety_distance_m.unwrap_or(d.safety_distance_m),
                 false,
             )?,
-            airspeed_mps: self.non_negative("vehicle.airspeed_mps", s.airspeed_mps.unwrap_or(d.airspeed_mps), true)?,
+            airspeed_mps: self.non_negative(
+                "vehicle.airspeed_mps",
+                s.airspeed_mps.unwrap_or(d.airspeed_mps),
+                true,
+            )?,
             min_clearance_m: self.non_negative(
                 "altitude.min_clearance_m",
                 file.altitude.min_clearance_m.unwrap_or(d.min_clearance_m),
@@ -315,7 +369,11 @@ impl Validator<'_> {
             )?,
             max_turn_rad: self.angle_deg("vehicle.max_turn_deg", s.max_turn_deg, 45.0)?,
             max_climb_rad: self.angle_deg("vehicle.max_climb_deg", s.max_climb_deg, 45.0)?,
-            max_wind_deviation_rad: self.angle_deg("vehicle.max_wind_deviation_deg", s.max_wind_deviation_deg, 30.0)?,
+            max_wind_deviation_rad: self.angle_deg(
+                "vehicle.max_wind_deviation_deg",
+                s.max_wind_deviation_deg,
+                30.0,
+            )?,
         })
     }
 
@@ -323,7 +381,13 @@ impl Validator<'_> {
         let d = ObjectiveWeights::default();
         let w = &file.weights;
         let given = [w.length, w.threat, w.altitude, w.smoothness, w.wind];
-        let names = ["weights.length", "weights.threat", "weights.altitude", "weights.smoothness", "weights.wind"];
+        let names = [
+            "weights.length",
+            "weights.threat",
+            "weights.altitude",
+            "weights.smoothness",
+            "weights.wind",
+        ];
         let mut b = d.b;
         for k in 0..5 {
             b[k] = self.non_negative(names[k], given[k].unwrap_or(d.b[k]), false)?;
@@ -333,14 +397,25 @@ impl Validator<'_> {
         }
         Ok(ObjectiveWeights {
             b,
-            turn_a1: self.non_negative("smoothness.turn", file.smoothness.turn.unwrap_or(d.turn_a1), false)?,
-            climb_a2: self.non_negative("smoothness.climb", file.smoothness.climb.unwrap_or(d.climb_a2), false)?,
+            turn_a1: self.non_negative(
+                "smoothness.turn",
+                file.smoothness.turn.unwrap_or(d.turn_a1),
+                false,
+            )?,
+            climb_a2: self.non_negative(
+                "smoothness.climb",
+                file.smoothness.climb.unwrap_or(d.climb_a2),
+                false,
+            )?,
         })
     }
 
     fn optimizer(&self, file: &ScenarioFile) -> Result<OptimizerSettings, ScenarioError> {
         let o = &file.optimizer;
-        let algorithm = o.algorithm.clone().unwrap_or_else(|| "pvde-mojs".to_string());
+        let algorithm = o
+            .algorithm
+            .clone()
+            .unwrap_or_else(|| "pvde-mojs".to_string());
         if !KNOWN_ALGORITHMS.contains(&algorithm.as_str()) {
             return Err(self.err(
                 "optimizer.algorithm",
@@ -375,11 +450,19 @@ impl Validator<'_> {
 
     fn uav_ids(&self, uavs: &[UavEntry]) -> Result<(), ScenarioError> {
         if uavs.is_empty() {
-            return Err(self.err("uav", "no [[uav]] entries", "at least one [[uav]] with id, start and goal"));
+            return Err(self.err(
+                "uav",
+                "no [[uav]] entries",
+                "at least one [[uav]] with id, start and goal",
+            ));
         }
         for (i, u) in uavs.iter().enumerate() {
             if u.id.trim().is_empty() {
-                return Err(self.err(format!("uav[{}].id", i + 1), "\"\"", "a non-empty identifier"));
+                return Err(self.err(
+                    format!("uav[{}].id", i + 1),
+                    "\"\"",
+                    "a non-empty identifier",
+                ));
             }
             if let Some(j) = uavs[..i].iter().position(|w| w.id == u.id) {
                 return Err(self.err(
@@ -411,16 +494,30 @@ impl Validator<'_> {
             )),
             (Some(u), None) => {
                 let u = self.non_negative(&format!("{section}.{name}"), u, false)?;
-                Ok(if self.raster { (u * cell_m, u) } else { (u, u / cell_m) })
+                Ok(if self.raster {
+                    (u * cell_m, u)
+                } else {
+                    (u, u / cell_m)
+                })
             }
             (None, m) => {
-                let m = self.non_negative(&format!("{section}.{name}_m"), m.unwrap_or(default_m), false)?;
+                let m = self.non_negative(
+                    &format!("{section}.{name}_m"),
+                    m.unwrap_or(default_m),
+                    false,
+                )?;
                 Ok((m, m / cell_m))
             }
         }
     }
 
-    fn position(&self, field: &str, x: f64, y: f64, dem: &Dem) -> Result<(LocalPoint, RasterPos), ScenarioError> {
+    fn position(
+        &self,
+        field: &str,
+        x: f64,
+        y: f64,
+        dem: &Dem,
+    ) -> Result<(LocalPoint, RasterPos), ScenarioError> {
         self.finite(&format!("{field}.x"), x)?;
         self.finite(&format!("{field}.y"), y)?;
         Ok(if self.raster {
@@ -450,7 +547,10 @@ impl Validator<'_> {
             self.non_negative(&format!("{field}.height_m"), h, false)?;
         }
         Ok(ScenarioThreat {
-            name: t.name.clone().unwrap_or_else(|| format!("threat {}", i + 1)),
+            name: t
+                .name
+                .clone()
+                .unwrap_or_else(|| format!("threat {}", i + 1)),
             centre,
             centre_raster,
             radius_m,
@@ -466,7 +566,11 @@ impl Validator<'_> {
         let rows = w.regions_mps.len();
         let cols = w.regions_mps.first().map_or(0, Vec::len);
         if rows == 0 || cols == 0 {
-            return Err(self.err("wind.regions_mps", "an empty grid", "at least one row of at least one [east_mps, north_mps] pair"));
+            return Err(self.err(
+                "wind.regions_mps",
+                "an empty grid",
+                "at least one row of at least one [east_mps, north_mps] pair",
+            ));
         }
         let mut vectors = Vec::with_capacity(rows * cols);
         for (r, row) in w.regions_mps.iter().enumerate() {
@@ -481,10 +585,17 @@ impl Validator<'_> {
                 let f = format!("wind.regions_mps[{}][{}]", r + 1, c + 1);
                 self.finite(&f, e)?;
                 self.finite(&f, n)?;
-                vectors.push(WindVector { east_mps: e, north_mps: n });
+                vectors.push(WindVector {
+                    east_mps: e,
+                    north_mps: n,
+                });
             }
         }
-        Ok(WindField { rows, cols, vectors })
+        Ok(WindField {
+            rows,
+            cols,
+            vectors,
+        })
     }
 
     fn point(
@@ -502,17 +613,25 @@ impl Validator<'_> {
         let (x_lo, x_hi) = (0.5 * cw, (dem.cols() as f64 - 0.5) * cw);
         let (y_lo, y_hi) = (0.5 * ch, (dem.rows() as f64 - 0.5) * ch);
         let tol = 1e-9 * (x_hi + y_hi);
-        let inside = local.x_m >= x_lo - tol && local.x_m <= x_hi + tol && local.y_m >= y_lo - tol && local.y_m <= y_hi + tol;
+        let inside = local.x_m >= x_lo - tol
+            && local.x_m <= x_hi + tol
+            && local.y_m >= y_lo - tol
+            && local.y_m <= y_hi + tol;
         if !inside {
             let expected = if self.raster {
-                format!("a position on the map: x (column) in [1, {}], y (row) in [1, {}]", dem.cols(), dem.rows())
+                format!(
+                    "a position on the map: x (column) in [1, {}], y (row) in [1, {}]",
+                    dem.cols(),
+                    dem.rows()
+                )
             } else {
                 format!("a position on the map: x in [{x_lo}, {x_hi}] m, y in [{y_lo}, {y_hi}] m")
             };
             return Err(self.err(field, format!("(x, y) = ({}, {})", p.x, p.y), expected));
         }
         for t in threats {
-            let d = ((local.x_m - t.centre.x_m).powi(2) + (local.y_m - t.centre.y_m).powi(2)).sqrt();
+            let d =
+                ((local.x_m - t.centre.x_m).powi(2) + (local.y_m - t.centre.y_m).powi(2)).sqrt();
             let collide = t.radius_m + diameter_m;
             if d < collide {
                 return Err(self.err(
@@ -526,7 +645,11 @@ impl Validator<'_> {
                 ));
             }
         }
-        Ok(ScenarioPoint { local, raster, agl_m })
+        Ok(ScenarioPoint {
+            local,
+            raster,
+            agl_m,
+        })
     }
 
     fn uav(
@@ -547,12 +670,27 @@ impl Validator<'_> {
             Some(a) => self.non_negative(&format!("{f}.airspeed_mps"), a, true)?,
             None => vehicle.airspeed_mps,
         };
-        let start = self.point(&format!("{f}.start"), &u.start, dem, threats, vehicle.diameter_m)?;
-        let goal = self.point(&format!("{f}.goal"), &u.goal, dem, threats, vehicle.diameter_m)?;
+        let start = self.point(
+            &format!("{f}.start"),
+            &u.start,
+            dem,
+            threats,
+            vehicle.diameter_m,
+        )?;
+        let goal = self.point(
+            &format!("{f}.goal"),
+            &u.goal,
+            dem,
+            threats,
+            vehicle.diameter_m,
+        )?;
         if start.local == goal.local && start.agl_m == goal.agl_m {
             return Err(self.err(
                 format!("{f}.goal"),
-                format!("({}, {}, {}) (same as the start)", u.goal.x, u.goal.y, u.goal.agl_m),
+                format!(
+                    "({}, {}, {}) (same as the start)",
+                    u.goal.x, u.goal.y, u.goal.agl_m
+                ),
                 "a goal different from the start",
             ));
         }
@@ -591,17 +729,27 @@ impl Validator<'_> {
                     "exactly one of dem = \"FILE\" and [terrain.synthetic]",
                 ))
             }
-            (_, _, Some(over)) => (self.open_dem(over, over, false)?, TerrainSource::File(over.clone())),
+            (_, _, Some(over)) => (
+                self.open_dem(over, over, false)?,
+                TerrainSource::File(over.clone()),
+            ),
             (Some(named), None, None) => {
                 let path = match &options.env_dem {
                     Some(env) => env.clone(),
                     None => {
                         let p = Path::new(named);
-                        if p.is_absolute() { p.to_path_buf() } else { base_dir.join(p) }
+                        if p.is_absolute() {
+                            p.to_path_buf()
+                        } else {
+                            base_dir.join(p)
+                        }
                     }
                 };
                 let from_env = options.env_dem.is_some();
-                (self.open_dem(Path::new(named), &path, from_env)?, TerrainSource::File(path))
+                (
+                    self.open_dem(Path::new(named), &path, from_env)?,
+                    TerrainSource::File(path),
+                )
             }
             (None, Some(s), None) => (self.synthetic(s)?, TerrainSource::Synthetic(s.clone())),
         };
@@ -626,9 +774,10 @@ impl Validator<'_> {
 
     fn open_dem(&self, named: &Path, path: &Path, from_env: bool) -> Result<Dem, ScenarioError> {
         if !path.is_file() {
-            let file_name = named
-                .file_name()
-                .map_or_else(|| named.display().to_string(), |n| n.to_string_lossy().into_owned());
+            let file_name = named.file_name().map_or_else(
+                || named.display().to_string(),
+                |n| n.to_string_lossy().into_owned(),
+            );
             let tried = if from_env {
                 format!("{} (from {DEM_ENV_VAR})", path.display())
             } else {
@@ -658,10 +807,18 @@ impl Validator<'_> {
         self.non_negative("terrain.synthetic.cell_m", s.cell_m, true)?;
         if let Some(o) = s.origin {
             if !(o.lat_deg.is_finite() && (-90.0..=90.0).contains(&o.lat_deg)) {
-                return Err(self.err("terrain.synthetic.origin.lat_deg", o.lat_deg, "degrees in [-90, 90]"));
+                return Err(self.err(
+                    "terrain.synthetic.origin.lat_deg",
+                    o.lat_deg,
+                    "degrees in [-90, 90]",
+                ));
             }
             if !(o.lon_deg.is_finite() && (-180.0..=180.0).contains(&o.lon_deg)) {
-                return Err(self.err("terrain.synthetic.origin.lon_deg", o.lon_deg, "degrees in [-180, 180]"));
+                return Err(self.err(
+                    "terrain.synthetic.origin.lon_deg",
+                    o.lon_deg,
+                    "degrees in [-180, 180]",
+                ));
             }
         }
         terrain::synthetic::generate(s).map_err(|source| ScenarioError::Dem {

@@ -282,7 +282,9 @@ impl Dem {
         RasterCell::new(self.rows - 1 - row_from_south, col)
     }
 
-    /// Height of the cell containing the point (clamped to the raster).
+    /// Height of the cell containing the point (clamped to the raster). Away from cell
+    /// boundaries this is SPSO's `H(round(y), round(x))` on raster coordinates; for exact
+    /// parity (ties, no clamping) use [`RasterCell::from_spso_round`] with [`Dem::height_at`].
     pub fn sample_nearest(&self, p: LocalPoint) -> Result<f64, DemError> {
         Self::check_point(p)?;
         let cell = self.cell_containing(p);

@@ -31,6 +31,31 @@ impl RasterCell {
             col: col.checked_sub(1)?,
         })
     }
+
+    /// The cell SPSO reads at a raster position given as 1-based `x_col` (column) and `y_row`
+    /// (row, 1 = north edge): its `H(round(y), round(x))`, with MATLAB's `round` (half away
+    /// from zero, as [`f64::round`]). `None` when a rounded index is below 1 or not finite;
+    /// whether it is inside a given DEM is for [`crate::Dem::height_at`] to say.
+    ///
+    /// Unlike [`crate::Dem::sample_nearest`] in the model frame, ties on the row go the way
+    /// SPSO's do (`round(2.5) = 3`, the cell further south).
+    ///
+    /// ```
+    /// use terrain::RasterCell;
+    /// assert_eq!(RasterCell::from_spso_round(200.0, 100.0), Some(RasterCell::new(99, 199)));
+    /// assert_eq!(RasterCell::from_spso_round(1.5, 2.5), Some(RasterCell::new(2, 1)));
+    /// assert_eq!(RasterCell::from_spso_round(0.4, 3.0), None);
+    /// ```
+    pub fn from_spso_round(x_col: f64, y_row: f64) -> Option<Self> {
+        let (c, r) = (x_col.round(), y_row.round());
+        if !(c >= 1.0 && r >= 1.0 && c < usize::MAX as f64 && r < usize::MAX as f64) {
+            return None;
+        }
+        Some(Self {
+            row: r as usize - 1,
+            col: c as usize - 1,
+        })
+    }
 }
 
 /// A point in the model frame: metres east (`x_m`) and north (`y_m`) of the DEM's

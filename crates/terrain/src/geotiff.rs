@@ -130,8 +130,8 @@ pub fn read_geotiff_from<R: Read + Seek>(
         ));
     }
     let (cell_w, cell_h, georef) = match geo {
-        Some(g) => {
-            let (w, h) = cell_size_m(&g, height as usize);
+        Some((g, unit)) => {
+            let (w, h) = cell_size_m(&g, height as usize, unit);
             (w, h, Some(g))
         }
         // No georeferencing: one cell is one metre until the caller says otherwise.
@@ -353,7 +353,7 @@ fn f64_tag<R: Read + Seek>(
 fn read_geo<R: Read + Seek>(
     dec: &mut Decoder<R>,
     path: &Path,
-) -> Result<Option<GeoReference>, DemError> {
+) -> Result<Option<(GeoReference, Option<u16>)>, DemError> {
     let scale = f64_tag(dec, TAG_PIXEL_SCALE, path)?;
     let tie = f64_tag(dec, TAG_TIEPOINT, path)?;
     let trans = f64_tag(dec, TAG_TRANSFORMATION, path)?;
@@ -397,14 +397,15 @@ fn read_geo<R: Read + Seek>(
         tl_x -= 0.5 * sx;
         tl_y += 0.5 * sy;
     }
-    Ok(Some(GeoReference {
+    let georef = GeoReference {
         crs: crs_of(&keys, path)?,
         top_left_x: tl_x,
         top_left_y: tl_y,
         pixel_scale_x: sx,
         pixel_scale_y: sy,
         raster_type,
-    }))
+    };
+    Ok(Some((georef, keys.short(key::PROJ_LINEAR_UNITS))))
 }
 
 /// (top-left x, top-left y, scale x, scale y) of the raster→model map, as declared (before
@@ -539,23 +540,20 @@ fn crs_of(keys: &GeoKeys, path: &Path) -> Result<Crs, DemError> {
     }
 }
 
-/// Model-frame cell size in metres: the pixel scale for projected CRSs in metres (or feet),
-/// and for geographic rasters the local size of a cell at the raster's central latitude
+/// Model-frame cell size in metres: the pixel scale for projected CRSs, converted from
+/// ProjLinearUnitsGeoKey feet (9002) or US survey feet (9003) when declared, metres otherwise
+/// (also when no GeoKeys are present); for geographic rasters the local size of a cell at the raster's central latitude
 /// (an approximation: the model frame is a flat grid).
-fn cell_size_m(g: &GeoReference, rows: usize) -> (f64, f64) {
+fn cell_size_m(g: &GeoReference, rows: usize, linear_unit: Option<u16>) -> (f64, f64) {
     match &g.crs {
         Crs::Geographic { .. } => {
             let lat = g.top_left_y - 0.5 * rows as f64 * g.pixel_scale_y;
             geographic_cell_m(lat, g.pixel_scale_x, g.pixel_scale_y)
         }
-        Crs::UserDefinedProjected {
-            linear_unit_code: Some(u),
-            ..
-        } => {
-            let f = unit_factor(*u);
+        _ => {
+            let f = linear_unit.map_or(1.0, unit_factor);
             (g.pixel_scale_x * f, g.pixel_scale_y * f)
         }
-        _ => (g.pixel_scale_x, g.pixel_scale_y),
     }
 }
 

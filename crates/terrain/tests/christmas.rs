@@ -37,6 +37,24 @@ fn size_cell_and_exact_samples() {
 }
 
 #[test]
+fn spso_round_lookup_gives_the_table_values() {
+    let Some(dem) = open() else { return };
+    // SPSO's start and goal (x = column, y = row), also a hair off the centre.
+    let cases = [
+        (200.0, 100.0, 216.926_116_943_359_38),
+        (800.4, 799.6, 166.527_450_561_523_44),
+    ];
+    for (x, y, want) in cases {
+        let cell = RasterCell::from_spso_round(x, y).unwrap();
+        assert_eq!(dem.height_at(cell).map(f64::from), Some(want));
+    }
+    assert_eq!(
+        dem.height_at(RasterCell::from_spso_round(1046.0, 1.0).unwrap()),
+        None
+    );
+}
+
+#[test]
 fn nodata_and_statistics() {
     let Some(dem) = open() else { return };
     let want = "-3.40282299999999995e+38".parse::<f64>().unwrap() as f32;

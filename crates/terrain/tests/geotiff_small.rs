@@ -184,6 +184,26 @@ fn user_defined_and_geographic_crs() {
         "{ll:?}"
     );
 
+    // Linear unit in feet: cell size converted, no EPSG equivalence (UTM codes are metres).
+    let feet = sample_dem(3, 3, false).with_georef(GeoReference {
+        crs: Crs::UserDefinedProjected {
+            projection_code: Some(16033),
+            datum_code: Some(6326),
+            linear_unit_code: Some(9002),
+            equivalent_epsg: None,
+            citation: None,
+        },
+        top_left_x: 0.0,
+        top_left_y: 30.0,
+        pixel_scale_x: 10.0,
+        pixel_scale_y: 10.0,
+        raster_type: RasterType::PixelIsArea,
+    });
+    let back = read_bytes(&encode_geotiff(&feet, &WriteOptions::default()).unwrap()).unwrap();
+    assert!((back.cell_width_m() - 3.048).abs() < 1e-12);
+    assert_eq!(back.georef().unwrap().crs.epsg(), None);
+    assert_eq!(back.to_wgs84(LocalPoint::new(0.0, 0.0)), None);
+
     let geo = Dem::new(2, 4, 1.0, 1.0, vec![0.0; 8], None)
         .unwrap()
         .with_georef(GeoReference {

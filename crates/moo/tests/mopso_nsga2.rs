@@ -660,3 +660,109 @@ fn bad_parameters_are_typed_errors() {
     assert_eq!(r.evaluations, 28);
     assert_eq!(r.population.len(), 7);
 }
+
+// ------------------------------------------------------ property tests ----
+
+mod props {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn point_sets() -> impl Strategy<Value = Vec<Vec<f64>>> {
+        (1usize..5).prop_flat_map(|m| {
+            // a few distinct levels so that ties and edge hits happen
+            prop::collection::vec(prop::collection::vec(-3i32..4, m), 1..40).prop_map(|rows| {
+                rows.into_iter()
+                    .map(|r| r.into_iter().map(|v| f64::from(v) * 0.5).collect())
+                    .collect()
+            })
+        })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(64))]
+
+        #[test]
+        fn grid_cells_partition_the_points(pts in point_sets(), ndiv in 1usize..12, keep in 0usize..40, seed in 0u64..1000) {
+            for rule in [GridRule::Floor, GridRule::LinspaceEdges] {
+                let mut g = Grid::build(&pts, ndiv, rule).unwrap();
+                let mut seen = vec![0usize; pts.len()];
+                for cell in g.cells() {
+                    for &i in &cell.members {
+                        seen[i] += 1;
+                        prop_assert_eq!(g.cell_of(i), &cell.coords[..]);
+                    }
+                    prop_assert!(cell.coords.iter().all(|&c| c < ndiv));
+                }
+                prop_assert!(seen.iter().all(|&s| s == 1));
+                // identical points share a cell, and a point's cell is a
+                // monotone function of its objective values
+                for i in 0..pts.len() {
+                    for j in 0..pts.len() {
+                        for m in 0..pts[i].len() {
+                            if pts[i][m] <= pts[j][m] {
+                                prop_assert!(g.cell_of(i)[m] <= g.cell_of(j)[m]);
+                            }
+                        }
+                    }
+                }
+                let mut rng = RngStreams::new(seed).population(1, Purpose::Archive);
+                let max_before = g.cells().iter().map(|c| c.members.len()).max().unwrap();
+                let removed = g.prune_most_crowded(keep, &mut rng);
+                prop_assert_eq!(g.live(), keep.min(pts.len()));
+                prop_assert_eq!(removed.len(), pts.len() - g.live());
+                let max_after = g.cells().iter().map(|c| c.members.len()).max().unwrap();
+                prop_assert!(max_after <= max_before);
+                if g.live() > 0 {
+                    let l = g.select_leader(&mut rng).unwrap();
+                    prop_assert!(!removed.contains(&l));
+                }
+            }
+        }
+
+        #[test]
+        fn grid_rules_differ_only_on_edges(pts in point_sets(), ndiv in 1usize..12) {
+            let f = Grid::build(&pts, ndiv, GridRule::Floor).unwrap();
+            let e = Grid::build(&pts, ndiv, GridRule::LinspaceEdges).unwrap();
+            for i in 0..pts.len() {
+                for (a, b) in f.cell_of(i).iter().zip(e.cell_of(i)) {
+                    // the edge rule puts a point on an interior edge one cell
+                    // lower (hand-made test above); rounding of the edges
+                    // may move a point near an edge by one cell either way,
+                    // never further
+                    prop_assert!(a.abs_diff(*b) <= 1, "{} vs {}", a, b);
+                }
+            }
+        }
+
+        #[test]
+        fn variation_operators_stay_in_the_box(
+            lo in prop::collection::vec(-10.0f64..10.0, 1..8),
+            widths in prop::collection::vec(0.0f64..5.0, 8),
+            fa in prop::collection::vec(0.0f64..=1.0, 8),
+            fb in prop::collection::vec(0.0f64..=1.0, 8),
+            p in 0.0f64..=1.0,
+            seed in 0u64..1000,
+        ) {
+            let d = lo.len();
+            let hi: Vec<f64> = lo.iter().zip(&widths).map(|(l, w)| l + w).collect();
+            let b = Bounds::new(lo.clone(), hi).unwrap();
+            let at = |f: &[f64]| (0..d).map(|k| lo[k] + f[k] * widths[k]).collect::<Vec<f64>>();
+            let (pa, pb) = (at(&fa), at(&fb));
+            prop_assert!(b.contains(&pa) && b.contains(&pb));
+            let mut rng = RngStreams::new(seed).stream(1, 0, Purpose::Crossover);
+            let (c1, c2) = sbx(&pa, &pb, &b, 15.0, 0.5, &mut rng);
+            prop_assert!(b.contains(&c1) && b.contains(&c2), "{:?} {:?}", c1, c2);
+            let mut x = pa.clone();
+            polynomial_mutation(&mut x, &b, 20.0, p, &mut rng);
+            prop_assert!(b.contains(&x), "{:?}", x);
+            let mut y = pb.clone();
+            let changed = coello_mutation(&mut y, &b, p, &mut rng);
+            prop_assert!(b.contains(&y), "{:?}", y);
+            let n_changed = (0..d).filter(|&k| y[k] != pb[k]).count();
+            prop_assert!(n_changed <= 1);
+            if changed.is_none() {
+                prop_assert_eq!(n_changed, 0);
+            }
+        }
+    }
+}

@@ -12,10 +12,10 @@
 //! dominance-degree scheme of Zhou, Chen, Zhang, IEEE TEVC 21(1), 2017).
 //! `Θ(MN²)` time, `N²` bits of memory.
 //!
-//! "Vectorised" in the paper's sense (matrix operations instead of nested
-//! pairwise loops): the objectives are copied column-major, and a row word
-//! is the AND over objectives of 64-wide `≤` comparison masks, which the
-//! compiler emits as SIMD compares.
+//! Each pair is compared once per row with a branch-free loop whose length is
+//! fixed at compile time for M = 2..5. (A column-major variant that ANDs
+//! 64-wide `≤` masks per objective was measured 1.2–4× slower on x86-64
+//! without AVX2 target features: the mask packing does not vectorise.)
 
 use super::ObjectiveTable;
 use rayon::prelude::*;
@@ -28,55 +28,27 @@ const ROWS_PER_TASK: usize = 64;
 /// then takes less than a rayon task hand-off.
 const PARALLEL_MIN_N: usize = 256;
 
-/// Bit `t` set iff `a <= block[t]`, and bit `t` set iff `block[t] <= a`,
-/// over one 64-wide column block. Fixed trip count and no branches, so the
-/// compiler turns it into SIMD compares and mask moves.
+/// `(a ≺ b, b ≺ a)` for two objective vectors, without early exit so the
+/// loop stays branch-free for the small M of interest. `M > 0` fixes the
+/// length at compile time (unrolled, no bounds checks); `M = 0` reads it
+/// from the slices.
 #[inline(always)]
-fn compare_masks(a: f64, block: &[f64; 64]) -> (u64, u64) {
-    let mut le = 0u64;
-    let mut ge = 0u64;
-    for (t, &v) in block.iter().enumerate() {
-        le |= u64::from(a <= v) << t;
-        ge |= u64::from(v <= a) << t;
+fn dominance_pair<const M: usize>(a: &[f64], b: &[f64]) -> (bool, bool) {
+    let (a, b) = if M > 0 { (&a[..M], &b[..M]) } else { (a, b) };
+    let mut a_le = true;
+    let mut b_le = true;
+    for (x, y) in a.iter().zip(b) {
+        a_le &= x <= y;
+        b_le &= y <= x;
     }
-    (le, ge)
+    (a_le && !b_le, b_le && !a_le)
 }
 
-/// Objective columns, each padded with NaN to a multiple of 64 points. NaN
-/// compares false both ways, so padding never sets a bit.
-#[derive(Debug)]
-struct Columns {
-    padded_len: usize,
-    values: Vec<f64>,
-}
-
-impl Columns {
-    fn new(table: &ObjectiveTable) -> Self {
-        let padded_len = table.len().div_ceil(64) * 64;
-        let mut values = vec![f64::NAN; padded_len * table.n_obj()];
-        for i in 0..table.len() {
-            for (k, &v) in table.row(i).iter().enumerate() {
-                values[k * padded_len + i] = v;
-            }
-        }
-        Self { padded_len, values }
-    }
-
-    fn block(&self, k: usize, w: usize) -> &[f64; 64] {
-        let start = k * self.padded_len + w * 64;
-        self.values[start..start + 64]
-            .try_into()
-            .expect("block of 64")
-    }
-}
-
-/// Fills the matrix rows `first_row..` held in `rows` (and their degrees):
-/// for row `i` and each 64-point block, `i` weakly dominates the block's
-/// points where every objective's `≤` mask is set, and vice versa; `a ≺ b`
-/// is "a weakly dominates b and not the reverse".
-fn fill_rows(
-    table: &ObjectiveTable,
-    columns: &Columns,
+/// Fills the matrix rows `first_row..` held in `rows` (and their degrees)
+/// from the row-major `values` with `n_obj` objectives per point.
+fn fill_rows<const M: usize>(
+    values: &[f64],
+    n_obj: usize,
     words_per_row: usize,
     first_row: usize,
     rows: &mut [u64],
@@ -87,21 +59,17 @@ fn fill_rows(
         .zip(degrees.iter_mut())
         .enumerate()
     {
-        let a = table.row(first_row + k);
+        let i = first_row + k;
+        let a = &values[i * n_obj..(i + 1) * n_obj];
         let mut dominated_by = 0u32;
-        for (w, word) in row.iter_mut().enumerate() {
-            let mut a_le = !0u64;
-            let mut b_le = !0u64;
-            for (obj, &a_obj) in a.iter().enumerate() {
-                let (le, ge) = compare_masks(a_obj, columns.block(obj, w));
-                a_le &= le;
-                b_le &= ge;
-                if a_le == 0 && b_le == 0 {
-                    break;
-                }
+        for (word, block) in row.iter_mut().zip(values.chunks(64 * n_obj)) {
+            let mut acc = 0u64;
+            for (bit, b) in block.chunks_exact(n_obj).enumerate() {
+                let (a_dom, b_dom) = dominance_pair::<M>(a, b);
+                acc |= u64::from(a_dom) << bit;
+                dominated_by += u32::from(b_dom);
             }
-            *word = a_le & !b_le;
-            dominated_by += (b_le & !a_le).count_ones();
+            *word = acc;
         }
         *deg = dominated_by;
     }
@@ -131,16 +99,23 @@ impl DominanceMatrix {
                 degree,
             };
         }
-        let columns = Columns::new(table);
+        let fill: fn(&[f64], usize, usize, usize, &mut [u64], &mut [u32]) = match n_obj {
+            2 => fill_rows::<2>,
+            3 => fill_rows::<3>,
+            4 => fill_rows::<4>,
+            5 => fill_rows::<5>,
+            _ => fill_rows::<0>,
+        };
+        let values = &table.values;
         if n < PARALLEL_MIN_N {
-            fill_rows(table, &columns, words_per_row, 0, &mut bits, &mut degree);
+            fill(values, n_obj, words_per_row, 0, &mut bits, &mut degree);
         } else {
             bits.par_chunks_mut(words_per_row * ROWS_PER_TASK)
                 .zip(degree.par_chunks_mut(ROWS_PER_TASK))
                 .enumerate()
                 .for_each(|(task, (rows, degrees))| {
                     let first_row = task * ROWS_PER_TASK;
-                    fill_rows(table, &columns, words_per_row, first_row, rows, degrees);
+                    fill(values, n_obj, words_per_row, first_row, rows, degrees);
                 });
         }
         Self {

@@ -696,10 +696,10 @@ mod props {
                 prop_assert!(seen.iter().all(|&s| s == 1));
                 // identical points share a cell, and a point's cell is a
                 // monotone function of its objective values
-                for i in 0..pts.len() {
-                    for j in 0..pts.len() {
-                        for m in 0..pts[i].len() {
-                            if pts[i][m] <= pts[j][m] {
+                for (i, pi) in pts.iter().enumerate() {
+                    for (j, pj) in pts.iter().enumerate() {
+                        for (m, (a, b)) in pi.iter().zip(pj).enumerate() {
+                            if a <= b {
                                 prop_assert!(g.cell_of(i)[m] <= g.cell_of(j)[m]);
                             }
                         }

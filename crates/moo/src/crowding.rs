@@ -42,8 +42,10 @@ fn n_obj_checked<P: AsRef<[f64]>>(points: &[P], what: &str) -> usize {
 /// Indices of `points` sorted by objective `k`, ties by index (stable sort;
 /// `+ 0.0` makes `-0.0` and `0.0` tie, as they do under `<`).
 fn order_by_objective<P: AsRef<[f64]>>(points: &[P], k: usize) -> Vec<usize> {
+    // Gathering the column first keeps the sort's comparisons in cache.
+    let column: Vec<f64> = points.iter().map(|p| p.as_ref()[k] + 0.0).collect();
     let mut order: Vec<usize> = (0..points.len()).collect();
-    order.sort_by(|&a, &b| (points[a].as_ref()[k] + 0.0).total_cmp(&(points[b].as_ref()[k] + 0.0)));
+    order.sort_by(|&a, &b| column[a].total_cmp(&column[b]));
     order
 }
 
@@ -150,8 +152,9 @@ const NONE: usize = usize::MAX;
 /// distances are bit-identical to recomputing `crowding_distance` on the
 /// survivors (the tests check this against such a slow reference).
 #[derive(Debug)]
-struct IterativePruning<'a, P> {
-    points: &'a [P],
+struct IterativePruning {
+    /// Objective values, row-major (`values[i * n_obj + k]`).
+    values: Vec<f64>,
     n_obj: usize,
     prev: Vec<usize>,
     next: Vec<usize>,
@@ -162,13 +165,19 @@ struct IterativePruning<'a, P> {
     distance: Vec<f64>,
     alive: Vec<bool>,
     n_alive: usize,
+    /// Scratch list of neighbours whose distance changed (kept to avoid an
+    /// allocation per removal).
+    touched: Vec<usize>,
 }
 
-impl<'a, P: AsRef<[f64]>> IterativePruning<'a, P> {
-    fn new(points: &'a [P], n_obj: usize) -> Self {
+impl IterativePruning {
+    fn new<P: AsRef<[f64]>>(points: &[P], n_obj: usize) -> Self {
         let n = points.len();
         let mut state = Self {
-            points,
+            values: points
+                .iter()
+                .flat_map(|p| p.as_ref().iter().copied())
+                .collect(),
             n_obj,
             prev: vec![NONE; n * n_obj],
             next: vec![NONE; n * n_obj],
@@ -178,6 +187,7 @@ impl<'a, P: AsRef<[f64]>> IterativePruning<'a, P> {
             distance: vec![0.0; n],
             alive: vec![true; n],
             n_alive: n,
+            touched: Vec::with_capacity(2 * n_obj),
         };
         for k in 0..n_obj {
             let order = order_by_objective(points, k);
@@ -196,7 +206,7 @@ impl<'a, P: AsRef<[f64]>> IterativePruning<'a, P> {
     }
 
     fn value(&self, i: usize, k: usize) -> f64 {
-        self.points[i].as_ref()[k]
+        self.values[i * self.n_obj + k]
     }
 
     fn range(&self, k: usize) -> f64 {
@@ -257,7 +267,8 @@ impl<'a, P: AsRef<[f64]>> IterativePruning<'a, P> {
         self.n_alive -= 1;
         let m = self.n_obj;
         let mut full_refresh = false;
-        let mut touched: Vec<usize> = Vec::with_capacity(2 * m);
+        let mut touched = std::mem::take(&mut self.touched);
+        touched.clear();
         for k in 0..m {
             let (p, s) = (self.prev[r * m + k], self.next[r * m + k]);
             if p == NONE {
@@ -290,10 +301,11 @@ impl<'a, P: AsRef<[f64]>> IterativePruning<'a, P> {
                 }
             }
         } else {
-            for q in touched {
+            for &q in &touched {
                 self.refresh_distance(q);
             }
         }
+        self.touched = touched;
     }
 
     fn run(mut self, keep: usize) -> Vec<usize> {

@@ -44,6 +44,9 @@ fn dominance_pair<const M: usize>(a: &[f64], b: &[f64]) -> (bool, bool) {
     (a_le && !b_le, b_le && !a_le)
 }
 
+/// Signature of [`fill_rows`] for one M.
+type FillRows = fn(&[f64], usize, usize, usize, &mut [u64], &mut [u32]);
+
 /// Fills the matrix rows `first_row..` held in `rows` (and their degrees)
 /// from the row-major `values` with `n_obj` objectives per point.
 fn fill_rows<const M: usize>(
@@ -99,7 +102,7 @@ impl DominanceMatrix {
                 degree,
             };
         }
-        let fill: fn(&[f64], usize, usize, usize, &mut [u64], &mut [u32]) = match n_obj {
+        let fill: FillRows = match n_obj {
             2 => fill_rows::<2>,
             3 => fill_rows::<3>,
             4 => fill_rows::<4>,

@@ -140,7 +140,7 @@ impl<P: AsRef<[f64]>> QualityIndicator<P> for Spacing {
 }
 
 /// Hypervolume with respect to a fixed reference point
-/// ([`super::hypervolume`]); higher is better.
+/// ([`super::hypervolume()`]); higher is better.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Hypervolume {
     /// The reference point r.

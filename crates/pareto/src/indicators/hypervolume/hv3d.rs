@@ -59,6 +59,12 @@ pub(crate) trait Staircase {
     /// Inserts `(x, y)` (both below the bound) and returns the area it adds:
     /// 0 when a staircase point weakly dominates it.
     fn insert(&mut self, x: f64, y: f64) -> f64;
+    /// Replaces the content by `points`, already a staircase (`f1`
+    /// ascending, `f2` strictly descending), and returns its area.
+    fn load_sorted(&mut self, points: &[[f64; 2]]) -> f64 {
+        self.clear();
+        points.iter().map(|&[x, y]| self.insert(x, y)).sum()
+    }
 }
 
 /// Balanced-tree staircase: `O(log n)` per query, amortised `O(log n)` per
@@ -142,6 +148,17 @@ impl Staircase for VecStairs {
 
     fn clear(&mut self) {
         self.points.clear();
+    }
+
+    fn load_sorted(&mut self, points: &[[f64; 2]]) -> f64 {
+        self.points.clear();
+        self.points.extend_from_slice(points);
+        let next_x = points.iter().skip(1).map(|q| q[0]).chain([self.r[0]]);
+        points
+            .iter()
+            .zip(next_x)
+            .map(|(q, x_next)| (x_next - q[0]) * (self.r[1] - q[1]))
+            .sum()
     }
 
     fn insert(&mut self, x: f64, y: f64) -> f64 {
@@ -231,6 +248,11 @@ mod tests {
         }
         assert_eq!(vec.insert(0.0, 0.0), tree.insert(0.0, 0.0));
         assert_eq!(vec.points, vec![[0.0, 0.0]]);
+        let stairs = [[0.25, 0.75], [0.5, 0.5], [0.75, 0.25]];
+        // 0.25·0.25 + 0.25·0.5 + 0.25·0.75
+        assert_eq!(vec.load_sorted(&stairs), 0.375);
+        assert_eq!(tree.load_sorted(&stairs), 0.375);
+        assert_eq!(vec.insert(0.5, 0.5), 0.0);
     }
 
     #[test]

@@ -43,7 +43,11 @@ fn sweep(points: &[f64], r: &[f64], vec_max: usize) -> f64 {
         return 0.0;
     };
     let mut last_f4 = first[3];
+    // S twice: sorted by f3 (the sweep order of a contribution) and by f1
+    // (to build the starting staircase without searching).
     let mut front: Vec<[f64; 3]> = Vec::new();
+    let mut front_by_f1: Vec<[f64; 3]> = Vec::new();
+    let mut base: Vec<[f64; 2]> = Vec::new();
     let mut hv3 = 0.0;
     let mut volume = 0.0;
     let mut vec_stairs = VecStairs::bounded_by(r[0], r[1]);
@@ -52,39 +56,71 @@ fn sweep(points: &[f64], r: &[f64], vec_max: usize) -> f64 {
         volume += hv3 * (p[3] - last_f4);
         last_f4 = p[3];
         let p3 = [p[0], p[1], p[2]];
+        let sets = Front {
+            by_f3: &front,
+            by_f1: &front_by_f1,
+        };
         let added = if front.len() <= vec_max {
-            contribution(&front, p3, r, &mut vec_stairs)
+            contribution(sets, p3, r, &mut vec_stairs, &mut base)
         } else {
-            contribution(&front, p3, r, &mut tree_stairs)
+            contribution(sets, p3, r, &mut tree_stairs, &mut base)
         };
         let Some(added) = added else {
             continue;
         };
         hv3 += added;
-        front.retain(|q| !(p3[0] <= q[0] && p3[1] <= q[1] && p3[2] <= q[2]));
+        let kept = |q: &[f64; 3]| !(p3[0] <= q[0] && p3[1] <= q[1] && p3[2] <= q[2]);
+        front.retain(kept);
+        front_by_f1.retain(kept);
         let at = front.partition_point(|q| q[2] <= p3[2]);
         front.insert(at, p3);
+        let at = front_by_f1.partition_point(|q| q[0] <= p3[0]);
+        front_by_f1.insert(at, p3);
     }
     volume + hv3 * (r[3] - last_f4)
 }
 
-/// Exclusive 3-D contribution of `p` to `front` (non-dominated, sorted by
-/// `f3`), or `None` when a point of `front` weakly dominates `p`.
+/// The non-dominated projections `S`, in two orders.
+#[derive(Debug, Clone, Copy)]
+struct Front<'a> {
+    by_f3: &'a [[f64; 3]],
+    by_f1: &'a [[f64; 3]],
+}
+
+/// Exclusive 3-D contribution of `p` to `S`, or `None` when a point of `S`
+/// weakly dominates `p`. `base` is scratch space.
 fn contribution<S: Staircase>(
-    front: &[[f64; 3]],
+    front: Front<'_>,
     p: [f64; 3],
     r: &[f64],
     stairs: &mut S,
+    base: &mut Vec<[f64; 2]>,
 ) -> Option<f64> {
-    let box_area = (r[0] - p[0]) * (r[1] - p[1]);
-    stairs.clear();
-    let mut covered = 0.0;
-    let mut uncovered_volume = 0.0;
-    let mut last_f3 = p[2];
-    for q in front {
+    // The points of S at or below p in f3 all enter at f3 = p3. Visited in
+    // f1 order their limit points have non-decreasing f1, so their staircase
+    // is a running minimum of f2: linear, no search.
+    base.clear();
+    for q in front.by_f1.iter().filter(|q| q[2] <= p[2]) {
         let x = p[0].max(q[0]);
         let y = p[1].max(q[1]);
-        let z = p[2].max(q[2]);
+        match base.last_mut() {
+            Some(last) if y >= last[1] => {}
+            Some(last) if x == last[0] => last[1] = y,
+            _ => base.push([x, y]),
+        }
+    }
+    if base.first() == Some(&[p[0], p[1]]) {
+        return None;
+    }
+    let box_area = (r[0] - p[0]) * (r[1] - p[1]);
+    let mut covered = stairs.load_sorted(base);
+    let mut uncovered_volume = 0.0;
+    let mut last_f3 = p[2];
+    let above = front.by_f3.partition_point(|q| q[2] <= p[2]);
+    for q in &front.by_f3[above..] {
+        let x = p[0].max(q[0]);
+        let y = p[1].max(q[1]);
+        let z = q[2];
         if z > last_f3 {
             uncovered_volume += (box_area - covered).max(0.0) * (z - last_f3);
             last_f3 = z;
@@ -92,7 +128,7 @@ fn contribution<S: Staircase>(
         covered += stairs.insert(x, y);
         if x == p[0] && y == p[1] {
             // q covers p's whole (f1, f2) box from z upwards
-            return (z > p[2]).then_some(uncovered_volume);
+            return Some(uncovered_volume);
         }
     }
     Some(uncovered_volume + (box_area - covered).max(0.0) * (r[2] - last_f3))

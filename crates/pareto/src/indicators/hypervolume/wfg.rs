@@ -10,7 +10,7 @@
 //! `(r_M − p_kM) · [inclhv'(p_k) − HV'(nd(limit_k'))]` in M − 1 dimensions
 //! (primes: last objective dropped, `nd`: weakly dominated points removed).
 //! The recursion bottoms out in an exact sweep: the 4-D
-//! [`super::hv4d`] (production path, M ≥ 5) or the 2-D [`super::hv2d`]
+//! `hv4d` sweep (production path, M ≥ 5) or the 2-D `hv2d` sweep
 //! ([`hypervolume_wfg`], a second, independent route used to test the
 //! sweeps). Worst case exponential in M (exact HV is #P-hard in M, Bringmann
 //! & Friedrich 2010); with the 4-D base, `n` calls of the `O(n² log n)` 4-D

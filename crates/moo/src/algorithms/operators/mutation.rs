@@ -19,9 +19,9 @@
 //! *before* its boundary step (§4 steps 4–5), so `x_d` may lie outside and
 //! the clipped range could be empty. We centre the range on `x_d` clamped
 //! into the box; for `x_d` in the box this is exactly the spec's range, and
-//! the re-drawn coordinate is always inside the box. A non-finite `x_d` is
-//! treated the same way (it has no meaningful centre; the box centre's
-//! clamp of ±∞ is the nearest bound, NaN takes the box midpoint).
+//! the re-drawn coordinate is always inside the box. A non-finite `x_d` has
+//! no meaningful centre: ±∞ is clamped to the nearer bound like any other
+//! outside value, and NaN uses the box midpoint.
 //!
 //! **Polynomial mutation** (Deb & Goyal 1996; the bounded form of Deb's
 //! NSGA-II reference code and pymoo's `PM`, `η_m = 20`, per-variable

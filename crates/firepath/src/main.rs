@@ -22,7 +22,7 @@ struct Cli {
 enum Command {
     /// Work with digital elevation models (`dem info FILE`).
     Dem(cmd::dem::Args),
-    /// Evaluate decision vectors (one per CSV line) on a benchmark problem.
+    /// Evaluate decision vectors (one per CSV line) on a benchmark problem or a scenario.
     Evaluate(cmd::evaluate::Args),
     /// Quality indicators (IGD, IGD+, GD, spacing, HV) of a front, as JSON.
     Metrics(cmd::metrics::Args),

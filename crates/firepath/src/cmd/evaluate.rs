@@ -11,6 +11,17 @@
 //! defined on their box (UF1's `√x1` is NaN for `x1 < 0`), so evaluating
 //! them "as given" would produce meaningless or non-finite values. The
 //! bounds are inclusive, as the CEC 2009 corner points require.
+//!
+//! `firepath evaluate --scenario FILE|NAME [--uav ID] [--dem PATH] --input X.csv
+//! [--format json|csv] [--waypoints]` evaluates rows on one UAV of a scenario
+//! (a bundled name or a TOML file; spec `uav-model.md` §2–§5, §8): each row is
+//! a decision vector in the interleaved order `ρ1, ψ1, φ1, ρ2, …` — here
+//! out-of-range values are legal, decoding repairs them (§2) — or, with
+//! `--waypoints`, the free nodes `x1, y1, z1, x2, …` in the scenario's input
+//! coordinates (z in metres AGL). The output (JSON by default) has, per row,
+//! the objectives, the violation and its breakdown, the decoded nodes and, in
+//! the parity cost model, SPSO's `cost`, `J1`–`J4` (`"inf"` where infinite).
+//! `--dem` (or the environment variable `FIREPATH_DEM`) supplies the DEM file.
 
 use std::path::PathBuf;
 
@@ -24,7 +35,7 @@ use crate::csv_matrix::{format_matrix, read_matrix, write_matrix, Matrix, Width}
 pub struct Args {
     /// Benchmark problem: UF1..UF10, ZDT1..ZDT4, ZDT6, DTLZ1..DTLZ4 (DTLZ
     /// takes an optional objective count, e.g. DTLZ2:5; default 3).
-    #[arg(long, value_name = "NAME")]
+    #[arg(long, value_name = "NAME", conflicts_with = "scenario")]
     pub problem: Option<String>,
     /// Number of decision variables (default: the problem's usual one,
     /// 30 for UF).
@@ -32,11 +43,39 @@ pub struct Args {
     pub n_var: Option<usize>,
     /// Decision vectors: one per line, comma-separated, no header; every
     /// value inside the problem's box (bounds included), else an error.
+    /// With --scenario any finite value is legal (decoding repairs it).
     #[arg(long, value_name = "X.csv")]
     pub input: PathBuf,
     /// Where to write the objectives (default: stdout).
     #[arg(long, value_name = "F.csv")]
     pub output: Option<PathBuf>,
+    /// A scenario instead of a problem: a bundled name (default, paper-run-1,
+    /// paper-run-2, paper-run-3, christmas-island, spso) or a scenario file.
+    #[arg(long, value_name = "FILE|NAME", conflicts_with = "n_var")]
+    pub scenario: Option<String>,
+    /// The UAV of the scenario to evaluate (default: the first).
+    #[arg(long, value_name = "ID", requires = "scenario")]
+    pub uav: Option<String>,
+    /// DEM file replacing the scenario's terrain (default: the environment
+    /// variable FIREPATH_DEM, else the file the scenario names).
+    #[arg(long, value_name = "PATH", requires = "scenario")]
+    pub dem: Option<PathBuf>,
+    /// Rows are waypoint paths x1,y1,z1,x2,… of the free nodes (scenario
+    /// input coordinates, z in metres above ground) instead of decision vectors.
+    #[arg(long, requires = "scenario")]
+    pub waypoints: bool,
+    /// Output format (default: csv for --problem, json for --scenario).
+    #[arg(long, value_enum)]
+    pub format: Option<Format>,
+}
+
+/// Output formats of `evaluate`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    /// Comma-separated values.
+    Csv,
+    /// A JSON array, one element per input row.
+    Json,
 }
 
 /// The problem the arguments name. Exactly one source must be given; today
@@ -45,7 +84,7 @@ fn build_problem(args: &Args) -> anyhow::Result<Box<dyn Problem + Send + Sync>> 
     match &args.problem {
         Some(name) => Ok(benchmarks::by_name(name, args.n_var)?),
         None => bail!(
-            "evaluate: no problem given; pass --problem NAME (one of {})",
+            "evaluate: no problem given; pass --problem NAME (one of {}) or --scenario FILE|NAME",
             benchmarks::names().join(", ")
         ),
     }
@@ -74,6 +113,9 @@ fn check_bounds(problem: &dyn Problem, input: &Matrix) -> anyhow::Result<()> {
 
 /// Runs the subcommand.
 pub fn run(args: Args) -> anyhow::Result<()> {
+    if let Some(name) = &args.scenario {
+        return run_scenario(&args, name);
+    }
     let problem = build_problem(&args)?;
     let width = Width {
         columns: problem.n_var(),
@@ -94,16 +136,73 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         objectives.push(out.objectives.clone());
     }
 
+    if args.format == Some(Format::Json) {
+        let rows: Vec<serde_json::Value> = objectives
+            .iter()
+            .zip(&input.lines)
+            .map(|(f, line)| serde_json::json!({ "line": line, "objectives": f }))
+            .collect();
+        let mut text = serde_json::to_string_pretty(&rows)?;
+        text.push('\n');
+        return emit(args.output.as_deref(), &text);
+    }
     match &args.output {
         Some(path) => write_matrix(path, &objectives)?,
+        None => emit(None, &format_matrix(&objectives))?,
+    }
+    Ok(())
+}
+
+/// Writes `text` to `path` atomically, or to stdout.
+fn emit(path: Option<&std::path::Path>, text: &str) -> anyhow::Result<()> {
+    match path {
+        Some(path) => outfile::write_atomic(path, text)
+            .with_context(|| format!("{}: cannot write", path.display())),
         None => {
             use std::io::Write as _;
             let mut stdout = std::io::stdout().lock();
             stdout
-                .write_all(format_matrix(&objectives).as_bytes())
+                .write_all(text.as_bytes())
                 .and_then(|()| stdout.flush())
-                .context("cannot write to stdout")?;
+                .context("cannot write to stdout")
         }
     }
-    Ok(())
+}
+
+/// `evaluate --scenario`: rows on one UAV of a scenario, reported by
+/// `uav::scenario::report`.
+fn run_scenario(args: &Args, name: &str) -> anyhow::Result<()> {
+    use uav::scenario::report::{evaluate_rows_at, to_csv, to_json, RowKind};
+    use uav::scenario::{LoadOptions, Scenario};
+
+    let mut options = LoadOptions::from_env();
+    options.dem_override = args.dem.clone();
+    let scenario = Scenario::resolve_with(name, &options)?;
+    let uav = match &args.uav {
+        Some(id) => scenario.uav(id)?,
+        None => &scenario.uavs[0],
+    };
+    let n = uav.n_nodes;
+    let why = if args.waypoints {
+        format!("x, y, z of the {n} free nodes of UAV {}", uav.id)
+    } else {
+        format!("rho, psi, phi of the {n} free nodes of UAV {}", uav.id)
+    };
+    let width = Width {
+        columns: 3 * n,
+        why,
+    };
+    let input = read_matrix(&args.input, Some(&width))?;
+    let kind = if args.waypoints {
+        RowKind::Waypoints
+    } else {
+        RowKind::DecisionVector
+    };
+    let source = input.path.display().to_string();
+    let reports = evaluate_rows_at(&scenario, uav, &input.rows, &input.lines, kind, &source)?;
+    let text = match args.format.unwrap_or(Format::Json) {
+        Format::Json => to_json(&reports) + "\n",
+        Format::Csv => to_csv(&reports),
+    };
+    emit(args.output.as_deref(), &text)
 }

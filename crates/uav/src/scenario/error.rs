@@ -9,13 +9,12 @@ use std::path::PathBuf;
 #[non_exhaustive]
 pub enum ScenarioError {
     /// The scenario file could not be read.
-    #[error("{path}: cannot read scenario file: {source}")]
+    #[error("{path}: cannot read scenario file: {error}")]
     Io {
         /// The file.
         path: PathBuf,
-        /// The OS error.
-        #[source]
-        source: std::io::Error,
+        /// The OS error (in the message, so not repeated as a source).
+        error: std::io::Error,
     },
     /// The file is not valid TOML for the scenario schema (syntax, unknown or missing field,
     /// wrong type). `message` comes from the TOML parser and names the line and the field.
@@ -72,13 +71,13 @@ pub enum ScenarioError {
         tried: String,
     },
     /// The DEM exists but could not be read or built.
-    #[error("{file}: terrain: {source}")]
+    #[error("{file}: terrain: {error}")]
     Dem {
         /// The file or bundled scenario.
         file: String,
-        /// The terrain crate's error (names the DEM file and the problem).
-        #[source]
-        source: terrain::DemError,
+        /// The terrain crate's error (names the DEM file and the problem; in the message, so
+        /// not repeated as a source).
+        error: terrain::DemError,
     },
     /// No bundled scenario has this name and no such file exists.
     #[error(

@@ -143,11 +143,25 @@ pub fn problem_for(scenario: &Scenario, uav: &UavSpec) -> Result<PathProblem, Sc
 
 /// Evaluates input rows for one UAV. Waypoint rows are converted from the scenario's input
 /// coordinates to the problem frame and encoded; a waypoint outside the map or the altitude
-/// band is an error naming the row.
+/// band is an error naming the row. Errors count rows from 1 (see [`evaluate_rows_at`] to name
+/// the input's own line numbers).
 pub fn evaluate_rows(
     scenario: &Scenario,
     uav: &UavSpec,
     rows: &[Vec<f64>],
+    kind: RowKind,
+    source_name: &str,
+) -> Result<Vec<RowReport>, ScenarioError> {
+    let lines: Vec<usize> = (1..=rows.len()).collect();
+    evaluate_rows_at(scenario, uav, rows, &lines, kind, source_name)
+}
+
+/// [`evaluate_rows`] where `lines[i]` is the input line of `rows[i]` (for error messages).
+pub fn evaluate_rows_at(
+    scenario: &Scenario,
+    uav: &UavSpec,
+    rows: &[Vec<f64>],
+    lines: &[usize],
     kind: RowKind,
     source_name: &str,
 ) -> Result<Vec<RowReport>, ScenarioError> {
@@ -160,7 +174,7 @@ pub fn evaluate_rows(
                 let nodes = waypoints_to_problem_frame(scenario, row);
                 problem.encode(&nodes).map_err(|e| ScenarioError::Input {
                     source_name: source_name.to_string(),
-                    line: i + 1,
+                    line: lines.get(i).copied().unwrap_or(i + 1),
                     what: format!("waypoint path: {e}"),
                     expected: "free nodes inside the map and the altitude band".to_string(),
                 })?
@@ -169,7 +183,7 @@ pub fn evaluate_rows(
         if x.len() != problem_n_var(&problem) {
             return Err(ScenarioError::Input {
                 source_name: source_name.to_string(),
-                line: i + 1,
+                line: lines.get(i).copied().unwrap_or(i + 1),
                 what: format!("{} values", x.len()),
                 expected: format!("{} values (3 per free node)", problem_n_var(&problem)),
             });

@@ -88,7 +88,7 @@ impl LoadOptions {
 pub(crate) fn load_file(path: &Path, options: &LoadOptions) -> Result<Scenario, ScenarioError> {
     let io = |source| ScenarioError::Io {
         path: path.to_path_buf(),
-        source,
+        error: source,
     };
     let meta = std::fs::metadata(path).map_err(io)?;
     let label = path.display().to_string();
@@ -141,7 +141,7 @@ pub(crate) fn from_text(
     }
     let file: ScenarioFile = toml::from_str(text).map_err(|e| ScenarioError::Parse {
         file: label.clone(),
-        message: e.to_string().trim_end().replace('\n', " | "),
+        message: toml_message(text, &e),
     })?;
     let v = Validator {
         label: &label,
@@ -203,6 +203,31 @@ pub(crate) fn from_text(
         optimizer,
         file,
     })
+}
+
+/// The parser's message on one line, prefixed with the line and column it points at (the
+/// multi-line caret drawing of `toml`'s `Display` is dropped).
+fn toml_message(text: &str, e: &toml::de::Error) -> String {
+    let message = e.message().trim().replace('\n', " ");
+    match e.span() {
+        Some(span) => {
+            let before = &text[..span.start.min(text.len())];
+            let line = before.matches('\n').count() + 1;
+            let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+            let column = before.len() - line_start + 1;
+            // Quote the offending line: it names the key even when the message does not.
+            let source_line: String = text[line_start..]
+                .lines()
+                .next()
+                .unwrap_or("")
+                .trim()
+                .chars()
+                .take(80)
+                .collect();
+            format!("line {line}, column {column} (`{source_line}`): {message}")
+        }
+        None => message,
+    }
 }
 
 struct Validator<'a> {
@@ -712,7 +737,7 @@ impl Validator<'_> {
         let t = &file.terrain;
         let dem_err = |source| ScenarioError::Dem {
             file: self.label.to_string(),
-            source,
+            error: source,
         };
         let (mut dem, source) = match (&t.dem, &t.synthetic, &options.dem_override) {
             (Some(_), Some(_), _) => {
@@ -792,7 +817,7 @@ impl Validator<'_> {
         }
         Dem::open(path).map_err(|source| ScenarioError::Dem {
             file: self.label.to_string(),
-            source,
+            error: source,
         })
     }
 
@@ -823,7 +848,7 @@ impl Validator<'_> {
         }
         terrain::synthetic::generate(s).map_err(|source| ScenarioError::Dem {
             file: self.label.to_string(),
-            source,
+            error: source,
         })
     }
 }

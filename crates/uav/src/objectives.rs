@@ -17,7 +17,7 @@
 //! Their dimensionless forms are made in [`crate::constraints`].
 
 use crate::config::{PlanPoint, UavParams};
-use crate::threat::{classify, point_segment_distance, ThreatContact};
+use crate::threat::{beyond_reach, classify, point_segment_distance, ThreatContact};
 use crate::wind::{heading_deviation_rad, WindMap};
 use terrain::clearance::{MaxPyramid, Point3, SegmentClearance};
 use terrain::Dem;
@@ -133,8 +133,8 @@ impl FirepathModel<'_> {
         for k in 0..=n {
             let (a, b) = (s.pts[k], s.pts[k + 1]);
             let (dx, dy, dz) = (b[0] - a[0], b[1] - a[1], b[2] - a[2]);
-            let horizontal_m = dx.hypot(dy);
-            let length_m = horizontal_m.hypot(dz);
+            let horizontal_m = (dx * dx + dy * dy).sqrt();
+            let length_m = (dx * dx + dy * dy + dz * dz).sqrt();
             let climb_rad = dz.atan2(horizontal_m);
             let wind_deviation_rad = if self.wind.is_calm() {
                 0.0
@@ -145,6 +145,17 @@ impl FirepathModel<'_> {
             let mut threat_cost_m = 0.0;
             let mut collision_depth_m = 0.0;
             for &(cx, cy, r) in self.threats {
+                if beyond_reach(
+                    cx,
+                    cy,
+                    a[0],
+                    a[1],
+                    b[0],
+                    b[1],
+                    r + u.diameter_m + u.safety_distance_m,
+                ) {
+                    continue;
+                }
                 let d = point_segment_distance(cx, cy, a[0], a[1], b[0], b[1]);
                 match classify(d, r, u.diameter_m, u.safety_distance_m) {
                     ThreatContact::Clear => {}

@@ -20,7 +20,7 @@
 //! 5·J1 + J2_fin + 10·J3 + J4.
 
 use crate::config::PlanPoint;
-use crate::threat::point_segment_distance;
+use crate::threat::{beyond_reach, point_segment_distance};
 
 /// SPSO's drone size D (cells), a constant in `MyCost.m`.
 pub const DRONE_SIZE: f64 = 1.0;
@@ -30,6 +30,8 @@ pub const DANGER_DIST: f64 = 10.0;
 pub const TURN_MAX_DEG: f64 = 45.0;
 /// SPSO's J4 climb-change threshold (degrees).
 pub const CLIMB_MAX_DEG: f64 = 45.0;
+/// tan 22°: two climb angles whose slopes are both below it differ by less than 44°.
+const GENTLE_SLOPE: f64 = 0.404;
 /// Weights b1..b4 of SPSO's cost.
 pub const WEIGHTS: [f64; 4] = [5.0, 1.0, 10.0, 1.0];
 
@@ -89,8 +91,8 @@ pub(crate) struct ParityScratch {
     pub pts: Vec<[f64; 3]>,
     /// Horizontal projection length of each segment.
     pub h: Vec<f64>,
-    /// Climb angle (degrees) of each segment with its own projection length.
-    pub climb_deg: Vec<f64>,
+    /// Δz_abs of each segment (m).
+    pub dz: Vec<f64>,
 }
 
 impl ParityModel<'_> {
@@ -129,14 +131,13 @@ impl ParityModel<'_> {
         let mut t = SpsoTerms::default();
         // J1 and per-segment projections / own climb angles.
         s.h.clear();
-        s.climb_deg.clear();
+        s.dz.clear();
         for k in 0..n_seg {
             let (a, b) = (pts[k], pts[k + 1]);
             let (dx, dy, dz) = (b[0] - a[0], b[1] - a[1], b[2] - a[2]);
             t.j1 += (dx * dx + dy * dy + dz * dz).sqrt();
-            let h = (dx * dx + dy * dy).sqrt();
-            s.h.push(h);
-            s.climb_deg.push(atan2d(dz, h));
+            s.h.push((dx * dx + dy * dy).sqrt());
+            s.dz.push(dz);
         }
         // J2: threats outer, segments inner, as MyCost.m sums them.
         let mut j2_inf = false;
@@ -145,6 +146,10 @@ impl ParityModel<'_> {
             let near = r + DRONE_SIZE;
             for k in 0..n_seg {
                 let (a, b) = (pts[k], pts[k + 1]);
+                // The box test only skips pairs that are certainly farther than R + D + S.
+                if beyond_reach(cx, cy, a[0], a[1], b[0], b[1], far) {
+                    continue;
+                }
                 let d = point_segment_distance(cx, cy, a[0], a[1], b[0], b[1]);
                 if d > far {
                 } else if d < near {
@@ -180,20 +185,15 @@ impl ParityModel<'_> {
                     t.j4 += turn.abs();
                 }
             }
-            // Climb angles: own Δz_abs, borrowed projection length.
-            let climb1 = if k1 == i - 1 {
-                s.climb_deg[i - 1]
-            } else {
-                atan2d(pts[i][2] - pts[i - 1][2], s.h[k1])
-            };
-            let climb2 = if k2 == i {
-                s.climb_deg[i]
-            } else {
-                atan2d(pts[i + 1][2] - pts[i][2], s.h[k2])
-            };
-            let change = (climb2 - climb1).abs();
-            if change > CLIMB_MAX_DEG {
-                t.j4 += change;
+            // Climb angles: own Δz_abs, borrowed projection length. Two slopes of at most
+            // tan 22° cannot differ by more than 45°, so their atan2 is skipped.
+            let (dz1, h1) = (s.dz[i - 1], s.h[k1]);
+            let (dz2, h2) = (s.dz[i], s.h[k2]);
+            if dz1.abs() > GENTLE_SLOPE * h1 || dz2.abs() > GENTLE_SLOPE * h2 {
+                let change = (atan2d(dz2, h2) - atan2d(dz1, h1)).abs();
+                if change > CLIMB_MAX_DEG {
+                    t.j4 += change;
+                }
             }
         }
         let [b1, b2, b3, b4] = WEIGHTS;

@@ -16,7 +16,7 @@ pub fn point_segment_distance(px: f64, py: f64, ax: f64, ay: f64, bx: f64, by: f
     let (apx, apy) = (px - ax, py - ay);
     let len2 = abx * abx + aby * aby;
     if len2 == 0.0 {
-        return apx.hypot(apy);
+        return (apx * apx + apy * apy).sqrt();
     }
     let (bpx, bpy) = (px - bx, py - by);
     // Foot on the segment ⇔ both end angles are non-obtuse.
@@ -25,8 +25,19 @@ pub fn point_segment_distance(px: f64, py: f64, ax: f64, ay: f64, bx: f64, by: f
     if at_a >= 0.0 && at_b >= 0.0 {
         (abx * apy - aby * apx).abs() / len2.sqrt()
     } else {
-        apx.hypot(apy).min(bpx.hypot(bpy))
+        (apx * apx + apy * apy).min(bpx * bpx + bpy * bpy).sqrt()
     }
+}
+
+/// True when `(px, py)` is certainly farther than `reach` from the segment `a–b`: it lies more
+/// than `reach` outside the segment's bounding box along x or y. A cheap exact pre-test that
+/// lets most (segment, threat) pairs skip [`point_segment_distance`].
+#[inline]
+pub fn beyond_reach(px: f64, py: f64, ax: f64, ay: f64, bx: f64, by: f64, reach: f64) -> bool {
+    px + reach < ax.min(bx)
+        || px - reach > ax.max(bx)
+        || py + reach < ay.min(by)
+        || py - reach > ay.max(by)
 }
 
 /// What one (segment, threat) pair contributes.

@@ -76,14 +76,21 @@ pub fn wrap_pi(a: f64) -> f64 {
 /// ```
 #[inline]
 pub fn heading_deviation_rad(px_m: f64, py_m: f64, w: WindVector, airspeed_mps: f64) -> f64 {
-    let len = px_m.hypot(py_m);
+    let len = (px_m * px_m + py_m * py_m).sqrt();
     if len == 0.0 {
         return 0.0;
     }
     let t_s = len / airspeed_mps;
     let ax = px_m + w.east_mps * t_s;
     let ay = py_m + w.north_mps * t_s;
-    wrap_pi(ay.atan2(ax) - py_m.atan2(px_m))
+    // The signed angle from p to a in one atan2: atan2(p × a, p · a) ∈ [−π, π]; −π is the same
+    // direction as π, reported as π to stay in (−π, π].
+    let d = (px_m * ay - py_m * ax).atan2(px_m * ax + py_m * ay);
+    if d == -PI {
+        PI
+    } else {
+        d
+    }
 }
 
 #[cfg(test)]

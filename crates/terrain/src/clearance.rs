@@ -8,12 +8,13 @@
 //! sample, AGL = z(t) − h(t) with h bilinear ([`Dem::sample_bilinear`]) and
 //! `deficit_sum_m = Σ max(0, required_m − AGL)`.
 //!
-//! **Pyramid.** [`MaxPyramid`] holds per-block maxima for blocks of 4, 8, 16, … cells (each
+//! **Pyramid.** [`MaxPyramid`] holds per-block maxima for blocks of 2, 4, 8, … cells (each
 //! level the 2×2 maximum of the previous one), a NoData cell making its blocks +∞ so they are
 //! never skipped. The fast method bisects the sample index range: for a run of samples it takes
-//! the cell rectangle around the run's end points, widened by 2 cells (1 for the bilinear
-//! footprint, 1 of slack for rounding), bounds the terrain by the ≤ 4 blocks of the smallest
-//! level that cover it, and skips the run when `min(z) − bound > required_m + 1e-6`; otherwise
+//! the cells the bilinear footprints of the run can touch (the 2 × 2 neighbours of every
+//! position between its end points, with 10⁻⁶ cell of slack for rounding), bounds the terrain
+//! by the ≤ 3 × 3 blocks of the finest level whose side is at least half the rectangle's, and
+//! skips the run when `min(z) − bound > required_m + 1e-6`; otherwise
 //! it halves the run, down to a few samples evaluated exactly. The samples evaluated are the
 //! naive method's samples (same formula), visited in the same order, so the deficit sum is
 //! bit-identical and any NoData error is the same one. Skipped samples have AGL above the
@@ -134,23 +135,23 @@ pub fn segment_clearance_naive(
 }
 
 /// Smallest block side of the pyramid (cells).
-const BASE_BLOCK: usize = 4;
+const BASE_BLOCK: usize = 2;
 /// Runs of at most this many samples are evaluated exactly instead of being split again.
 const LEAF_SAMPLES: usize = 4;
 /// Safety margin (m) for rounding in the bilinear bound and in z(t).
 const SKIP_MARGIN_M: f64 = 1e-6;
 
-/// Per-block maximum heights of a DEM at several block sizes (4, 8, 16, … cells).
+/// Per-block maximum heights of a DEM at several block sizes (2, 4, 8, … cells).
 #[derive(Debug, Clone)]
 pub struct MaxPyramid {
     rows: usize,
     cols: usize,
-    /// `levels[k]`: block side `4·2^k`, row-major `(block rows, block cols, maxima)`.
+    /// `levels[k]`: block side `2·2^k`, row-major `(block rows, block cols, maxima)`.
     levels: Vec<(usize, usize, Vec<f32>)>,
 }
 
 impl MaxPyramid {
-    /// Builds the pyramid of `dem` (O(cells) time, about cells/12 floats of memory).
+    /// Builds the pyramid of `dem` (O(cells) time, about cells/3 floats of memory).
     pub fn new(dem: &Dem) -> Self {
         let (rows, cols) = (dem.rows(), dem.cols());
         let h = dem.heights();
@@ -204,12 +205,12 @@ impl MaxPyramid {
     }
 
     /// An upper bound of the heights in cell rows `r0..=r1`, columns `c0..=c1` (clamped to the
-    /// raster): the maximum of at most four blocks of the smallest level that covers it.
-    /// `+∞` when a NoData cell may be inside.
+    /// raster): the maximum of at most 3 × 3 blocks of the finest level whose side is at least
+    /// half the rectangle's longer side. `+∞` when a NoData cell may be inside.
     pub fn max_in(&self, r0: usize, r1: usize, c0: usize, c1: usize) -> f32 {
         let (r1, c1) = (r1.min(self.rows - 1), c1.min(self.cols - 1));
         let (r0, c0) = (r0.min(r1), c0.min(c1));
-        let need = (r1 - r0 + 1).max(c1 - c0 + 1);
+        let need = (r1 - r0 + 1).max(c1 - c0 + 1).div_ceil(2);
         let mut k = 0;
         while BASE_BLOCK << k < need && k + 1 < self.levels.len() {
             k += 1;
@@ -286,13 +287,19 @@ struct Walk<'a> {
 
 impl Walk<'_> {
     /// Raster cell (row from north, col) index range, clamped, of a model-frame x or y.
+    /// Cells (rows from north, cols) that the bilinear samples of a run from `p` to `q` can
+    /// touch: the 2 × 2 neighbours of every position between them, with 10⁻⁶ cell of slack for
+    /// rounding in the sample positions; clamped like [`Dem::sample_bilinear`].
     fn cell_range(&self, p: Point3, q: Point3) -> (usize, usize, usize, usize) {
+        const SLACK: f64 = 1e-6;
         let dem = self.dem;
         let (rows, cols) = (dem.rows() as f64, dem.cols() as f64);
-        let cx = |x: f64| (x / dem.cell_width_m()).floor();
-        let ry = |y: f64| (rows - y / dem.cell_height_m()).floor();
-        let (c_lo, c_hi) = (cx(p.x_m.min(q.x_m)) - 2.0, cx(p.x_m.max(q.x_m)) + 2.0);
-        let (r_lo, r_hi) = (ry(p.y_m.max(q.y_m)) - 2.0, ry(p.y_m.min(q.y_m)) + 2.0);
+        let fc = |x: f64| x / dem.cell_width_m() - 0.5;
+        let fr = |y: f64| rows - y / dem.cell_height_m() - 0.5;
+        let c_lo = (fc(p.x_m.min(q.x_m)) - SLACK).floor();
+        let c_hi = (fc(p.x_m.max(q.x_m)) + SLACK).floor() + 1.0;
+        let r_lo = (fr(p.y_m.max(q.y_m)) - SLACK).floor();
+        let r_hi = (fr(p.y_m.min(q.y_m)) + SLACK).floor() + 1.0;
         let clamp_c = |v: f64| v.clamp(0.0, cols - 1.0) as usize;
         let clamp_r = |v: f64| v.clamp(0.0, rows - 1.0) as usize;
         (clamp_r(r_lo), clamp_r(r_hi), clamp_c(c_lo), clamp_c(c_hi))
@@ -370,8 +377,8 @@ mod tests {
         })
         .unwrap();
         let pyr = MaxPyramid::new(&dem);
-        // 4, 8, 16, 32, 64, 128 → 70 columns need blocks up to 128 (one block wide).
-        assert_eq!(pyr.levels(), 6);
+        // 2, 4, …, 128 → 70 columns need blocks up to 128 (one block wide).
+        assert_eq!(pyr.levels(), 7);
         for (r0, r1, c0, c1) in [
             (0, 0, 0, 0),
             (3, 9, 10, 40),

@@ -79,11 +79,11 @@ pub(crate) fn wfg(points: &[f64], m: usize, r: &[f64], base: Base) -> f64 {
     let mut order: Vec<&[f64]> = points.chunks_exact(m).collect();
     order.sort_unstable_by(|a, b| b[last].total_cmp(&a[last]));
     let sub_r = &r[..last];
-    // Only the cheap 2-D/3-D sweeps take the raw limit set: they skip a
-    // dominated point in O(log n). WFG levels need a non-dominated set, and
-    // the 4-D sweep would spend a whole contribution scan on each dominated
-    // point, so those get the filtered set.
-    let filter_below = !matches!((last, base), (2, _) | (3, Base::Sweep));
+    // The sweeps take the raw limit set: they skip a dominated point in
+    // O(log n) (2-D, 3-D) or one linear scan (4-D), which measured ~20 %
+    // faster at M = 5 than filtering first. WFG levels need a non-dominated
+    // set.
+    let filter_below = !matches!((last, base), (2, _) | (3 | 4, Base::Sweep));
     let mut limit: Vec<f64> = Vec::with_capacity(n * last);
     let mut volume = 0.0;
     for (k, p) in order.iter().enumerate() {

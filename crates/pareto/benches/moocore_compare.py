@@ -58,7 +58,8 @@ print(f"# moocore {moocore.__version__}, numpy {np.__version__}", file=sys.stder
 
 
 def run(cmd, **kw):
-    print("+", " ".join(str(c) for c in cmd), file=sys.stderr)
+    shown = ["<moocore timer>" if "\n" in str(c) else str(c) for c in cmd]
+    print("+", " ".join(shown), file=sys.stderr)
     return subprocess.run(cmd, check=True, text=True, **kw)
 
 
@@ -85,6 +86,8 @@ def main():
         theirs = parse(theirs_out.stdout)
 
     print()
+    print(f"firepath: `indicator_timing time DIR` (release); moocore: moocore.hypervolume(points, ref=r) / moocore.igd(front, ref=reference)")
+    print(f"both: median of 5 batches of >= 0.2 s each, same CSV files, same process order; ratio < 1 means firepath is faster")
     print(f"{'case':<18} {'firepath':>12} {'moocore':>12} {'ratio fp/mc':>12}  {'firepath value':>22} {'moocore value':>22} {'rel diff':>9}")
     for name, (t_ours, v_ours) in ours.items():
         t_theirs, v_theirs = theirs[name]

@@ -11,7 +11,7 @@
 //! `Some(NaN)`) on invalid input and a checked `try_*` form that returns the
 //! [`IndicatorError`] saying why. Neither panics. Values at the edges:
 //!
-//! | indicator | empty A | empty Z | |A| < 2 |
+//! | indicator | empty A | empty Z | fewer than 2 points |
 //! |---|---|---|---|
 //! | IGD, IGD+ | `+∞` | error (mean over Z) | — |
 //! | GD, GD_p2, GD+ | error (mean over A) | `+∞` | — |

@@ -12,7 +12,8 @@ use moo::algorithms::operators::chaotic::{
 use moo::algorithms::operators::de::{de_rand_1_bin, f_schedule, pick_partners, F_END, F_START};
 use moo::algorithms::operators::levy::{mantegna_sigma, Levy};
 use moo::algorithms::pvde_mojs::{
-    takes_trial, ArchiveCrowding, DeMode, Leader, PvdeMojs, PvdeMojsParams, TimeControlMode,
+    takes_trial, ArchiveCrowding, BoundaryMode, DeMode, Leader, PvdeMojs, PvdeMojsParams,
+    TimeControlMode,
 };
 use moo::executor::evaluate_batch;
 use moo::observer::{Observer, Progress};
@@ -672,27 +673,23 @@ fn every_algorithm_is_bit_identical_for_one_and_four_threads() {
             .unwrap()
         });
     }
-    for (de_mode, leader, time_control) in [
+    use BoundaryMode::{Clamp, Periodic};
+    use TimeControlMode::{PerIndividual, PerIteration};
+    for (de_mode, leader, time_control, boundary) in [
         (
             DeMode::ReplaceActive,
             Leader::WeightedSum,
-            TimeControlMode::PerIteration,
+            PerIteration,
+            Periodic,
         ),
-        (
-            DeMode::AfterActive,
-            Leader::Grid,
-            TimeControlMode::PerIndividual,
-        ),
+        (DeMode::AfterActive, Leader::Grid, PerIndividual, Clamp),
         (
             DeMode::Both,
             Leader::CrowdingTournament,
-            TimeControlMode::PerIteration,
+            PerIteration,
+            Periodic,
         ),
-        (
-            DeMode::Off,
-            Leader::WeightedSum,
-            TimeControlMode::PerIndividual,
-        ),
+        (DeMode::Off, Leader::WeightedSum, PerIndividual, Periodic),
     ] {
         assert_thread_invariant(&constrained, &|| {
             PvdeMojs::new(PvdeMojsParams {
@@ -701,6 +698,7 @@ fn every_algorithm_is_bit_identical_for_one_and_four_threads() {
                 de_mode,
                 leader,
                 time_control,
+                boundary,
                 ..Default::default()
             })
             .unwrap()

@@ -73,6 +73,18 @@
 //! algorithm declares 2N per iteration so that an evaluation budget fixes a
 //! T that can never overrun it.
 //!
+//! Extension outside the paper: [`BoundaryMode::Clamp`] replaces the periodic
+//! wrap. The wrap is the normative rule and stays the default, but it sends
+//! every overshoot past a bound to the far side of the box, which cripples
+//! the search when the optimum lies on a bound (ZDT: `x_2..n = 0`); see
+//! `tests/zdt1_quality.rs` for the measured effect.
+//!
+//! Known weakness of the normative selection (reported, not changed): the
+//! archive-referenced `H` is ∞ for every point outside the archive's
+//! objective range, dominated points included, so most targets of a
+//! population that lags behind the archive hold `H = ∞` and can only be
+//! replaced by a trial that dominates them.
+//!
 //! Not implemented (they do not change results, §3.4.7): the paper's batch
 //! size (Eq. 15) and CPU-load delay controller (Eq. 16). Lévy flights and
 //! opposition jumps are off in PVDE-MOJS (decision 15) and not offered here.
@@ -82,7 +94,7 @@ use rand::Rng;
 use crate::algorithm::{Algorithm, Context};
 use crate::algorithms::grid::{Grid, GridRule};
 use crate::algorithms::jellyfish::{invalid, mean_position, time_control};
-use crate::algorithms::operators::boundary::periodic_wrap;
+use crate::algorithms::operators::boundary::{clamp, periodic_wrap};
 use crate::algorithms::operators::chaotic::LogisticSequence;
 use crate::algorithms::operators::de::{de_rand_1_bin, f_schedule, pick_partners};
 use crate::archive::{Archive, Truncation};
@@ -133,6 +145,18 @@ pub enum TimeControlMode {
     PerIndividual,
 }
 
+/// How candidates are brought back into the box.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum BoundaryMode {
+    /// Periodic wrap (JS Eq. 19; the paper's Eq. 17 as read in §3.2) — the
+    /// normative rule.
+    #[default]
+    Periodic,
+    /// Clamp to the box (an ablation outside the paper, for problems whose
+    /// optimum lies on a bound, e.g. ZDT).
+    Clamp,
+}
+
 /// Parameters of [`PvdeMojs`] (`algorithms.md` §3.3 table).
 #[derive(Debug, Clone, PartialEq)]
 pub struct PvdeMojsParams {
@@ -170,6 +194,8 @@ pub struct PvdeMojsParams {
     pub init_resample_cap: Option<usize>,
     /// Per-iteration or per-individual time control.
     pub time_control: TimeControlMode,
+    /// Boundary handling of every candidate.
+    pub boundary: BoundaryMode,
 }
 
 impl Default for PvdeMojsParams {
@@ -192,6 +218,7 @@ impl Default for PvdeMojsParams {
             penalty: 100.0,
             init_resample_cap: None,
             time_control: TimeControlMode::PerIteration,
+            boundary: BoundaryMode::Periodic,
         }
     }
 }
@@ -703,7 +730,10 @@ impl PvdeMojs {
         }
         let mut boundary = ctx.streams.stream(t64, who, Purpose::Boundary);
         for y in &mut out[start..] {
-            periodic_wrap(y, bounds, &mut boundary);
+            match p.boundary {
+                BoundaryMode::Periodic => periodic_wrap(y, bounds, &mut boundary),
+                BoundaryMode::Clamp => clamp(y, bounds, &mut boundary),
+            }
         }
         out.len() - start
     }
@@ -855,6 +885,7 @@ impl Algorithm for PvdeMojs {
             ("penalty".into(), p.penalty.to_string()),
             ("init_resample_cap".into(), p.resample_cap().to_string()),
             ("time_control".into(), format!("{:?}", p.time_control)),
+            ("boundary".into(), format!("{:?}", p.boundary)),
             ("archive_truncation".into(), "iterative crowding".into()),
             (
                 "initial_replacements".into(),

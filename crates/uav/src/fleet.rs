@@ -93,6 +93,67 @@ pub fn uav_seed(run_seed: u64, index: usize) -> u64 {
     splitmix64(splitmix64(run_seed) ^ (index as u64).wrapping_add(1))
 }
 
+/// The optimizer a scenario's `[optimizer]` settings name, sized by its `population`
+/// (`algorithms.md`): `pvde-mojs` (weighted-sum leader with the scenario's weights `b` in the
+/// firepath model), `mojs` (Chou & Truong as published), `mojs-tuned` (the paper's tuned
+/// baseline), `mopso`, `nsga2`, and `js` (single objective: plan with
+/// [`FleetOptions::scalar`], as [`FleetOptions::from_scenario`] does). Every other parameter
+/// is the algorithm's default.
+///
+/// ```
+/// use uav::fleet::algorithm_for;
+/// use uav::scenario::{LoadOptions, Scenario};
+/// let s = Scenario::bundled_with("default", &LoadOptions::default()).unwrap();
+/// let a = algorithm_for(&s).unwrap();
+/// assert_eq!(a.name(), "pvde-mojs");
+/// assert_eq!(a.population_size(), 100);
+/// ```
+pub fn algorithm_for(scenario: &Scenario) -> Result<Box<dyn Algorithm>, MooError> {
+    use moo::algorithms::{jellyfish, mojs, mopso, nsga2, pvde_mojs};
+    let settings = &scenario.optimizer;
+    let n = settings.population;
+    Ok(match settings.algorithm.as_str() {
+        "pvde-mojs" => Box::new(pvde_mojs::PvdeMojs::new(pvde_mojs::PvdeMojsParams {
+            population_size: n,
+            weights: match scenario.cost_model {
+                CostModel::Firepath => Some(scenario.weights.b.to_vec()),
+                CostModel::SpsoParity => Some(crate::spso_parity::WEIGHTS.to_vec()),
+            },
+            ..pvde_mojs::PvdeMojsParams::default()
+        })?),
+        "mojs" => Box::new(mojs::Mojs::new(mojs::MojsParams {
+            population_size: n,
+            ..mojs::MojsParams::untuned()
+        })?),
+        "mojs-tuned" => Box::new(mojs::Mojs::new(mojs::MojsParams {
+            population_size: n,
+            ..mojs::MojsParams::tuned()
+        })?),
+        "mopso" => Box::new(mopso::Mopso::new(mopso::MopsoParams {
+            swarm_size: n,
+            ..mopso::MopsoParams::default()
+        })),
+        "nsga2" => Box::new(nsga2::Nsga2::new(nsga2::Nsga2Params {
+            population_size: n,
+            ..nsga2::Nsga2Params::default()
+        })),
+        "js" => Box::new(jellyfish::JellyfishSearch::new(
+            jellyfish::JellyfishParams {
+                population_size: n,
+                ..jellyfish::JellyfishParams::default()
+            },
+        )?),
+        other => {
+            return Err(MooError::InvalidParameter {
+                algorithm: other.to_string(),
+                name: "algorithm".into(),
+                value: other.to_string(),
+                expected: format!("one of {}", crate::scenario::KNOWN_ALGORITHMS.join(", ")),
+            })
+        }
+    })
+}
+
 /// The plan of one UAV.
 #[derive(Debug, Clone)]
 pub struct UavPlan {

@@ -243,3 +243,46 @@ fn observers_see_every_uav_run_and_scalar_mode_works() {
         assert_eq!(u.evaluation.objectives.len(), 5);
     }
 }
+
+#[test]
+fn every_scenario_algorithm_plans_the_default_fleet() {
+    let mut s = default_scenario();
+    s.optimizer.population = 10;
+    for (name, engine_name) in [
+        ("pvde-mojs", "pvde-mojs"),
+        ("mojs", "mojs"),
+        ("mojs-tuned", "mojs-tuned"),
+        ("mopso", "mopso"),
+        ("nsga2", "nsga2"),
+        ("js", "jellyfish-search"),
+    ] {
+        s.optimizer.algorithm = name.to_string();
+        let options = FleetOptions {
+            termination: Termination::MaxIterations(2),
+            threads: Some(1),
+            ..FleetOptions::from_scenario(&s)
+        };
+        assert_eq!(options.scalar, name == "js");
+        let p = plan_fleet(
+            &s,
+            |_, _| uav::fleet::algorithm_for(&s),
+            choose_by_rule(DecisionRule::Weighted),
+            &options,
+            &mut [],
+        )
+        .unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!(p.uavs.len(), 2, "{name}");
+        for u in &p.uavs {
+            assert_eq!(u.run.algorithm, engine_name);
+            assert_eq!(u.run.iterations, 2, "{name}");
+            assert_eq!(u.path.points.len(), 14);
+        }
+        let pair = &p.pairs[0];
+        let seen = &p.uavs[1].evaluation.separations[0];
+        assert!(
+            (pair.min_distance - seen.min_distance).abs() < 1e-9,
+            "{name}"
+        );
+        assert!(pair.min_distance.is_finite() && pair.min_distance >= 0.0);
+    }
+}

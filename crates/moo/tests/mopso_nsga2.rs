@@ -50,6 +50,26 @@ fn grid_linspace_edge_rule_on_hand_made_points() {
 }
 
 #[test]
+fn grid_inflation_widens_the_box_and_moves_extremes_inwards() {
+    let pts = [[0.0, 0.0], [0.15, 0.55], [1.0, 1.0]];
+    let plain = Grid::build(&pts, 6, GridRule::Floor).unwrap();
+    let wide = Grid::build_inflated(&pts, 6, GridRule::Floor, 0.1).unwrap();
+    assert_eq!(wide.lower(), &[-0.1, -0.1]);
+    assert_eq!(wide.upper(), &[1.1, 1.1]);
+    // w = 0.2: 0 → 0, 0.15 → 1, 1 → 5 (inside, not clamped)
+    assert_eq!(plain.cell_of(1)[0], 0);
+    assert_eq!(wide.cell_of(1)[0], 1);
+    assert_eq!(wide.cell_of(2), &[5, 5]);
+    assert_eq!(wide.cell_of(1)[1], 3);
+    assert!(Grid::build_inflated(&pts, 6, GridRule::Floor, -0.1).is_err());
+    assert!(Grid::build_inflated(&pts, 6, GridRule::Floor, f64::NAN).is_err());
+    // zero inflation is the plain grid
+    let zero = Grid::build_inflated(&pts, 6, GridRule::LinspaceEdges, 0.0).unwrap();
+    let lin = Grid::build(&pts, 6, GridRule::LinspaceEdges).unwrap();
+    assert!((0..3).all(|i| zero.cell_of(i) == lin.cell_of(i)));
+}
+
+#[test]
 fn grid_never_allocates_ndiv_to_the_m() {
     // 5 objectives × 1000 divisions would be 10^15 dense cells.
     let pts: Vec<Vec<f64>> = (0..50)
@@ -631,6 +651,11 @@ fn bad_parameters_are_typed_errors() {
         ..MopsoParams::default()
     }));
     assert!(e.to_string().contains("ndiv"), "{e}");
+    let e = err(run_m(MopsoParams {
+        grid_inflation: -1.0,
+        ..MopsoParams::default()
+    }));
+    assert!(e.to_string().contains("grid_inflation"), "{e}");
     let e = err(run_n(Nsga2Params {
         crossover_probability: 1.5,
         ..Nsga2Params::default()

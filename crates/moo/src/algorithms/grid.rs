@@ -22,6 +22,10 @@
 //!   cell 0, so the two rules differ only for points exactly on an interior
 //!   edge (Floor puts them in the upper cell, LinspaceEdges in the lower).
 //!
+//! Yarpiz's MOPSO widens the grid's box by 10 % of the range on each side
+//! before dividing it; [`Grid::build_inflated`] offers that (the spec lists
+//! it as an option; MOPSO's default is no inflation, as in PlatEMO).
+//!
 //! Cells are identified by their coordinate tuple through a hash map, so only
 //! occupied cells exist: memory is `O(|A|·M)`, never `ndiv^M`. Cells are
 //! numbered in order of first appearance (by member index), which makes every
@@ -107,6 +111,29 @@ impl Grid {
         ndiv: usize,
         rule: GridRule,
     ) -> Result<Self, MooError> {
+        Self::build_inflated(points, ndiv, rule, 0.0)
+    }
+
+    /// As [`Grid::build`], with the grid's box widened by `inflation` times
+    /// the range on each side of every objective (Yarpiz's MOPSO uses 0.1),
+    /// so the extreme members are not pinned to the outermost cells.
+    /// `inflation` must be finite and ≥ 0; 0 is [`Grid::build`].
+    ///
+    /// ```
+    /// use moo::algorithms::grid::{Grid, GridRule};
+    /// let pts = [[0.0], [0.15], [1.0]];
+    /// let plain = Grid::build(&pts, 6, GridRule::Floor).unwrap();
+    /// let wide = Grid::build_inflated(&pts, 6, GridRule::Floor, 0.1).unwrap();
+    /// assert_eq!(plain.cell_of(1), &[0]); // 0.15 / (1/6) = 0.9
+    /// assert_eq!(wide.cell_of(1), &[1]); // (0.15 + 0.1) / 0.2 = 1.25
+    /// assert_eq!(wide.lower(), &[-0.1]);
+    /// ```
+    pub fn build_inflated<P: AsRef<[f64]>>(
+        points: &[P],
+        ndiv: usize,
+        rule: GridRule,
+        inflation: f64,
+    ) -> Result<Self, MooError> {
         let invalid = |name: &str, value: String, expected: &str| MooError::InvalidParameter {
             algorithm: "grid".into(),
             name: name.into(),
@@ -115,6 +142,13 @@ impl Grid {
         };
         if ndiv == 0 {
             return Err(invalid("ndiv", "0".into(), "at least 1 division"));
+        }
+        if !(inflation.is_finite() && inflation >= 0.0) {
+            return Err(invalid(
+                "inflation",
+                inflation.to_string(),
+                "a finite fraction of the range >= 0",
+            ));
         }
         let n_obj = points.first().map_or(0, |p| p.as_ref().len());
         let mut lower = vec![f64::INFINITY; n_obj];
@@ -138,6 +172,13 @@ impl Grid {
                 }
                 lower[m] = lower[m].min(v);
                 upper[m] = upper[m].max(v);
+            }
+        }
+        if inflation > 0.0 {
+            for (lo, hi) in lower.iter_mut().zip(upper.iter_mut()) {
+                let margin = inflation * (*hi - *lo);
+                *lo -= margin;
+                *hi += margin;
             }
         }
         let edges: Vec<Vec<f64>> = match rule {
@@ -196,12 +237,14 @@ impl Grid {
         self.rule
     }
 
-    /// Per-objective minimum of the points (the grid's lower corner).
+    /// The grid's lower corner: per-objective minimum of the points, minus
+    /// the inflation margin.
     pub fn lower(&self) -> &[f64] {
         &self.lower
     }
 
-    /// Per-objective maximum of the points (the grid's upper corner).
+    /// The grid's upper corner: per-objective maximum of the points, plus
+    /// the inflation margin.
     pub fn upper(&self) -> &[f64] {
         &self.upper
     }

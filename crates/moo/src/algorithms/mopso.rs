@@ -34,8 +34,8 @@
 //! Coello's N = 100, repository 100, 30 divisions and r_mut = 0.5;
 //! [`MopsoParams::coello2004`] gives Coello's W = 0.4, c1 = c2 = 1. The grid
 //! is rebuilt every iteration from the repository (the spec treats this as
-//! equivalent to PAES's re-grid-on-escape; Yarpiz's 10 % inflation is not
-//! applied). With M = 5 and 30 divisions nearly every member has its own
+//! equivalent to PAES's re-grid-on-escape; Yarpiz's 10 % inflation is
+//! available as [`MopsoParams::grid_inflation`], off by default). With M = 5 and 30 divisions nearly every member has its own
 //! cell and the roulette degenerates to uniform; `ndiv = 10` (PlatEMO's
 //! default) is the sensitivity setting the spec asks to report for the UAV
 //! problem.
@@ -85,6 +85,9 @@ pub struct MopsoParams {
     pub ndiv: usize,
     /// Cell index rule of the grid ([`GridRule::Floor`] is MOPSO's).
     pub grid_rule: GridRule,
+    /// Widening of the grid's box by this fraction of the range on each
+    /// side (0 = PlatEMO/Coello; Yarpiz uses 0.1). Finite, ≥ 0.
+    pub grid_inflation: f64,
     /// Inertia weight W (finite, ≥ 0).
     pub inertia: f64,
     /// Cognitive coefficient c1 (finite, ≥ 0).
@@ -108,6 +111,7 @@ impl Default for MopsoParams {
             repository_size: 100,
             ndiv: 30,
             grid_rule: GridRule::Floor,
+            grid_inflation: 0.0,
             inertia: 0.6,
             c1: 1.2,
             c2: 1.2,
@@ -150,7 +154,12 @@ impl MopsoParams {
         if self.ndiv == 0 {
             return Err(invalid("ndiv", "0".into(), "at least 1 division"));
         }
-        for (name, v) in [("inertia", self.inertia), ("c1", self.c1), ("c2", self.c2)] {
+        for (name, v) in [
+            ("inertia", self.inertia),
+            ("c1", self.c1),
+            ("c2", self.c2),
+            ("grid_inflation", self.grid_inflation),
+        ] {
             if !(v.is_finite() && v >= 0.0) {
                 return Err(invalid(name, v.to_string(), "a finite number >= 0"));
             }
@@ -261,6 +270,11 @@ impl Mopso {
         &self.repository
     }
 
+    fn build_grid(&self, members: &[Solution]) -> Result<Grid, MooError> {
+        let p = &self.params;
+        Grid::build_inflated(members, p.ndiv, p.grid_rule, p.grid_inflation)
+    }
+
     /// `REP ← ND_c(REP ∪ candidates)`, then grid deletion down to the
     /// capacity; rebuilds the grid for the next leader roulette.
     fn update_repository(&mut self, candidates: &[Solution], ctx: &Context<'_>, iteration: u64) {
@@ -271,8 +285,9 @@ impl Mopso {
         merged.insert_all(std::mem::take(&mut self.repository));
         merged.insert_all(candidates.iter().cloned());
         let mut members = merged.into_members();
-        let mut grid = Grid::build(&members, self.params.ndiv, self.params.grid_rule)
-            .expect("solutions hold finite objectives of one length");
+        let mut grid = self
+            .build_grid(&members)
+            .expect("validated ndiv and inflation; solutions hold finite objectives of one length");
         if members.len() > self.params.repository_size {
             let mut rng = ctx.streams.population(iteration, Purpose::Archive);
             let removed = grid.prune_most_crowded(self.params.repository_size, &mut rng);
@@ -282,8 +297,9 @@ impl Mopso {
             }
             let mut flags = keep.into_iter();
             members.retain(|_| flags.next().unwrap_or(true));
-            grid = Grid::build(&members, self.params.ndiv, self.params.grid_rule)
-                .expect("solutions hold finite objectives of one length");
+            grid = self
+                .build_grid(&members)
+                .expect("validated ndiv and inflation; solutions hold finite objectives of one length");
         }
         self.repository = members;
         self.grid = Some(grid);
@@ -413,6 +429,7 @@ impl Algorithm for Mopso {
             ("repository_size".into(), p.repository_size.to_string()),
             ("ndiv".into(), p.ndiv.to_string()),
             ("grid_rule".into(), format!("{:?}", p.grid_rule)),
+            ("grid_inflation".into(), p.grid_inflation.to_string()),
             ("inertia".into(), p.inertia.to_string()),
             ("c1".into(), p.c1.to_string()),
             ("c2".into(), p.c2.to_string()),

@@ -37,6 +37,24 @@ fn set_and_reference(max_n: usize) -> impl Strategy<Value = (Vec<Vec<f64>>, Vec<
     })
 }
 
+/// A set, the same set with up to 10 rows repeated and everything shuffled,
+/// and a reference point.
+fn shuffled_with_duplicates() -> impl Strategy<Value = (Vec<Vec<f64>>, Vec<Vec<f64>>, Vec<f64>)> {
+    (
+        set_and_reference(40),
+        prop::collection::vec(any::<prop::sample::Index>(), 0..10),
+    )
+        .prop_flat_map(|((points, r), picks)| {
+            let mut more = points.clone();
+            if !points.is_empty() {
+                for pick in &picks {
+                    more.push(points[pick.index(points.len())].clone());
+                }
+            }
+            (Just(points), Just(more).prop_shuffle(), Just(r))
+        })
+}
+
 fn strictly_dominates(p: &[f64], r: &[f64]) -> bool {
     p.iter().zip(r).all(|(a, b)| a < b)
 }
@@ -146,27 +164,8 @@ proptest! {
     }
 
     #[test]
-    fn invariant_to_order_and_duplicates(
-        (points, r) in set_and_reference(40),
-        picks in prop::collection::vec(any::<prop::sample::Index>(), 0..10),
-        shuffle_seed in any::<u64>(),
-    ) {
-        let hv = hypervolume(&points, &r);
-        let mut shuffled = points.clone();
-        if !shuffled.is_empty() {
-            for pick in &picks {
-                shuffled.push(points[pick.index(points.len())].clone());
-            }
-        }
-        // deterministic Fisher–Yates driven by the proptest-chosen seed
-        let mut state = shuffle_seed | 1;
-        for i in (1..shuffled.len()).rev() {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            shuffled.swap(i, (state % (i as u64 + 1)) as usize);
-        }
-        assert_close(hypervolume(&shuffled, &r), hv, "shuffled with duplicates");
+    fn invariant_to_order_and_duplicates((points, shuffled, r) in shuffled_with_duplicates()) {
+        assert_close(hypervolume(&shuffled, &r), hypervolume(&points, &r), "shuffled with duplicates");
     }
 
     #[test]

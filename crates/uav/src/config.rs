@@ -79,7 +79,7 @@ impl PlanPoint {
     }
 }
 
-/// The altitude band of the free nodes, metres AGL (spec §2–§3, [100, 200]).
+/// The altitude band of the free nodes, metres AGL (spec §2–§3, \[100, 200\]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AltitudeBand {
     /// Lowest allowed height above ground, metres.
@@ -173,19 +173,19 @@ impl Default for WindField {
 /// Physical parameters of the UAV and its hard limits (spec §3–§4; defaults in brackets there).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct UavParams {
-    /// UAV diameter D, metres [1] (cells in the parity model, where it is fixed to 1).
+    /// UAV diameter D, metres \[1\] (cells in the parity model, where it is fixed to 1).
     pub diameter_m: f64,
-    /// Safety distance S around threats, metres [10] (parity: fixed to 10 cells).
+    /// Safety distance S around threats, metres \[10\] (parity: fixed to 10 cells).
     pub safety_distance_m: f64,
-    /// Airspeed, m/s [15]: flight time of segments (F5) and of timed paths (separation).
+    /// Airspeed, m/s \[15\]: flight time of segments (F5) and of timed paths (separation).
     pub airspeed_mps: f64,
-    /// Minimum terrain clearance along every segment, metres AGL [10] (clearance group).
+    /// Minimum terrain clearance along every segment, metres AGL \[10\] (clearance group).
     pub min_clearance_m: f64,
-    /// Largest allowed turning angle θ_max at a node, radians [45°] (turn group).
+    /// Largest allowed turning angle θ_max at a node, radians \[45°\] (turn group).
     pub max_turn_rad: f64,
-    /// Largest allowed |climb angle| γ_max of a segment, radians [45°] (climb group).
+    /// Largest allowed |climb angle| γ_max of a segment, radians \[45°\] (climb group).
     pub max_climb_rad: f64,
-    /// Largest allowed wind heading deviation Δφ_max per segment, radians [30°] (wind group).
+    /// Largest allowed wind heading deviation Δφ_max per segment, radians \[30°\] (wind group).
     pub max_wind_deviation_rad: f64,
 }
 
@@ -206,11 +206,11 @@ impl Default for UavParams {
 /// Weights `b` of the scalar cost `Σ b_k F̂_k` (spec §7) and of the F4 terms (spec §3).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ObjectiveWeights {
-    /// `b1..b5` for F̂1..F̂5 [0.25, 0.25, 0.15, 0.15, 0.20]; dimensionless, each ≥ 0.
+    /// `b1..b5` for F̂1..F̂5 \[0.25, 0.25, 0.15, 0.15, 0.20\]; dimensionless, each ≥ 0.
     pub b: [f64; 5],
-    /// `a1`, weight of the turning angles in F4 [1], dimensionless.
+    /// `a1`, weight of the turning angles in F4 \[1\], dimensionless.
     pub turn_a1: f64,
-    /// `a2`, weight of the climb-angle changes in F4 [1], dimensionless.
+    /// `a2`, weight of the climb-angle changes in F4 \[1\], dimensionless.
     pub climb_a2: f64,
 }
 
@@ -270,9 +270,9 @@ pub struct PathConfig {
     pub start: PlanPoint,
     /// Fixed goal P(n+1) (problem frame, AGL in metres); must differ from the start.
     pub goal: PlanPoint,
-    /// Number of free nodes n [12]; the decision vector has 3n variables.
+    /// Number of free nodes n \[12\]; the decision vector has 3n variables.
     pub n_nodes: usize,
-    /// Altitude band of the free nodes, metres AGL [100, 200].
+    /// Altitude band of the free nodes, metres AGL \[100, 200\].
     pub band: AltitudeBand,
     /// Threat cylinders.
     pub threats: Vec<Threat>,
@@ -283,7 +283,7 @@ pub struct PathConfig {
     pub uav: UavParams,
     /// Scalar-cost and F4 weights (firepath only).
     pub weights: ObjectiveWeights,
-    /// Required 3-D distance to every earlier UAV at all times [30]: metres (firepath) or
+    /// Required 3-D distance to every earlier UAV at all times \[30\]: metres (firepath) or
     /// problem-frame units (parity: cells horizontally, metres vertically, as SPSO mixes them).
     pub separation_m: f64,
     /// Chosen paths of UAVs planned earlier (priority order); the `separation` constraint group

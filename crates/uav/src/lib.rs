@@ -12,6 +12,19 @@
 //!   implementing [`moo::Problem`], and [`PathEvaluation`] for reports.
 //!
 //! Errors are [`ModelError`]s naming the field and the value.
+//!
+//! # Using it (scenario loader, fleets, CLI)
+//! 1. Build a [`PathConfig`] (start from [`PathConfig::new`]; horizontal coordinates are in the
+//!    frame of [`PathConfig::cost_model`] — model-frame metres for [`CostModel::Firepath`],
+//!    SPSO's 1-based raster cells for [`CostModel::SpsoParity`]; see [`config`]).
+//! 2. `PathProblem::new(config, Arc<terrain::Dem>)?` validates it; use it as a
+//!    [`moo::Problem`] (5 objectives F1–F5, or 4 for parity: J1, J2_fin, J3, J4), or wrap it in
+//!    [`ScalarPathProblem`] for single-objective search on the scalar cost.
+//! 3. [`PathProblem::evaluate_detailed`] gives a [`PathEvaluation`] for reports (nodes with
+//!    absolute altitudes, per-segment data, per-group raw and normalized amounts, SPSO's terms
+//!    and `"inf"` display for parity, closest approach to each earlier UAV).
+//! 4. [`PathProblem::timed_path`] gives the chosen path as a [`TimedPath`] to put in the next
+//!    UAV's [`PathConfig::earlier_paths`] (spec §6).
 
 pub mod config;
 pub mod constraints;

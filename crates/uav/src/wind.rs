@@ -4,7 +4,9 @@
 //! The map extent is split into `rows × cols` equal rectangles (row 0 north), each with a
 //! constant wind `w`. A segment with planned horizontal displacement `p` flies for
 //! `t = |p| / airspeed`; the air moves it by `w·t`, so it ends at `a = p + w·t`. Its heading
-//! deviation is `Δφ = wrap(atan2(a_y, a_x) − atan2(p_y, p_x))` into `(−π, π]`.
+//! deviation is `Δφ = wrap(atan2(a_y, a_x) − atan2(p_y, p_x))` into `(−π, π]`, computed as the
+//! signed angle from `p` to `a` in a single `atan2(p × a, p · a)` (the same angle, one
+//! transcendental call instead of two; [`wrap_pi`] remains for callers that hold headings).
 
 use crate::config::{WindField, WindVector};
 use std::f64::consts::PI;

@@ -38,6 +38,8 @@ pub enum SortMethod {
     Auto,
     /// The paper's vectorised sort (§3.4.6): bit-packed dominance matrix,
     /// rows computed in parallel, fronts peeled by dominance-degree counts.
+    /// `Θ(MN²)` time and `N²` bits of memory (12.5 MB at N = 10⁴, 1.25 GB
+    /// at N = 10⁵), so meant for the archive-sized sets of the paper.
     DominanceMatrix,
     /// The 2-D sweep (Jensen 2003; Kung): sort by `(f1, f2)`, binary search
     /// for the first front a point does not fall behind. Only defined for

@@ -425,3 +425,124 @@ fn out_of_bounds_and_non_finite_decision_values_are_repaired() {
         assert!((100.0..=200.0).contains(&node.agl_m), "{node:?}");
     }
 }
+
+/// The scalar wrapper's objective is spec §7's `Σ b_k F̂_k` with the fixed scales, and it keeps
+/// the inner problem's constraint groups.
+#[test]
+fn scalar_cost_uses_the_fixed_scales_of_spec_section_7() {
+    let dem = rough(80, 80, 10.0);
+    let (start, goal) = (
+        PlanPoint::new(40.0, 60.0, 120.0),
+        PlanPoint::new(700.0, 650.0, 180.0),
+    );
+    let n = 6;
+    let cfg = PathConfig {
+        n_nodes: n,
+        threats: vec![Threat {
+            x: 400.0,
+            y: 350.0,
+            radius_m: 60.0,
+            height_m: None,
+        }],
+        wind: WindField::uniform(WindVector {
+            east_mps: 3.0,
+            north_mps: -2.0,
+        }),
+        ..PathConfig::new(start, goal)
+    };
+    let p = PathProblem::new(cfg, dem).unwrap();
+    let s = ScalarPathProblem::new(p.clone());
+    assert_eq!(s.n_obj(), 1);
+    assert_eq!(s.constraint_names(), p.constraint_names());
+    let b = p.bounds().clone();
+    for k in 0..20 {
+        let x: Vec<f64> = (0..p.n_var())
+            .map(|d| b.lower()[d] + b.width(d) * ((k * 7 + d * 3) % 11) as f64 / 10.0)
+            .collect();
+        let e = eval(&p, &x);
+        let f = &e.objectives;
+        let d3 = (660.0f64 * 660.0 + 590.0 * 590.0 + 60.0 * 60.0).sqrt();
+        let nf = n as f64;
+        let want = 0.25 * f[0] / d3
+            + 0.25 * f[1] / (10.0 * (nf + 1.0))
+            + 0.15 * f[2] / (nf * 50.0)
+            + 0.15 * f[3] / (std::f64::consts::PI * nf)
+            + 0.20 * f[4] / (std::f64::consts::PI * (nf + 1.0));
+        let mut se = Evaluation::for_problem(&s);
+        s.evaluate(&x, &mut se);
+        assert!(
+            rel_close(se.objectives[0], want, 1e-12),
+            "{} vs {want}",
+            se.objectives[0]
+        );
+        assert_eq!(se.constraints, e.constraints);
+        let d = p.evaluate_detailed(&x);
+        assert!(rel_close(d.scalar_cost, want, 1e-12));
+        assert_eq!(d.points.len(), n + 2);
+        assert_eq!(d.segments.len(), n + 1);
+        assert_eq!(d.last_segment_length, d.segments[n].length_m);
+        // Absolute altitude = AGL + ground, and the time runs at airspeed along the 3-D length.
+        for w in d.points.windows(2) {
+            assert!((w[1].z_abs_m - w[1].agl_m - w[1].ground_m).abs() < 1e-9);
+            let len = ((w[1].x - w[0].x).powi(2)
+                + (w[1].y - w[0].y).powi(2)
+                + (w[1].z_abs_m - w[0].z_abs_m).powi(2))
+            .sqrt();
+            assert!(rel_close(w[1].t_s - w[0].t_s, len / 15.0, 1e-9));
+        }
+        let groups: Vec<&str> = d.breakdown.groups.iter().map(|g| g.name.as_str()).collect();
+        assert_eq!(groups, ["threat", "clearance", "turn", "climb", "wind"]);
+        let clear = d.breakdown.get("clearance").unwrap();
+        assert!(rel_close(clear.amount, clear.raw / 10.0, 1e-12));
+    }
+}
+
+/// A parity problem gains a `separation` group (frame units) only with earlier paths.
+#[test]
+fn parity_separation_group_only_with_earlier_paths() {
+    let dem = flat(100, 120, 5.0, 50.0);
+    let cfg = PathConfig {
+        cost_model: uav::CostModel::SpsoParity,
+        n_nodes: 5,
+        ..PathConfig::new(
+            PlanPoint::new(10.0, 90.0, 150.0),
+            PlanPoint::new(110.0, 10.0, 150.0),
+        )
+    };
+    let alone = PathProblem::new(cfg.clone(), Arc::clone(&dem)).unwrap();
+    assert_eq!(alone.constraint_names(), ["threat"]);
+    assert_eq!(alone.n_obj(), 4);
+    let nodes: Vec<PlanPoint> = (1..=5)
+        .map(|j| {
+            let u = j as f64 / 6.0;
+            PlanPoint::new(10.0 + 100.0 * u, 90.0 - 80.0 * u, 150.0)
+        })
+        .collect();
+    let x = alone.encode(&nodes).unwrap();
+    let mut path = alone.timed_path("a", &x);
+    for q in &mut path.points {
+        q.z_abs_m += 12.0;
+    }
+    let with = PathProblem::new(
+        PathConfig {
+            earlier_paths: vec![path],
+            ..cfg
+        },
+        dem,
+    )
+    .unwrap();
+    assert_eq!(with.constraint_names(), ["threat", "separation"]);
+    let e = eval(&with, &x);
+    // Same timing, 12 m above: the deficit is 30 − 12 = 18 (not normalized in parity).
+    assert!(
+        (e.constraints[1] - 18.0).abs() < 1e-9,
+        "{:?}",
+        e.constraints
+    );
+    let d = with.evaluate_detailed(&x);
+    assert!((d.separations[0].min_distance - 12.0).abs() < 1e-9);
+    assert_eq!(
+        d.spso.unwrap().cost_display(),
+        format!("{}", d.spso.unwrap().cost)
+    );
+}

@@ -12,8 +12,8 @@ use moo::algorithms::operators::chaotic::{
 use moo::algorithms::operators::de::{de_rand_1_bin, f_schedule, pick_partners, F_END, F_START};
 use moo::algorithms::operators::levy::{mantegna_sigma, Levy};
 use moo::algorithms::pvde_mojs::{
-    takes_trial, ArchiveCrowding, BoundaryMode, DeMode, Leader, PvdeMojs, PvdeMojsParams,
-    TimeControlMode,
+    takes_trial, weighted_sum_leader, ArchiveCrowding, BoundaryMode, DeMode, Leader, PvdeMojs,
+    PvdeMojsParams, TimeControlMode,
 };
 use moo::executor::evaluate_batch;
 use moo::observer::{Observer, Progress};
@@ -476,6 +476,84 @@ fn pareto_crowding_selection_rule() {
         &sol(&[2.0, 0.0], 0.0),
         &lone
     ));
+}
+
+#[test]
+fn weighted_sum_leader_by_hand() {
+    // archive ranges: f1 ∈ [0, 4], f2 ∈ [0, 8]
+    let members = [
+        sol(&[0.0, 8.0], 0.0), // 0.5·0 + 0.5·1 = 0.5
+        sol(&[1.0, 2.0], 0.0), // 0.5·0.25 + 0.5·0.25 = 0.25
+        sol(&[2.0, 1.0], 0.0), // 0.5·0.5 + 0.5·0.125 = 0.3125
+        sol(&[4.0, 0.0], 0.0), // 0.5
+    ];
+    assert_eq!(weighted_sum_leader(&members, &[0.5, 0.5], 100.0), Some(1));
+    // weights favouring f2 move the leader along the front
+    assert_eq!(weighted_sum_leader(&members, &[0.1, 0.9], 100.0), Some(3));
+    // the penalty p·L pushes an infeasible member out of the lead
+    let mut with_violation = members.clone();
+    with_violation[1] = sol(&[1.0, 2.0], 0.01); // 0.25 + 100·0.01 = 1.25
+    assert_eq!(
+        weighted_sum_leader(&with_violation, &[0.5, 0.5], 100.0),
+        Some(2)
+    );
+    // ties go to the lowest index; a zero-range objective contributes 0
+    let flat = [sol(&[1.0, 3.0], 0.0), sol(&[1.0, 3.0], 0.0)];
+    assert_eq!(weighted_sum_leader(&flat, &[0.5, 0.5], 100.0), Some(0));
+    assert_eq!(weighted_sum_leader(&[], &[0.5, 0.5], 100.0), None);
+}
+
+#[test]
+fn pvde_selection_uses_the_archive_frozen_at_iteration_start() {
+    // Replays iterations by hand: every individual ends as its target or its
+    // trial exactly as `takes_trial` against the start-of-iteration archive
+    // says. With `Both`, which individuals got two trials is internal, so
+    // only "changed individuals became one of this iteration's trials" and
+    // the batch size are checked.
+    let problem = BinhKorn::new();
+    for de_mode in [DeMode::ReplaceActive, DeMode::Both] {
+        let mut alg = PvdeMojs::new(PvdeMojsParams {
+            population_size: 24,
+            archive_size: 10,
+            de_mode,
+            ..Default::default()
+        })
+        .unwrap();
+        let ctx = Context {
+            problem: &problem,
+            streams: RngStreams::new(11),
+            max_iterations: 30,
+        };
+        initialise(&mut alg, &ctx);
+        let mut changed = 0;
+        for _ in 0..30 {
+            let before = alg.population().to_vec();
+            let crowding = ArchiveCrowding::new(alg.archive().members());
+            let batch = alg.ask(&ctx);
+            let evaluated = evaluate_batch(&problem, batch).unwrap();
+            alg.tell(&ctx, evaluated.clone());
+            let now = alg.population();
+            if de_mode == DeMode::ReplaceActive {
+                assert_eq!(evaluated.len(), 24);
+                for (i, trial) in evaluated.iter().enumerate() {
+                    let expected = if takes_trial(&before[i], trial, &crowding) {
+                        trial
+                    } else {
+                        &before[i]
+                    };
+                    assert_eq!(&now[i], expected, "individual {i}");
+                }
+            } else {
+                assert!((24..=48).contains(&evaluated.len()));
+                for (i, s) in now.iter().enumerate() {
+                    assert!(s == &before[i] || evaluated.contains(s), "individual {i}");
+                }
+            }
+            changed += now.iter().zip(&before).filter(|(a, b)| a != b).count();
+            assert!(alg.archive().len() <= 10);
+        }
+        assert!(changed > 0);
+    }
 }
 
 // ---------------------------------------------------------------- PVDE init

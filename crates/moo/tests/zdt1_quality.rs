@@ -21,12 +21,13 @@
 //!
 //! 1. ZDT1's optimum `x_2..30 = 0` lies on the lower bound; the periodic wrap
 //!    (§3.3, "same rule as all jellyfish") sends every DE overshoot below 0
-//!    to the top of the box. With clamping, IGD drops 10–20× (table).
+//!    to the top of the box. With clamping, IGD drops 6–22× (table).
 //! 2. The archive-referenced crowding `H` of §3.4.3 is ∞ for any point
-//!    outside the archive's objective range, dominated points included, so
-//!    in most iterations 50–85 % of the targets have `H = ∞` and only a
-//!    dominating trial can replace them; ≈ 60 % of all trials are mutually
-//!    non-dominated with their target and rejected. The population drifts to
+//!    outside the archive's objective range, dominated points included:
+//!    instrumenting seed 1 (every 20th iteration of 199) showed 32–87 % of
+//!    the targets with `H = ∞`, which only a dominating trial can replace,
+//!    and 53–81 % of all trials mutually non-dominated with their target and
+//!    rejected. The population drifts to
 //!    the archive's extremes and stalls.
 //!
 //! The tests below assert what the implementations do, which a broken move,

@@ -444,12 +444,13 @@ pub fn weighted_sum_leader(members: &[Solution], weights: &[f64], penalty: f64) 
             hi[k] = hi[k].max(s.objectives[k]);
         }
     }
+    // A missing weight counts as 0 (the algorithm validates the length).
     let score = |s: &Solution| {
         let mut total = penalty * s.violation;
-        for k in 0..m {
+        for (k, &w) in weights.iter().enumerate().take(m) {
             let range = hi[k] - lo[k];
             if range > 0.0 {
-                total += weights[k] * (s.objectives[k] - lo[k]) / range;
+                total += w * (s.objectives[k] - lo[k]) / range;
             }
         }
         total

@@ -456,3 +456,42 @@ fn scenario_errors_are_one_clear_line_with_exit_code_2() {
     let run = firepath_in(d, &["evaluate", "--input", p(&ok)], &[]);
     assert_error(&run, &["no problem given", "--problem", "--scenario"]);
 }
+
+#[test]
+fn problems_default_to_csv_and_accept_json() {
+    let dir = tempfile::tempdir().unwrap();
+    // ZDT1 with 30 variables at x = 0: f1 = 0, g = 1, f2 = 1.
+    let input = write_rows(dir.path(), "z.csv", &[vec![0.0; 30]]);
+    let csv = firepath_in(
+        dir.path(),
+        &["evaluate", "--problem", "ZDT1", "--input", p(&input)],
+        &[],
+    );
+    assert_eq!(csv.code, 0, "{}", csv.stderr);
+    let cells: Vec<f64> = csv
+        .stdout
+        .trim()
+        .split(',')
+        .map(|c| c.parse().unwrap())
+        .collect();
+    assert_eq!(cells, [0.0, 1.0]);
+    let json = firepath_in(
+        dir.path(),
+        &[
+            "evaluate",
+            "--problem",
+            "ZDT1",
+            "--input",
+            p(&input),
+            "--format",
+            "json",
+        ],
+        &[],
+    );
+    assert_eq!(json.code, 0, "{}", json.stderr);
+    let v: Value = serde_json::from_str(&json.stdout).unwrap();
+    assert_eq!(
+        v,
+        serde_json::json!([{ "line": 1, "objectives": [0.0, 1.0] }])
+    );
+}

@@ -355,6 +355,11 @@ fn unknown_fields_are_rejected_everywhere() {
     assert_has(&m, &["unknown field", "r"]);
     let m = err(&BASE.replace("agl_m = 150.0 }\ngoal", "agl_m = 150.0, z = 3 }\ngoal"));
     assert_has(&m, &["unknown field", "z"]);
+    let m = err(&BASE.replace(
+        "cell_m = 10.0",
+        "cell_m = 10.0\norigin = { lat_deg = 1.0, lon_deg = 2.0, lat = 3.0 }",
+    ));
+    assert_has(&m, &["terrain.synthetic.origin", "unknown field `lat`"]);
     let m = err(&format!("cost_model = \"spso\"\n{BASE}"));
     assert_has(&m, &["cost_model", "spso-parity"]);
 }
@@ -563,4 +568,21 @@ fn dem_files_resolve_relative_to_the_scenario_and_through_overrides() {
         .unwrap_err()
         .to_string();
     assert_has(&m, &["absent.toml", "cannot read"]);
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
+    /// Raster → model frame → raster is the identity (up to rounding) for any cell size.
+    #[test]
+    fn raster_and_model_frames_round_trip(
+        col in 1.0f64..500.0, row in 1.0f64..400.0, cw in 0.5f64..30.0, ch in 0.5f64..30.0,
+    ) {
+        let dem = terrain::Dem::new(400, 500, cw, ch, vec![0.0; 400 * 500], None).unwrap();
+        let r = uav::scenario::RasterPos { col, row };
+        let p = r.to_local(&dem);
+        proptest::prop_assert!((p.x_m - (col - 0.5) * cw).abs() < 1e-9);
+        proptest::prop_assert!((p.y_m - (400.0 - row + 0.5) * ch).abs() < 1e-9);
+        let back = uav::scenario::RasterPos::from_local(p, &dem);
+        proptest::prop_assert!((back.col - col).abs() < 1e-9 && (back.row - row).abs() < 1e-9);
+    }
 }

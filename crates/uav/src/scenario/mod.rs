@@ -274,8 +274,8 @@ impl Scenario {
         Self::resolve_with(name_or_path, &LoadOptions::from_env())
     }
 
-    /// [`Scenario::resolve`] with explicit options. A bundled name wins over a file of the
-    /// same name in the current folder only when no such file exists.
+    /// [`Scenario::resolve`] with explicit options: an existing file at that path first,
+    /// otherwise a bundled name, otherwise an error listing the bundled names.
     pub fn resolve_with(name_or_path: &str, options: &LoadOptions) -> Result<Self, ScenarioError> {
         let path = Path::new(name_or_path);
         if path.is_file() {

@@ -4,7 +4,27 @@
 //! These are the *raw* values as written; [`crate::scenario::validate`] checks them and turns
 //! them into a [`crate::scenario::Scenario`] in the model frame (spec `uav-model.md` §1, §8).
 //! Optional fields are `Option` so validation can tell "absent" (take the spec default) from
-//! "given"; the defaults are listed on each field.
+//! "given".
+//!
+//! # Reference (defaults in parentheses)
+//!
+//! | key | meaning |
+//! |---|---|
+//! | `name`, `description` | labels (file stem / none) |
+//! | `cost_model` | `"firepath"` (default) or `"spso-parity"` (§5) |
+//! | `coordinates` | `"metres"` (default): x east, y north of the DEM's south-west corner; `"raster"`: x = column, y = row, 1-based pixel centres, row 1 north; lengths without `_m` are then cells |
+//! | `[terrain] dem` | DEM file (GeoTIFF, `.asc`, `.hgt`) relative to the scenario file; replaced by `--dem`, else `FIREPATH_DEM` |
+//! | `[terrain.synthetic]` | instead of `dem`: `seed` (1), `rows` (200), `cols` (200), `cell_m` (5), `base_height_m` (60), `relief_m` (220), `hills` (5), `ridge` (true), `valley` (true), `detail_m` (12), `detail_wavelength_m` (250), `octaves` (5), `persistence` (0.5), `origin = { lat_deg, lon_deg }` (south-west corner) (none) |
+//! | `[terrain] cell_size_m` | overrides the cell size, metres (the DEM's) |
+//! | `[terrain] geographic` | keep the DEM's georeference for lat/lon exports (true) |
+//! | `[altitude]` | `h_min_m` (100), `h_max_m` (200) (AGL band of the free nodes), `min_clearance_m` (10) |
+//! | `[[threat]]` | `x`, `y`, `radius` (file units) or `radius_m`, `height_m` (drawing only), `name` |
+//! | `[wind] regions_mps` | rows × cols of `[east_mps, north_mps]`, row 1 north (calm) |
+//! | `[vehicle]` | `diameter_m` (1), `safety_distance_m` (10), `airspeed_mps` (15), `max_turn_deg` (45), `max_climb_deg` (45), `max_wind_deviation_deg` (30), `separation_m` (30) or `separation` (file units) |
+//! | `[[uav]]` | `id` (unique), `start`/`goal` = `{ x, y, agl_m }`, `nodes` (12), `airspeed_mps` (vehicle's); priority = file order |
+//! | `[weights]` | `length` (0.25), `threat` (0.25), `altitude` (0.15), `smoothness` (0.15), `wind` (0.20) |
+//! | `[smoothness]` | `turn` a1 (1), `climb` a2 (1) |
+//! | `[optimizer]` | `algorithm` (`pvde-mojs`) (`mojs`, `mojs-tuned`, `mopso`, `nsga2`, `js`), `population` (100), `iterations` (50) or `evaluations`, `seed` (1) |
 
 use serde::{Deserialize, Serialize};
 pub use terrain::synthetic::SyntheticParams;
@@ -13,14 +33,14 @@ pub use terrain::synthetic::SyntheticParams;
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct ScenarioFile {
-    /// Short name for reports [the file stem].
+    /// Short name for reports (the file stem).
     pub name: Option<String>,
     /// Free text.
     pub description: Option<String>,
-    /// `"firepath"` [default] or `"spso-parity"` (spec §5).
+    /// `"firepath"` (default) or `"spso-parity"` (spec §5).
     #[serde(default)]
     pub cost_model: CostModelName,
-    /// Frame of every horizontal coordinate in the file: `"metres"` [default] or `"raster"`.
+    /// Frame of every horizontal coordinate in the file: `"metres"` (default) or `"raster"`.
     #[serde(default)]
     pub coordinates: Coordinates,
     /// Where the ground heights come from.
@@ -85,7 +105,7 @@ pub struct TerrainSpec {
     pub synthetic: Option<SyntheticParams>,
     /// Overrides the DEM's cell size (metres, both directions) in the model frame.
     pub cell_size_m: Option<f64>,
-    /// Keep the DEM's georeference for lat/lon exports [true]. `false` drops it (the paper
+    /// Keep the DEM's georeference for lat/lon exports (true). `false` drops it (the paper
     /// runs, whose 1 m cells are not the DEM's true 5 m).
     pub geographic: Option<bool>,
 }
@@ -94,11 +114,11 @@ pub struct TerrainSpec {
 #[derive(Debug, Clone, Copy, PartialEq, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct AltitudeSpec {
-    /// Lowest allowed height above ground, metres [100].
+    /// Lowest allowed height above ground, metres (100).
     pub h_min_m: Option<f64>,
-    /// Highest allowed height above ground, metres [200].
+    /// Highest allowed height above ground, metres (200).
     pub h_max_m: Option<f64>,
-    /// Minimum terrain clearance along segments, metres [10].
+    /// Minimum terrain clearance along segments, metres (10).
     pub min_clearance_m: Option<f64>,
 }
 
@@ -134,22 +154,22 @@ pub struct WindSpec {
 #[derive(Debug, Clone, Copy, PartialEq, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct VehicleSpec {
-    /// UAV diameter D, metres [1].
+    /// UAV diameter D, metres (1).
     pub diameter_m: Option<f64>,
-    /// Safety distance S around threats, metres [10].
+    /// Safety distance S around threats, metres (10).
     pub safety_distance_m: Option<f64>,
-    /// Default airspeed, m/s [15] (a `[[uav]]` may override it).
+    /// Default airspeed, m/s (15) (a `[[uav]]` may override it).
     pub airspeed_mps: Option<f64>,
-    /// Largest turning angle at a node, degrees [45].
+    /// Largest turning angle at a node, degrees (45).
     pub max_turn_deg: Option<f64>,
-    /// Largest |climb angle| of a segment, degrees [45].
+    /// Largest |climb angle| of a segment, degrees (45).
     pub max_climb_deg: Option<f64>,
-    /// Largest wind heading deviation per segment, degrees [30].
+    /// Largest wind heading deviation per segment, degrees (30).
     pub max_wind_deviation_deg: Option<f64>,
     /// Required UAV–UAV distance in the file's units (cells in a raster file). Exclusive with
     /// `separation_m`.
     pub separation: Option<f64>,
-    /// Required UAV–UAV distance in metres [30].
+    /// Required UAV–UAV distance in metres (30).
     pub separation_m: Option<f64>,
 }
 
@@ -163,9 +183,9 @@ pub struct UavEntry {
     pub start: PointSpec,
     /// Fixed goal point.
     pub goal: PointSpec,
-    /// Number of free nodes n [12].
+    /// Number of free nodes n (12).
     pub nodes: Option<usize>,
-    /// Airspeed, m/s [the vehicle's].
+    /// Airspeed, m/s (the vehicle's).
     pub airspeed_mps: Option<f64>,
 }
 
@@ -185,15 +205,15 @@ pub struct PointSpec {
 #[derive(Debug, Clone, Copy, PartialEq, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct WeightsSpec {
-    /// b1, path length [0.25].
+    /// b1, path length (0.25).
     pub length: Option<f64>,
-    /// b2, threat cost [0.25].
+    /// b2, threat cost (0.25).
     pub threat: Option<f64>,
-    /// b3, altitude cost [0.15].
+    /// b3, altitude cost (0.15).
     pub altitude: Option<f64>,
-    /// b4, smoothness [0.15].
+    /// b4, smoothness (0.15).
     pub smoothness: Option<f64>,
-    /// b5, wind heading deviation [0.20].
+    /// b5, wind heading deviation (0.20).
     pub wind: Option<f64>,
 }
 
@@ -201,9 +221,9 @@ pub struct WeightsSpec {
 #[derive(Debug, Clone, Copy, PartialEq, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct SmoothnessSpec {
-    /// a1, weight of the turning angles [1].
+    /// a1, weight of the turning angles (1).
     pub turn: Option<f64>,
-    /// a2, weight of the climb-angle changes [1].
+    /// a2, weight of the climb-angle changes (1).
     pub climb: Option<f64>,
 }
 
@@ -211,14 +231,14 @@ pub struct SmoothnessSpec {
 #[derive(Debug, Clone, PartialEq, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct OptimizerSpec {
-    /// One of `pvde-mojs` [default], `mojs`, `mojs-tuned`, `mopso`, `nsga2`, `js`.
+    /// One of `pvde-mojs` (default), `mojs`, `mojs-tuned`, `mopso`, `nsga2`, `js`.
     pub algorithm: Option<String>,
-    /// Population (swarm) size N [100].
+    /// Population (swarm) size N (100).
     pub population: Option<usize>,
     /// Main-loop iterations T [50 when `evaluations` is absent].
     pub iterations: Option<usize>,
     /// Evaluation budget E (exclusive with `iterations`).
     pub evaluations: Option<usize>,
-    /// Run seed [1].
+    /// Run seed (1).
     pub seed: Option<u64>,
 }

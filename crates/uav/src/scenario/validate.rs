@@ -28,17 +28,17 @@ use crate::config::{AltitudeBand, CostModel, ObjectiveWeights, UavParams, WindFi
 /// or with the CLI's options) for unusually large missions.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct ScenarioLimits {
-    /// Largest scenario file, bytes [4 MiB].
+    /// Largest scenario file, bytes (4 MiB).
     pub max_file_bytes: u64,
-    /// Most UAVs in the fleet [100].
+    /// Most UAVs in the fleet (100).
     pub max_uavs: usize,
-    /// Most free nodes per UAV [1000].
+    /// Most free nodes per UAV (1000).
     pub max_nodes_per_uav: usize,
-    /// Most threats [10 000].
+    /// Most threats (10 000).
     pub max_threats: usize,
-    /// Most wind regions (rows × cols) [10 000].
+    /// Most wind regions (rows × cols) (10 000).
     pub max_wind_regions: usize,
-    /// Most cells of a synthetic terrain [16 777 216 = 4096²].
+    /// Most cells of a synthetic terrain (16 777 216 = 4096²).
     pub max_synthetic_cells: usize,
 }
 
@@ -148,6 +148,7 @@ pub(crate) fn from_text(
         raster: file.coordinates == Coordinates::Raster,
     };
     v.check_limits(&file, limits)?;
+    v.check_origin_keys(text)?;
 
     let band = v.band(&file)?;
     let vehicle = v.vehicle(&file)?;
@@ -311,6 +312,32 @@ impl Validator<'_> {
                 limits.max_synthetic_cells,
                 "max_synthetic_cells",
             )?;
+        }
+        Ok(())
+    }
+
+    /// `terrain.synthetic.origin` is `terrain::LatLon`, which accepts unknown keys; refuse them
+    /// here so a misspelt `lat` is an error like everywhere else.
+    fn check_origin_keys(&self, text: &str) -> Result<(), ScenarioError> {
+        let Ok(table) = text.parse::<toml::Table>() else {
+            return Ok(());
+        };
+        let origin = table
+            .get("terrain")
+            .and_then(|t| t.get("synthetic"))
+            .and_then(|s| s.get("origin"))
+            .and_then(toml::Value::as_table);
+        if let Some(origin) = origin {
+            if let Some(k) = origin
+                .keys()
+                .find(|k| !["lat_deg", "lon_deg"].contains(&k.as_str()))
+            {
+                return Err(self.err(
+                    "terrain.synthetic.origin",
+                    format!("unknown field `{k}`"),
+                    "only lat_deg and lon_deg",
+                ));
+            }
         }
         Ok(())
     }

@@ -7,7 +7,9 @@
 //! cargo run --release -p pareto --example indicator_timing -- time DIR
 //! ```
 //!
-//! `time DIR NAME` times only the case NAME (`hv_m4`, …).
+//! `time DIR NAME` times only the case NAME (`hv_m4`, …); `repeat DIR NAME N`
+//! computes the hypervolume case NAME N times (for `perf stat` instruction
+//! counts).
 //! `time` prints one line per measurement: `name<TAB>seconds per call<TAB>value`.
 //! Each figure is the median of 5 batches; a batch repeats the call until it
 //! has run for at least 0.2 s.
@@ -110,7 +112,29 @@ fn run() -> Result<(), String> {
             println!("igd_100_vs_10000\t{t:e}\t{v:?}");
             Ok(())
         }
-        other => Err(format!("unknown mode {other:?}, expected write or time")),
+        "repeat" => {
+            // fixed work for instruction counts (`perf stat`), which unlike
+            // wall time do not depend on what else the machine is running
+            let name = args.get(3).ok_or("repeat needs a case name")?;
+            let reps: u32 = args
+                .get(4)
+                .and_then(|n| n.parse().ok())
+                .ok_or("repeat needs a repetition count")?;
+            let (_, _, r) = sets::hv_sets()
+                .into_iter()
+                .find(|(n, _, _)| n == name)
+                .ok_or_else(|| format!("no hypervolume case {name:?}"))?;
+            let points = read_csv(&dir.join(format!("{name}.csv")))?;
+            let mut last = 0.0;
+            for _ in 0..reps {
+                last = std::hint::black_box(hypervolume(&points, &r));
+            }
+            println!("{name}\t{reps} calls\t{last:?}");
+            Ok(())
+        }
+        other => Err(format!(
+            "unknown mode {other:?}, expected write, time or repeat"
+        )),
     }
 }
 

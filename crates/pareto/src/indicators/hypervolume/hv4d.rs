@@ -3,7 +3,8 @@
 //! Fonseca, "Computing and updating hypervolume contributions in up to four
 //! dimensions", IEEE TEVC 22(3), 2018; `algorithms.md` §6.5, M = 4).
 //!
-//! Points are visited in ascending `f4`. Between two consecutive `f4` values
+//! Points are visited in ascending `f4` (ties: smaller `f1 + f2 + f3` first,
+//! so a dominating point precedes those it dominates). Between two `f4` values
 //! the volume grows by `HV3(S) · Δf4`, where `S` holds the non-dominated
 //! `(f1, f2, f3)` projections seen so far, kept sorted by `f3`. Inserting a
 //! point p adds its exclusive 3-D contribution to `HV3(S)`: the limit points
@@ -29,16 +30,25 @@ const VEC_STAIRS_MAX: usize = 512;
 /// HV of `points` (row-major, 4 values a row), every row strictly
 /// dominating `r`.
 pub(crate) fn hv4d(points: &[f64], r: &[f64]) -> f64 {
-    sweep(points, r, VEC_STAIRS_MAX)
-}
-
-/// The sweep, with the vector staircase used while `|S| ≤ vec_max`.
-fn sweep(points: &[f64], r: &[f64], vec_max: usize) -> f64 {
     let mut rows: Vec<[f64; 4]> = points
         .chunks_exact(4)
         .map(|p| [p[0], p[1], p[2], p[3]])
         .collect();
-    rows.sort_unstable_by(|a, b| a[3].total_cmp(&b[3]));
+    rows.sort_unstable_by(by_f4_then_sum);
+    sweep(&rows, r, VEC_STAIRS_MAX)
+}
+
+/// The sweep order: `f4` ascending, ties by `f1 + f2 + f3` ascending, so
+/// that among points with equal `f4` a weakly dominating point comes before
+/// the points it dominates, which are then rejected by one scan.
+fn by_f4_then_sum(a: &[f64; 4], b: &[f64; 4]) -> std::cmp::Ordering {
+    a[3].total_cmp(&b[3])
+        .then_with(|| (a[0] + a[1] + a[2]).total_cmp(&(b[0] + b[1] + b[2])))
+}
+
+/// The sweep over rows sorted by `f4`, with the vector staircase used while
+/// `|S| ≤ vec_max`.
+fn sweep(rows: &[[f64; 4]], r: &[f64], vec_max: usize) -> f64 {
     let Some(first) = rows.first() else {
         return 0.0;
     };
@@ -52,7 +62,7 @@ fn sweep(points: &[f64], r: &[f64], vec_max: usize) -> f64 {
     let mut volume = 0.0;
     let mut vec_stairs = VecStairs::bounded_by(r[0], r[1]);
     let mut tree_stairs = TreeStairs::bounded_by(r[0], r[1]);
-    for p in &rows {
+    for p in rows {
         volume += hv3 * (p[3] - last_f4);
         last_f4 = p[3];
         let p3 = [p[0], p[1], p[2]];
@@ -163,8 +173,14 @@ mod tests {
             })
             .collect();
         let r = [1.0; 4];
-        let vec_only = sweep(&points, &r, usize::MAX);
-        let tree_only = sweep(&points, &r, 0);
+        let mut rows: Vec<[f64; 4]> = points
+            .chunks_exact(4)
+            .map(|p| [p[0], p[1], p[2], p[3]])
+            .collect();
+        rows.sort_unstable_by(by_f4_then_sum);
+        let vec_only = sweep(&rows, &r, usize::MAX);
+        let tree_only = sweep(&rows, &r, 0);
+        assert_eq!(hv4d(&points, &r), vec_only);
         assert!(vec_only > 0.0);
         assert!(
             (vec_only - tree_only).abs() <= 1e-14 * vec_only,

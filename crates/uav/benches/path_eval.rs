@@ -5,13 +5,20 @@
 //! times a fleet budget: 2 UAVs × N = 100 × 50 iterations = 10,000 evaluations, the second UAV
 //! with the separation constraint against the first.
 //!
+//! Every group runs twice: with criterion's wall clock, and with this thread's **CPU time**
+//! (`CLOCK_THREAD_CPUTIME_ID` via the `cpu-time` crate, ids ending in `_cpu`), which stays
+//! meaningful when the 2-core machine is shared and the wall clock includes time spent waiting
+//! for a core.
+//!
 //! Run: `cargo bench -p uav --bench path_eval -- --measurement-time 3 --warm-up-time 1`
 
+use criterion::measurement::{Measurement, ValueFormatter, WallTime};
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use moo::rng::{Purpose, RngStreams};
 use moo::{Evaluation, Problem};
 use rand::Rng;
 use std::sync::Arc;
+use std::time::Duration;
 use terrain::Dem;
 use uav::{
     ClearanceMethod, CostModel, PathConfig, PathProblem, PlanPoint, Threat, WindField, WindVector,
@@ -199,7 +206,43 @@ fn naive_parity(cfg: &PathConfig, dem: &Dem, x: &[f64]) -> f64 {
     5.0 * j1 + j2 + 10.0 * j3 + j4
 }
 
-fn bench_paths(c: &mut Criterion) {
+/// This thread's CPU time as a criterion measurement (reported like wall time, in seconds).
+struct ThreadCpuTime;
+
+static WALL: WallTime = WallTime;
+
+impl Measurement for ThreadCpuTime {
+    type Intermediate = cpu_time::ThreadTime;
+    type Value = Duration;
+    fn start(&self) -> Self::Intermediate {
+        cpu_time::ThreadTime::now()
+    }
+    fn end(&self, i: Self::Intermediate) -> Duration {
+        i.elapsed()
+    }
+    fn add(&self, v1: &Duration, v2: &Duration) -> Duration {
+        *v1 + *v2
+    }
+    fn zero(&self) -> Duration {
+        Duration::ZERO
+    }
+    fn to_f64(&self, value: &Duration) -> f64 {
+        value.as_nanos() as f64
+    }
+    fn formatter(&self) -> &dyn ValueFormatter {
+        WALL.formatter()
+    }
+}
+
+fn bench_wall(c: &mut Criterion) {
+    bench_paths(c, "");
+}
+
+fn bench_cpu(c: &mut Criterion<ThreadCpuTime>) {
+    bench_paths(c, "_cpu");
+}
+
+fn bench_paths<M: Measurement>(c: &mut Criterion<M>, suffix: &str) {
     let dem5 = terrain(5.0);
     let fire = PathProblem::new(
         firepath_config(&dem5, (150.0, 200.0), (800.0, 800.0)),
@@ -218,7 +261,7 @@ fn bench_paths(c: &mut Criterion) {
         fire_naive.evaluate(x, &mut b);
         assert_eq!(a, b, "pyramid and naive clearance disagree");
     }
-    let mut g = c.benchmark_group("firepath_eval");
+    let mut g = c.benchmark_group(format!("firepath_eval{suffix}"));
     let mut out = Evaluation::for_problem(&fire);
     let mut i = 0usize;
     g.bench_function("pyramid", |b| {
@@ -252,7 +295,7 @@ fn bench_paths(c: &mut Criterion) {
             e.objectives[0]
         );
     }
-    let mut g = c.benchmark_group("spso_parity_eval");
+    let mut g = c.benchmark_group(format!("spso_parity_eval{suffix}"));
     let mut out = Evaluation::for_problem(&scalar);
     g.bench_function("optimized", |b| {
         b.iter(|| {
@@ -275,7 +318,7 @@ fn bench_paths(c: &mut Criterion) {
     cfg2.earlier_paths = vec![uav1.timed_path("uav1", &xs[0])];
     let uav2 = PathProblem::new(cfg2, Arc::clone(&dem5)).unwrap();
     let xs2 = vectors(&uav2, 256, 13);
-    let mut g = c.benchmark_group("fleet_budget_2x100x50");
+    let mut g = c.benchmark_group(format!("fleet_budget_2x100x50{suffix}"));
     g.sample_size(10);
     let mut o1 = Evaluation::for_problem(&uav1);
     let mut o2 = Evaluation::for_problem(&uav2);
@@ -293,5 +336,10 @@ fn bench_paths(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench_paths);
-criterion_main!(benches);
+criterion_group!(wall, bench_wall);
+criterion_group! {
+    name = cpu;
+    config = Criterion::default().with_measurement(ThreadCpuTime);
+    targets = bench_cpu
+}
+criterion_main!(wall, cpu);

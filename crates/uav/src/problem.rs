@@ -275,14 +275,20 @@ impl PathProblem {
     /// length with absolute altitudes): what the next UAV of a fleet must keep away from (§6).
     pub fn timed_path(&self, uav_id: &str, x: &[f64]) -> TimedPath {
         let mut s = Scratch::default();
-        self.core(x, &mut s, self.clearance);
+        self.core(x, &mut s, self.clearance, true);
         TimedPath {
             uav_id: uav_id.to_string(),
             points: s.timed.clone(),
         }
     }
 
-    fn core(&self, x: &[f64], s: &mut Scratch, clearance: ClearanceMethod) -> Core {
+    fn core(
+        &self,
+        x: &[f64],
+        s: &mut Scratch,
+        clearance: ClearanceMethod,
+        want_timed: bool,
+    ) -> Core {
         let n = self.config.n_nodes;
         s.nodes.resize(n, self.config.start);
         self.encoding.decode_into(x, &mut s.nodes);
@@ -337,23 +343,26 @@ impl PathProblem {
                 &s.parity.pts
             }
         };
-        // Own timed polyline (also returned by `timed_path`).
+        // Own timed polyline: for separation, `timed_path` and reports only.
         s.timed.clear();
-        let mut t_s = 0.0;
-        for (k, p) in pts.iter().enumerate() {
-            if k > 0 {
-                let q = pts[k - 1];
-                let (dx, dy, dz) = (p[0] - q[0], p[1] - q[1], p[2] - q[2]);
-                t_s += (dx * dx + dy * dy + dz * dz).sqrt() / self.config.uav.airspeed_mps;
+        let with_sep = !self.config.earlier_paths.is_empty();
+        if with_sep || want_timed {
+            let mut t_s = 0.0;
+            for (k, p) in pts.iter().enumerate() {
+                if k > 0 {
+                    let q = pts[k - 1];
+                    let (dx, dy, dz) = (p[0] - q[0], p[1] - q[1], p[2] - q[2]);
+                    t_s += (dx * dx + dy * dy + dz * dz).sqrt() / self.config.uav.airspeed_mps;
+                }
+                s.timed.push(TimedPoint {
+                    x: p[0],
+                    y: p[1],
+                    z_abs_m: p[2],
+                    t_s,
+                });
             }
-            s.timed.push(TimedPoint {
-                x: p[0],
-                y: p[1],
-                z_abs_m: p[2],
-                t_s,
-            });
         }
-        if !self.config.earlier_paths.is_empty() {
+        if with_sep {
             let sep = self.config.separation_m;
             let deficit: f64 = self
                 .config
@@ -375,7 +384,7 @@ impl PathProblem {
     /// optimizer's hot loop). Uses the exact naive clearance so `min_clearance_m` is exact.
     pub fn evaluate_detailed(&self, x: &[f64]) -> PathEvaluation {
         let mut s = Scratch::default();
-        let c = self.core(x, &mut s, ClearanceMethod::Naive);
+        let c = self.core(x, &mut s, ClearanceMethod::Naive, true);
         let n_obj = self.n_obj();
         let k = self.constraint_names.len();
         let breakdown = ConstraintBreakdown {
@@ -477,7 +486,7 @@ impl PathProblem {
     fn evaluate_into(&self, x: &[f64], objectives: &mut [f64], constraints: &mut [f64]) -> f64 {
         SCRATCH.with(|cell| {
             let mut s = cell.borrow_mut();
-            let c = self.core(x, &mut s, self.clearance);
+            let c = self.core(x, &mut s, self.clearance, false);
             let n_obj = objectives.len().min(self.n_obj());
             objectives[..n_obj].copy_from_slice(&c.objectives[..n_obj]);
             let k = constraints.len().min(self.constraint_names.len());

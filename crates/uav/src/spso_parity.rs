@@ -30,8 +30,8 @@ pub const DANGER_DIST: f64 = 10.0;
 pub const TURN_MAX_DEG: f64 = 45.0;
 /// SPSO's J4 climb-change threshold (degrees).
 pub const CLIMB_MAX_DEG: f64 = 45.0;
-/// tan 22°: two climb angles whose slopes are both below it differ by less than 44°.
-const GENTLE_SLOPE: f64 = 0.404;
+/// (tan 22°)²: two climb angles whose slopes are both below tan 22° differ by less than 44°.
+const GENTLE_SLOPE_SQ: f64 = 0.404 * 0.404;
 /// Weights b1..b4 of SPSO's cost.
 pub const WEIGHTS: [f64; 4] = [5.0, 1.0, 10.0, 1.0];
 
@@ -89,8 +89,9 @@ pub(crate) struct ParityModel<'a> {
 pub(crate) struct ParityScratch {
     /// x, y, z_abs of the n + 2 points.
     pub pts: Vec<[f64; 3]>,
-    /// Horizontal projection length of each segment.
-    pub h: Vec<f64>,
+    /// Squared horizontal projection length of each segment (the root is taken only when a
+    /// climb angle is needed).
+    pub h2: Vec<f64>,
     /// Δz_abs of each segment (m).
     pub dz: Vec<f64>,
 }
@@ -130,13 +131,13 @@ impl ParityModel<'_> {
         let n_seg = n + 1;
         let mut t = SpsoTerms::default();
         // J1 and per-segment projections / own climb angles.
-        s.h.clear();
+        s.h2.clear();
         s.dz.clear();
         for k in 0..n_seg {
             let (a, b) = (pts[k], pts[k + 1]);
             let (dx, dy, dz) = (b[0] - a[0], b[1] - a[1], b[2] - a[2]);
             t.j1 += (dx * dx + dy * dy + dz * dz).sqrt();
-            s.h.push((dx * dx + dy * dy).sqrt());
+            s.h2.push(dx * dx + dy * dy);
             s.dz.push(dz);
         }
         // J2: threats outer, segments inner, as MyCost.m sums them.
@@ -187,10 +188,10 @@ impl ParityModel<'_> {
             }
             // Climb angles: own Δz_abs, borrowed projection length. Two slopes of at most
             // tan 22° cannot differ by more than 45°, so their atan2 is skipped.
-            let (dz1, h1) = (s.dz[i - 1], s.h[k1]);
-            let (dz2, h2) = (s.dz[i], s.h[k2]);
-            if dz1.abs() > GENTLE_SLOPE * h1 || dz2.abs() > GENTLE_SLOPE * h2 {
-                let change = (atan2d(dz2, h2) - atan2d(dz1, h1)).abs();
+            let (dz1, h1_sq) = (s.dz[i - 1], s.h2[k1]);
+            let (dz2, h2_sq) = (s.dz[i], s.h2[k2]);
+            if dz1 * dz1 > GENTLE_SLOPE_SQ * h1_sq || dz2 * dz2 > GENTLE_SLOPE_SQ * h2_sq {
+                let change = (atan2d(dz2, h2_sq.sqrt()) - atan2d(dz1, h1_sq.sqrt())).abs();
                 if change > CLIMB_MAX_DEG {
                     t.j4 += change;
                 }

@@ -79,9 +79,14 @@ fn sweep(rows: &[[f64; 4]], r: &[f64], vec_max: usize) -> f64 {
             continue;
         };
         hv3 += added;
-        let kept = |q: &[f64; 3]| !(p3[0] <= q[0] && p3[1] <= q[1] && p3[2] <= q[2]);
-        front.retain(kept);
-        front_by_f1.retain(kept);
+        // Only points at or above p in f3 can be dominated by it; they are a
+        // suffix of `front`, and usually none is, so look before retaining.
+        let dominated = |q: &[f64; 3]| p3[0] <= q[0] && p3[1] <= q[1] && p3[2] <= q[2];
+        let from = front.partition_point(|q| q[2] < p3[2]);
+        if front[from..].iter().any(dominated) {
+            front.retain(|q| !dominated(q));
+            front_by_f1.retain(|q| !dominated(q));
+        }
         let at = front.partition_point(|q| q[2] <= p3[2]);
         front.insert(at, p3);
         let at = front_by_f1.partition_point(|q| q[0] <= p3[0]);

@@ -9,6 +9,7 @@
 //! - [`jellyfish`]: single-objective Jellyfish Search (`algorithms.md` §1).
 //! - [`mojs`]: MOJS (Chou & Truong 2020) and the tuned baseline (§2, §2.1).
 //! - [`pvde_mojs`]: PVDE-MOJS (Zeng, Luo, Liu 2025), §3.3–3.5 reconstruction.
+//! - [`registry`]: every algorithm by name.
 //! - [`operators`]: boundary, chaotic init, Lévy, DE shared by the family.
 
 pub mod grid;
@@ -19,3 +20,4 @@ pub mod nsga2;
 pub mod operators;
 pub mod pvde_mojs;
 pub mod random_search;
+pub mod registry;

@@ -13,7 +13,7 @@ use moo::algorithms::operators::de::{de_rand_1_bin, f_schedule, pick_partners, F
 use moo::algorithms::operators::levy::{mantegna_sigma, Levy};
 use moo::algorithms::pvde_mojs::{
     takes_trial, weighted_sum_leader, ArchiveCrowding, BoundaryMode, DeMode, Leader, PvdeMojs,
-    PvdeMojsParams, TimeControlMode,
+    PvdeMojsParams, SelectionCrowding, TimeControlMode,
 };
 use moo::executor::evaluate_batch;
 use moo::observer::{Observer, Progress};
@@ -752,22 +752,21 @@ fn every_algorithm_is_bit_identical_for_one_and_four_threads() {
         });
     }
     use BoundaryMode::{Clamp, Periodic};
+    use DeMode::{AfterActive, Both, Off, ReplaceActive};
+    use Leader::{CrowdingTournament, Grid, WeightedSum};
+    use SelectionCrowding::{Archive, DominatedZero};
     use TimeControlMode::{PerIndividual, PerIteration};
-    for (de_mode, leader, time_control, boundary) in [
+    for (de_mode, leader, time_control, boundary, selection_crowding) in [
+        (ReplaceActive, WeightedSum, PerIteration, Periodic, Archive),
+        (AfterActive, Grid, PerIndividual, Clamp, DominatedZero),
         (
-            DeMode::ReplaceActive,
-            Leader::WeightedSum,
+            Both,
+            CrowdingTournament,
             PerIteration,
             Periodic,
+            DominatedZero,
         ),
-        (DeMode::AfterActive, Leader::Grid, PerIndividual, Clamp),
-        (
-            DeMode::Both,
-            Leader::CrowdingTournament,
-            PerIteration,
-            Periodic,
-        ),
-        (DeMode::Off, Leader::WeightedSum, PerIndividual, Periodic),
+        (Off, WeightedSum, PerIndividual, Periodic, Archive),
     ] {
         assert_thread_invariant(&constrained, &|| {
             PvdeMojs::new(PvdeMojsParams {
@@ -777,6 +776,7 @@ fn every_algorithm_is_bit_identical_for_one_and_four_threads() {
                 leader,
                 time_control,
                 boundary,
+                selection_crowding,
                 ..Default::default()
             })
             .unwrap()

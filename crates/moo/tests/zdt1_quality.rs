@@ -12,6 +12,7 @@
 //! | MOJS tuned (§2.1) | 0.84–1.16 | 0.012–0.157 | 0.0042–0.0045 |
 //! | PVDE-MOJS (normative, periodic wrap) | 1.49–1.73 | 0.91–1.42 | 0.53–1.09 |
 //! | PVDE-MOJS with `BoundaryMode::Clamp` | 0.075–0.153 | 0.063–0.149 | 0.010–0.160 |
+//! | PVDE-MOJS, Clamp + `SelectionCrowding::DominatedZero` | 0.0067–0.052 | 0.0038–0.0052 | — |
 //! | random search | 1.69–1.94 | 1.52–1.69 | — |
 //!
 //! So neither reaches 0.05 at 20,000 evaluations: MOJS gets there by 50,000;
@@ -30,12 +31,19 @@
 //!    rejected. The population drifts to
 //!    the archive's extremes and stalls.
 //!
+//! Giving archive-dominated points `H = 0` (`SelectionCrowding::DominatedZero`,
+//! an ablation outside the spec) removes the second cause; together with
+//! clamping, PVDE-MOJS then meets the target (and on UF1/UF2 at
+//! 20,000 evaluations it improves IGD from 0.80–0.84 / 0.31–0.40 to
+//! 0.10–0.11 / 0.12–0.15; with the periodic wrap kept, to 0.48–0.54 /
+//! 0.10–0.14).
+//!
 //! The tests below assert what the implementations do, which a broken move,
 //! DE operator, selection or archive still fails; the numbers are reported
 //! to the spec owner.
 
 use moo::algorithms::mojs::{Mojs, MojsParams};
-use moo::algorithms::pvde_mojs::{BoundaryMode, PvdeMojs, PvdeMojsParams};
+use moo::algorithms::pvde_mojs::{BoundaryMode, PvdeMojs, PvdeMojsParams, SelectionCrowding};
 use moo::algorithms::random_search::RandomSearch;
 use moo::{Algorithm, Executor, Problem, Termination};
 
@@ -109,4 +117,22 @@ fn pvde_mojs_on_zdt1_beats_random_search_and_converges_with_clamping() {
             "seed {seed}: {clamped} vs {periodic}"
         );
     }
+}
+
+#[test]
+fn pvde_mojs_with_clamp_and_dominated_zero_crowding_reaches_igd_0_05_on_zdt1() {
+    let problem = benchmarks::by_name("ZDT1", None).unwrap();
+    let igds: Vec<f64> = SEEDS
+        .iter()
+        .map(|&s| {
+            let params = PvdeMojsParams {
+                boundary: BoundaryMode::Clamp,
+                selection_crowding: SelectionCrowding::DominatedZero,
+                ..Default::default()
+            };
+            igd_of(&*problem, PvdeMojs::new(params).unwrap(), s, BUDGET)
+        })
+        .collect();
+    eprintln!("PVDE-MOJS clamp + DominatedZero ZDT1 IGD after {BUDGET}: {igds:?}");
+    assert!(igds.iter().all(|&v| v < 0.05), "{igds:?}");
 }

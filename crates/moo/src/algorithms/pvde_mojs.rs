@@ -83,7 +83,11 @@
 //! archive-referenced `H` is ∞ for every point outside the archive's
 //! objective range, dominated points included, so most targets of a
 //! population that lags behind the archive hold `H = ∞` and can only be
-//! replaced by a trial that dominates them.
+//! replaced by a trial that dominates them. [`SelectionCrowding::DominatedZero`]
+//! (outside the spec, off by default) gives archive-dominated points `H = 0`
+//! instead; with [`BoundaryMode::Clamp`] it turns ZDT1 at 20,000 evaluations
+//! from IGD ≈ 0.06–0.15 into ≈ 0.004 (`tests/zdt1_quality.rs`). Its cost is
+//! one scan of the archive per `H` query, `O(|A| M)`.
 //!
 //! Not implemented (they do not change results, §3.4.7): the paper's batch
 //! size (Eq. 15) and CPU-load delay controller (Eq. 16). Lévy flights and
@@ -157,6 +161,18 @@ pub enum BoundaryMode {
     Clamp,
 }
 
+/// Which `H` the Pareto-crowding selection compares.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SelectionCrowding {
+    /// The archive-referenced `H` of §3.4.3 (normative).
+    #[default]
+    Archive,
+    /// As `Archive`, but a point that some archive member `≺_c`-dominates gets
+    /// `H = 0`: "sparseness" of the front is only credited to points on it.
+    /// An ablation outside the spec (see the module docs).
+    DominatedZero,
+}
+
 /// Parameters of [`PvdeMojs`] (`algorithms.md` §3.3 table).
 #[derive(Debug, Clone, PartialEq)]
 pub struct PvdeMojsParams {
@@ -196,6 +212,8 @@ pub struct PvdeMojsParams {
     pub time_control: TimeControlMode,
     /// Boundary handling of every candidate.
     pub boundary: BoundaryMode,
+    /// Which `H` the selection rule uses.
+    pub selection_crowding: SelectionCrowding,
 }
 
 impl Default for PvdeMojsParams {
@@ -219,6 +237,7 @@ impl Default for PvdeMojsParams {
             init_resample_cap: None,
             time_control: TimeControlMode::PerIteration,
             boundary: BoundaryMode::Periodic,
+            selection_crowding: SelectionCrowding::Archive,
         }
     }
 }
@@ -417,15 +436,17 @@ pub fn crowding_rule(trial_vs_target: Dominance, h_target: f64, h_trial: f64) ->
 /// True when the trial `Y` replaces the target `P_i` (Eq. 29, §3.4.4), with
 /// `H` computed against the frozen archive.
 pub fn takes_trial(target: &Solution, trial: &Solution, crowding: &ArchiveCrowding) -> bool {
+    takes_trial_by(target, trial, &|x: &Solution| crowding.h(&x.objectives))
+}
+
+/// [`takes_trial`] with any crowding measure `h` (only evaluated for
+/// mutually non-dominated pairs).
+pub fn takes_trial_by(target: &Solution, trial: &Solution, h: &dyn Fn(&Solution) -> f64) -> bool {
     let relation = compare(trial, target);
     match relation {
         // Identical objective vectors with equal violation are `Equal` (kept
         // by the rule); with different violations one of them dominates.
-        Dominance::NonDominated => crowding_rule(
-            relation,
-            crowding.h(&target.objectives),
-            crowding.h(&trial.objectives),
-        ),
+        Dominance::NonDominated => crowding_rule(relation, h(target), h(trial)),
         other => crowding_rule(other, 0.0, 0.0),
     }
 }
@@ -835,10 +856,34 @@ impl Algorithm for PvdeMojs {
             return;
         }
         let crowding = ArchiveCrowding::new(self.archive.members());
-        for (slot, trial) in self.slots.iter().zip(&evaluated) {
-            let target = &self.population[slot.individual];
-            if takes_trial(target, trial, &crowding) {
-                self.population[slot.individual] = trial.clone();
+        let members = self.archive.members();
+        let h = |x: &Solution| match self.params.selection_crowding {
+            SelectionCrowding::Archive => crowding.h(&x.objectives),
+            SelectionCrowding::DominatedZero => {
+                if members
+                    .iter()
+                    .any(|a| compare(a, x) == Dominance::Dominates)
+                {
+                    0.0
+                } else {
+                    crowding.h(&x.objectives)
+                }
+            }
+        };
+        // The winner of each individual so far (an index into `evaluated`):
+        // with `DeMode::Both` the DE trial meets the winner of the active
+        // candidate's selection, i.e. the selections apply in order.
+        let mut winner: Vec<Option<usize>> = vec![None; self.population.len()];
+        for (k, (slot, trial)) in self.slots.iter().zip(&evaluated).enumerate() {
+            let i = slot.individual;
+            let target = winner[i].map_or(&self.population[i], |j| &evaluated[j]);
+            if takes_trial_by(target, trial, &h) {
+                winner[i] = Some(k);
+            }
+        }
+        for (i, chosen) in winner.into_iter().enumerate() {
+            if let Some(k) = chosen {
+                self.population[i] = evaluated[k].clone();
             }
         }
         self.archive.insert_all(evaluated);
@@ -887,6 +932,10 @@ impl Algorithm for PvdeMojs {
             ("init_resample_cap".into(), p.resample_cap().to_string()),
             ("time_control".into(), format!("{:?}", p.time_control)),
             ("boundary".into(), format!("{:?}", p.boundary)),
+            (
+                "selection_crowding".into(),
+                format!("{:?}", p.selection_crowding),
+            ),
             ("archive_truncation".into(), "iterative crowding".into()),
             (
                 "initial_replacements".into(),

@@ -11,7 +11,11 @@ mod common;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let out = PathBuf::from(args.first().cloned().unwrap_or_else(|| "target/viz-sample".into()));
+    let out = PathBuf::from(
+        args.first()
+            .cloned()
+            .unwrap_or_else(|| "target/viz-sample".into()),
+    );
     let size = match (args.get(1), args.get(2)) {
         (Some(w), Some(h)) => (w.parse()?, h.parse()?),
         _ => PAPER_SIZE,
@@ -36,11 +40,20 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let t = std::time::Instant::now();
             let path = out.join(format!("{name}.{}", format.extension()));
             write_figure(&path, &fig, format, size)?;
-            println!("{} ({} bytes, {:.2} s)", path.display(), std::fs::metadata(&path)?.len(), t.elapsed().as_secs_f64());
+            println!(
+                "{} ({} bytes, {:.2} s)",
+                path.display(),
+                std::fs::metadata(&path)?.len(),
+                t.elapsed().as_secs_f64()
+            );
         }
     }
     let path = out.join("report.html");
     write_report(&path, &common::report(&scene, sets))?;
-    println!("{} ({} bytes)", path.display(), std::fs::metadata(&path)?.len());
+    println!(
+        "{} ({} bytes)",
+        path.display(),
+        std::fs::metadata(&path)?.len()
+    );
     Ok(())
 }

@@ -30,7 +30,10 @@ fn register_fonts() -> Result<(), VizError> {
     FONTS.call_once(|| {
         for style in [FontStyle::Normal, FontStyle::Bold] {
             if plotters::style::register_font(FONT, style, DEJAVU_SANS).is_err() {
-                result = Err(VizError::draw("font", "the embedded DejaVu Sans did not parse"));
+                result = Err(VizError::draw(
+                    "font",
+                    "the embedded DejaVu Sans did not parse",
+                ));
             }
         }
     });
@@ -117,7 +120,11 @@ pub(crate) trait Drawable {
 }
 
 /// Renders `fig` at `size` pixels.
-pub(crate) fn render<F: Drawable>(fig: &F, format: Format, size: (u32, u32)) -> Result<Vec<u8>, VizError> {
+pub(crate) fn render<F: Drawable>(
+    fig: &F,
+    format: Format,
+    size: (u32, u32),
+) -> Result<Vec<u8>, VizError> {
     if size.0 < 200 || size.1 < 150 || size.0 > 10_000 || size.1 > 10_000 {
         return Err(VizError::invalid(
             "figure size",
@@ -140,8 +147,9 @@ pub(crate) fn render<F: Drawable>(fig: &F, format: Format, size: (u32, u32)) -> 
                 root.present().map_err(|e| VizError::draw(F::NAME, e))?;
             }
             for (needle, png) in rasters.pending {
-                text = embed_image(&text, &needle, &png)
-                    .ok_or_else(|| VizError::draw(F::NAME, "raster placeholder not found in the SVG"))?;
+                text = embed_image(&text, &needle, &png).ok_or_else(|| {
+                    VizError::draw(F::NAME, "raster placeholder not found in the SVG")
+                })?;
             }
             Ok(text.into_bytes())
         }

@@ -75,7 +75,8 @@ pub fn terrain_color(t: f64) -> [u8; 3] {
         let ((t0, c0), (t1, c1)) = (w[0], w[1]);
         if t <= t1 {
             let f = (t - t0) / (t1 - t0);
-            let mix = |a: u8, b: u8| (f64::from(a) + f * (f64::from(b) - f64::from(a))).round() as u8;
+            let mix =
+                |a: u8, b: u8| (f64::from(a) + f * (f64::from(b) - f64::from(a))).round() as u8;
             return [mix(c0[0], c1[0]), mix(c0[1], c1[1]), mix(c0[2], c1[2])];
         }
     }
@@ -108,7 +109,11 @@ pub fn hillshade(g: &HeightGrid, z_factor: f64) -> Vec<f64> {
             let n = [-dzdx, -dzdy, 1.0];
             let len = (n[0] * n[0] + n[1] * n[1] + 1.0).sqrt();
             let v = (n[0] * light[0] + n[1] * light[1] + n[2] * light[2]) / len;
-            out.push(if v.is_finite() { v.clamp(0.0, 1.0) } else { 1.0 });
+            out.push(if v.is_finite() {
+                v.clamp(0.0, 1.0)
+            } else {
+                1.0
+            });
         }
     }
     out
@@ -146,7 +151,12 @@ mod tests {
         };
         let rising_east = hillshade(&mk(1.0), 1.0);
         let rising_west = hillshade(&mk(-1.0), 1.0);
-        assert!(rising_east[4] > rising_west[4], "{} {}", rising_east[4], rising_west[4]);
+        assert!(
+            rising_east[4] > rising_west[4],
+            "{} {}",
+            rising_east[4],
+            rising_west[4]
+        );
         let flat = hillshade(&mk(0.0), 1.0);
         assert!((flat[4] - 45f64.to_radians().sin()).abs() < 1e-12);
     }

@@ -12,24 +12,21 @@ pub type Segment = [(f64, f64); 2];
 /// Round contour levels strictly inside `(lo, hi)`, about `target` of them, on a 1-2-5 step.
 ///
 /// ```
-/// let lv = viz::contour::nice_levels(63.0, 281.0, 10);
-/// assert_eq!(lv.first(), Some(&80.0));
-/// assert!(lv.windows(2).all(|w| (w[1] - w[0] - 20.0).abs() < 1e-9));
+/// // A 218 m span in about 10 steps: 21.8 m rounds up to a 50 m step.
+/// assert_eq!(viz::contour::nice_levels(63.0, 281.0, 10), vec![100.0, 150.0, 200.0, 250.0]);
 /// ```
 pub fn nice_levels(lo: f64, hi: f64, target: usize) -> Vec<f64> {
     if !(lo.is_finite() && hi.is_finite()) || hi <= lo || target == 0 {
         return Vec::new();
     }
     let step = nice_step((hi - lo) / target as f64);
-    let mut v = (lo / step).floor() * step;
-    let mut out = Vec::new();
-    while v < hi {
-        if v > lo {
-            out.push(v);
-        }
-        v += step;
-    }
-    out
+    // Multiples of the step (not a running sum, which would drift off round numbers).
+    let first = (lo / step).floor() as i64;
+    (first..)
+        .map(|k| k as f64 * step)
+        .take_while(|&v| v < hi)
+        .filter(|&v| v > lo)
+        .collect()
 }
 
 /// The 1-2-5 × 10^k number nearest above `raw`.
@@ -66,7 +63,10 @@ pub fn contour_segments(g: &HeightGrid, level: f64) -> Vec<Segment> {
             let above = v.map(|x| x >= level);
             let cut = |a: usize, b: usize| {
                 let t = (level - v[a]) / (v[b] - v[a]);
-                (p[a].0 + t * (p[b].0 - p[a].0), p[a].1 + t * (p[b].1 - p[a].1))
+                (
+                    p[a].0 + t * (p[b].0 - p[a].0),
+                    p[a].1 + t * (p[b].1 - p[a].1),
+                )
             };
             // Crossing points on the four edges (edge k joins corner k and k+1).
             let mut pts: Vec<(usize, (f64, f64))> = Vec::with_capacity(4);
@@ -122,7 +122,11 @@ mod tests {
     fn levels_are_inside_the_range_and_evenly_spaced() {
         let lv = nice_levels(12.3, 987.0, 8);
         assert!(!lv.is_empty() && lv.iter().all(|&v| v > 12.3 && v < 987.0));
-        assert_eq!(lv[0], 100.0);
+        // Range 974.7 / 8 = 122 rounds up to a step of 200.
+        assert_eq!(lv, vec![200.0, 400.0, 600.0, 800.0]);
+        let fine = nice_levels(0.05, 0.95, 9);
+        assert_eq!(fine.len(), 9);
+        assert_eq!(fine[8], 0.9);
         assert!(nice_levels(5.0, 5.0, 8).is_empty());
         assert_eq!(nice_step(0.013), 0.02);
         assert_eq!(nice_step(7.0), 10.0);

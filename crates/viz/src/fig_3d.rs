@@ -25,9 +25,21 @@ const MESH_SIDE: usize = 56;
 type P3 = (f64, f64, f64);
 
 enum Prim {
-    Face { pts: Vec<P3>, fill: RGBAColor, edge: Option<ShapeStyle> },
-    Line { a: P3, b: P3, style: ShapeStyle },
-    Dot { at: P3, r: i32, style: ShapeStyle },
+    Face {
+        pts: Vec<P3>,
+        fill: RGBAColor,
+        edge: Option<ShapeStyle>,
+    },
+    Line {
+        a: P3,
+        b: P3,
+        style: ShapeStyle,
+    },
+    Dot {
+        at: P3,
+        r: i32,
+        style: ShapeStyle,
+    },
 }
 
 impl Prim {
@@ -35,7 +47,9 @@ impl Prim {
         match self {
             Prim::Face { pts, .. } => {
                 let n = pts.len() as f64;
-                let s = pts.iter().fold((0.0, 0.0, 0.0), |a, p| (a.0 + p.0, a.1 + p.1, a.2 + p.2));
+                let s = pts
+                    .iter()
+                    .fold((0.0, 0.0, 0.0), |a, p| (a.0 + p.0, a.1 + p.1, a.2 + p.2));
                 (s.0 / n, s.1 / n, s.2 / n)
             }
             Prim::Line { a, b, .. } => ((a.0 + b.0) / 2.0, (a.1 + b.1) / 2.0, (a.2 + b.2) / 2.0),
@@ -49,7 +63,11 @@ pub(crate) struct ThreeD<'s, 'a>(pub &'s Scene<'a>);
 impl Drawable for ThreeD<'_, '_> {
     const NAME: &'static str = NAME;
 
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>, _: &mut Rasters) -> Result<(), VizError> {
+    fn draw<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        _: &mut Rasters,
+    ) -> Result<(), VizError> {
         let scene = self.0;
         let (w_px, h_px) = root.dim_in_pixel();
         let s = f64::from(w_px.min(h_px * 4 / 3)) / 1600.0;
@@ -57,7 +75,11 @@ impl Drawable for ThreeD<'_, '_> {
         // Mesh nodes at the coarse cell centres; the outer half cell is not drawn.
         let g = HeightGrid::from_dem(scene.terrain, MESH_SIDE + 1);
         let (tlo, thi) = g.range_m().ok_or_else(|| {
-            VizError::invalid("scene.terrain", "only NoData cells", "at least one valid height")
+            VizError::invalid(
+                "scene.terrain",
+                "only NoData cells",
+                "at least one valid height",
+            )
         })?;
         let range = ValueRange::new(tlo, thi);
         let (wm, hm) = (g.width_m, g.height_m);
@@ -73,10 +95,16 @@ impl Drawable for ThreeD<'_, '_> {
         let z0 = tlo - 0.02 * (top - tlo).max(1.0);
         let z1 = top + 0.05 * (top - tlo).max(1.0);
 
-        let title_h = if scene.title.is_empty() { 10 } else { (fs(34.0) * 1.8) as u32 };
+        let title_h = if scene.title.is_empty() {
+            10
+        } else {
+            (fs(34.0) * 1.8) as u32
+        };
         let (title_area, body) = root.split_vertically(title_h);
         if !scene.title.is_empty() {
-            title_area.titled(&scene.title, font(fs(34.0))).map_err(de(NAME))?;
+            title_area
+                .titled(&scene.title, font(fs(34.0)))
+                .map_err(de(NAME))?;
         }
         let bar_w = (f64::from(w_px) * 0.12) as u32;
         let (main, bar) = body.split_horizontally(w_px - bar_w);
@@ -88,7 +116,11 @@ impl Drawable for ThreeD<'_, '_> {
         // Horizontal metres keep their proportions; the vertical axis is exaggerated to 40 % of
         // the longer side so relief and flight altitudes read clearly.
         let side = f64::from(mw.min(mh * 5 / 4)) * 0.62;
-        let (sx, sz) = if wm >= hm { (side, side * hm / wm) } else { (side * wm / hm, side) };
+        let (sx, sz) = if wm >= hm {
+            (side, side * hm / wm)
+        } else {
+            (side * wm / hm, side)
+        };
         let sy = side * 0.4;
         let exaggeration = (sy / (z1 - z0)) / (sx / wm);
         chart.set_3d_pixel_range((sx as i32, sy as i32, sz as i32));
@@ -101,7 +133,13 @@ impl Drawable for ThreeD<'_, '_> {
         // Plotters' 3-D frame is left-handed (x right, y up, z towards the viewer), so north runs
         // along -z: the third coordinate is metres *south* of the north edge.
         // The south-east corner carries both the last x label and north 0: print only the x one.
-        let north_label = |v: &f64| if (hm - v).abs() < 1e-9 * hm { String::new() } else { tick(&(hm - v)) };
+        let north_label = |v: &f64| {
+            if (hm - v).abs() < 1e-9 * hm {
+                String::new()
+            } else {
+                tick(&(hm - v))
+            }
+        };
         chart
             .configure_axes()
             .light_grid_style(BLACK.mix(0.04))
@@ -128,20 +166,42 @@ impl Drawable for ThreeD<'_, '_> {
         for r in 0..g.rows - 1 {
             for c in 0..g.cols - 1 {
                 let corners = [(r, c), (r, c + 1), (r + 1, c + 1), (r + 1, c)];
-                let pts: Vec<P3> = corners.iter().map(|&(i, j)| (g.x_of_col(j), g.at(i, j), hm - g.y_of_row(i))).collect();
+                let pts: Vec<P3> = corners
+                    .iter()
+                    .map(|&(i, j)| (g.x_of_col(j), g.at(i, j), hm - g.y_of_row(i)))
+                    .collect();
                 if pts.iter().any(|p| !p.1.is_finite()) {
                     continue;
                 }
                 let mean = pts.iter().map(|p| p.1).sum::<f64>() / 4.0;
                 // Surface normal from the two diagonals, in metres (x east, y north, z up).
-                let d1 = (pts[2].0 - pts[0].0, pts[2].2 - pts[0].2, pts[2].1 - pts[0].1);
-                let d2 = (pts[3].0 - pts[1].0, pts[3].2 - pts[1].2, pts[3].1 - pts[1].1);
-                let n = (d1.1 * d2.2 - d1.2 * d2.1, d1.2 * d2.0 - d1.0 * d2.2, d1.0 * d2.1 - d1.1 * d2.0);
+                let d1 = (
+                    pts[2].0 - pts[0].0,
+                    pts[2].2 - pts[0].2,
+                    pts[2].1 - pts[0].1,
+                );
+                let d2 = (
+                    pts[3].0 - pts[1].0,
+                    pts[3].2 - pts[1].2,
+                    pts[3].1 - pts[1].1,
+                );
+                let n = (
+                    d1.1 * d2.2 - d1.2 * d2.1,
+                    d1.2 * d2.0 - d1.0 * d2.2,
+                    d1.0 * d2.1 - d1.1 * d2.0,
+                );
                 let len = (n.0 * n.0 + n.1 * n.1 + n.2 * n.2).sqrt().max(1e-12);
                 let sign = if n.2 < 0.0 { -1.0 } else { 1.0 };
                 let lit = sign * (n.0 * light[0] + n.1 * light[1] + n.2 * light[2]) / len;
-                let col = shade(terrain_color(range.normalize(mean)), 0.5 + 0.72 * lit.clamp(0.0, 1.0));
-                prims.push(Prim::Face { pts, fill: rgb(col).to_rgba(), edge: Some(edge) });
+                let col = shade(
+                    terrain_color(range.normalize(mean)),
+                    0.5 + 0.72 * lit.clamp(0.0, 1.0),
+                );
+                prims.push(Prim::Face {
+                    pts,
+                    fill: rgb(col).to_rgba(),
+                    edge: Some(edge),
+                });
             }
         }
         // Threat cylinders from the lowest ground to their drawn height.
@@ -151,18 +211,30 @@ impl Drawable for ThreeD<'_, '_> {
             let ring: Vec<(f64, f64)> = (0..=n)
                 .map(|k| {
                     let a = std::f64::consts::TAU * k as f64 / n as f64;
-                    (t.center_x_m + t.radius_m * a.cos(), hm - (t.center_y_m + t.radius_m * a.sin()))
+                    (
+                        t.center_x_m + t.radius_m * a.cos(),
+                        hm - (t.center_y_m + t.radius_m * a.sin()),
+                    )
                 })
                 .collect();
             let (zb, zt) = (z0, t.height_m.max(z0));
             for k in 0..n {
                 let (a, b) = (ring[k], ring[k + 1]);
                 prims.push(Prim::Face {
-                    pts: vec![(a.0, zb, a.1), (b.0, zb, b.1), (b.0, zt, b.1), (a.0, zt, a.1)],
+                    pts: vec![
+                        (a.0, zb, a.1),
+                        (b.0, zb, b.1),
+                        (b.0, zt, b.1),
+                        (a.0, zt, a.1),
+                    ],
                     fill: red.mix(0.30),
                     edge: None,
                 });
-                prims.push(Prim::Line { a: (a.0, zt, a.1), b: (b.0, zt, b.1), style: red.stroke_width(2) });
+                prims.push(Prim::Line {
+                    a: (a.0, zt, a.1),
+                    b: (b.0, zt, b.1),
+                    style: red.stroke_width(2),
+                });
             }
             prims.push(Prim::Face {
                 pts: ring.iter().map(|&(x, y)| (x, zt, y)).collect(),
@@ -181,8 +253,18 @@ impl Drawable for ThreeD<'_, '_> {
                 let k = (len / piece).ceil().max(1.0) as usize;
                 for q in 0..k {
                     let (t0, t1) = (q as f64 / k as f64, (q + 1) as f64 / k as f64);
-                    let at = |t: f64| (a[0] + t * (b[0] - a[0]), a[2] + t * (b[2] - a[2]), hm - (a[1] + t * (b[1] - a[1])));
-                    prims.push(Prim::Line { a: at(t0), b: at(t1), style: col.stroke_width(lw) });
+                    let at = |t: f64| {
+                        (
+                            a[0] + t * (b[0] - a[0]),
+                            a[2] + t * (b[2] - a[2]),
+                            hm - (a[1] + t * (b[1] - a[1])),
+                        )
+                    };
+                    prims.push(Prim::Line {
+                        a: at(t0),
+                        b: at(t1),
+                        style: col.stroke_width(lw),
+                    });
                 }
             }
             let mr = (7.0 * s).max(3.0) as i32;
@@ -191,10 +273,18 @@ impl Drawable for ThreeD<'_, '_> {
                 prims.push(Prim::Dot {
                     at: (q[0], q[2], hm - q[1]),
                     r: if end { mr + 2 } else { mr / 2 + 1 },
-                    style: if k + 1 == p.points.len() { WHITE.filled() } else { col.filled() },
+                    style: if k + 1 == p.points.len() {
+                        WHITE.filled()
+                    } else {
+                        col.filled()
+                    },
                 });
                 if end {
-                    prims.push(Prim::Dot { at: (q[0], q[2], hm - q[1]), r: mr + 2, style: col.stroke_width(3) });
+                    prims.push(Prim::Dot {
+                        at: (q[0], q[2], hm - q[1]),
+                        r: mr + 2,
+                        style: col.stroke_width(3),
+                    });
                 }
             }
         }
@@ -218,7 +308,9 @@ impl Drawable for ThreeD<'_, '_> {
                     if let Some(e) = edge {
                         let mut ring = pts.clone();
                         ring.push(pts[0]);
-                        chart.draw_series(std::iter::once(PathElement::new(ring, *e))).map_err(de(NAME))?;
+                        chart
+                            .draw_series(std::iter::once(PathElement::new(ring, *e)))
+                            .map_err(de(NAME))?;
                     }
                 }
                 Prim::Line { a, b, style } => {
@@ -227,7 +319,9 @@ impl Drawable for ThreeD<'_, '_> {
                         .map_err(de(NAME))?;
                 }
                 Prim::Dot { at, r, style } => {
-                    chart.draw_series(std::iter::once(Circle::new(*at, *r, *style))).map_err(de(NAME))?;
+                    chart
+                        .draw_series(std::iter::once(Circle::new(*at, *r, *style)))
+                        .map_err(de(NAME))?;
                 }
             }
         }
@@ -244,8 +338,12 @@ impl Drawable for ThreeD<'_, '_> {
             let (a, b) = (px(p), px(away));
             let (dx, dy) = (f64::from(a.0 - b.0), f64::from(a.1 - b.1));
             let l = dx.hypot(dy).max(1.0);
-            let at = (a.0 + (dx / l * f64::from(off)) as i32, a.1 + (dy / l * f64::from(off)) as i32);
-            main.draw(&Text::new(text.to_string(), at, desc.clone().pos(centre))).map_err(de(NAME))
+            let at = (
+                a.0 + (dx / l * f64::from(off)) as i32,
+                a.1 + (dy / l * f64::from(off)) as i32,
+            );
+            main.draw(&Text::new(text.to_string(), at, desc.clone().pos(centre)))
+                .map_err(de(NAME))
         };
         place((wm / 2.0, z0, hm), (wm / 2.0, z0, 0.0), "x east (m)")?;
         place((wm, z0, hm / 2.0), (0.0, z0, hm / 2.0), "y north (m)")?;
@@ -263,14 +361,31 @@ impl Drawable for ThreeD<'_, '_> {
         let step = (fs(22.0) * 1.6) as i32;
         for (i, p) in scene.paths.iter().enumerate() {
             let col = rgb(series_color(i));
-            main.draw(&PathElement::new(vec![(lx, ly), (lx + 30, ly)], col.stroke_width(4))).map_err(de(NAME))?;
-            main.draw(&Text::new(p.label.clone(), (lx + 40, ly - (fs(11.0)) as i32), lf.clone())).map_err(de(NAME))?;
+            main.draw(&PathElement::new(
+                vec![(lx, ly), (lx + 30, ly)],
+                col.stroke_width(4),
+            ))
+            .map_err(de(NAME))?;
+            main.draw(&Text::new(
+                p.label.clone(),
+                (lx + 40, ly - (fs(11.0)) as i32),
+                lf.clone(),
+            ))
+            .map_err(de(NAME))?;
             ly += step;
         }
         if !scene.threats.is_empty() {
-            main.draw(&Rectangle::new([(lx, ly - 8), (lx + 30, ly + 8)], red.mix(0.45).filled())).map_err(de(NAME))?;
-            main.draw(&Text::new("threat (no-fly column)", (lx + 40, ly - (fs(11.0)) as i32), lf.clone()))
-                .map_err(de(NAME))?;
+            main.draw(&Rectangle::new(
+                [(lx, ly - 8), (lx + 30, ly + 8)],
+                red.mix(0.45).filled(),
+            ))
+            .map_err(de(NAME))?;
+            main.draw(&Text::new(
+                "threat (no-fly column)",
+                (lx + 40, ly - (fs(11.0)) as i32),
+                lf.clone(),
+            ))
+            .map_err(de(NAME))?;
             ly += step;
         }
         main.draw(&Text::new(
@@ -287,7 +402,14 @@ impl Drawable for ThreeD<'_, '_> {
         ))
         .map_err(de(NAME))?;
 
-        colour_bar(&bar, range, "ground height (m)", s, (f64::from(mh) * 0.18) as u32, (f64::from(mh) * 0.1) as u32)?;
+        colour_bar(
+            &bar,
+            range,
+            "ground height (m)",
+            s,
+            (f64::from(mh) * 0.18) as u32,
+            (f64::from(mh) * 0.1) as u32,
+        )?;
         Ok(())
     }
 }

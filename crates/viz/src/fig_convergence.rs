@@ -15,14 +15,20 @@ pub(crate) struct ConvergencePlot<'c>(pub &'c [Convergence]);
 impl Drawable for ConvergencePlot<'_> {
     const NAME: &'static str = "convergence";
 
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>, _: &mut Rasters) -> Result<(), VizError> {
+    fn draw<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        _: &mut Rasters,
+    ) -> Result<(), VizError> {
         let curves = self.0;
         let name = Self::NAME;
         let (w_px, h_px) = root.dim_in_pixel();
         let s = f64::from(w_px.min(h_px * 4 / 3)) / 1600.0;
         let fs = |px: f64| (px * s).max(9.0);
-        let (x0, x1) = min_max(curves.iter().flat_map(|c| c.x.iter().copied())).unwrap_or((0.0, 1.0));
-        let (y0, y1) = min_max(curves.iter().flat_map(|c| c.y.iter().copied())).unwrap_or((0.0, 1.0));
+        let (x0, x1) =
+            min_max(curves.iter().flat_map(|c| c.x.iter().copied())).unwrap_or((0.0, 1.0));
+        let (y0, y1) =
+            min_max(curves.iter().flat_map(|c| c.y.iter().copied())).unwrap_or((0.0, 1.0));
         let (y0, y1) = padded(y0, y1, 0.05);
         let x1 = if x1 > x0 { x1 } else { x0 + 1.0 };
         // One y title when all curves agree, otherwise the distinct titles joined.
@@ -58,7 +64,9 @@ impl Drawable for ConvergencePlot<'_> {
                 ))
                 .map_err(de(name))?
                 .label(c.label.clone())
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], col.stroke_width(4)));
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 24, y)], col.stroke_width(4))
+                });
         }
         chart
             .configure_series_labels()

@@ -17,7 +17,9 @@ use crate::layout::{min_max, padded, tick};
 
 /// The objective pairs `(i, j)`, `i < j`, in reading order.
 pub(crate) fn pairs(m: usize) -> Vec<(usize, usize)> {
-    (0..m).flat_map(|i| (i + 1..m).map(move |j| (i, j))).collect()
+    (0..m)
+        .flat_map(|i| (i + 1..m).map(move |j| (i, j)))
+        .collect()
 }
 
 /// Grid `(rows, cols)` with room for `n` panels plus one legend cell.
@@ -37,7 +39,13 @@ pub(crate) enum Marker {
     Cross,
 }
 
-const SHAPES: [Marker; 5] = [Marker::Circle, Marker::Triangle, Marker::Square, Marker::Diamond, Marker::Cross];
+const SHAPES: [Marker; 5] = [
+    Marker::Circle,
+    Marker::Triangle,
+    Marker::Square,
+    Marker::Diamond,
+    Marker::Cross,
+];
 
 /// Draws one marker per point on a chart (plotters elements differ in type per shape).
 macro_rules! draw_markers {
@@ -45,18 +53,23 @@ macro_rules! draw_markers {
         let (r, style) = ($r, $style);
         let pts = $points;
         match $kind {
-            Marker::Circle => $chart.draw_series(pts.map(|p| Circle::new(p, r, style))).map(|_| ()),
+            Marker::Circle => $chart
+                .draw_series(pts.map(|p| Circle::new(p, r, style)))
+                .map(|_| ()),
             Marker::Triangle => $chart
                 .draw_series(pts.map(|p| TriangleMarker::new(p, r + 2, style)))
                 .map(|_| ()),
             Marker::Square => $chart
-                .draw_series(pts.map(|p| EmptyElement::at(p) + Rectangle::new([(-r, -r), (r, r)], style)))
+                .draw_series(
+                    pts.map(|p| EmptyElement::at(p) + Rectangle::new([(-r, -r), (r, r)], style)),
+                )
                 .map(|_| ()),
             Marker::Diamond => {
                 let d = r + r / 2;
                 $chart
                     .draw_series(pts.map(|p| {
-                        EmptyElement::at(p) + Polygon::new(vec![(0, -d), (d, 0), (0, d), (-d, 0)], style)
+                        EmptyElement::at(p)
+                            + Polygon::new(vec![(0, -d), (d, 0), (0, d), (-d, 0)], style)
                     }))
                     .map(|_| ())
             }
@@ -89,7 +102,11 @@ fn draw_pairs<DB: DrawingBackend>(
     let (w_px, h_px) = root.dim_in_pixel();
     let s = f64::from(w_px.min(h_px * 4 / 3)) / 1600.0;
     let fs = |px: f64| (px * s).max(9.0);
-    let title_h = if title.is_empty() { 10 } else { (fs(34.0) * 1.8) as u32 };
+    let title_h = if title.is_empty() {
+        10
+    } else {
+        (fs(34.0) * 1.8) as u32
+    };
     let (title_area, body) = root.split_vertically(title_h);
     if !title.is_empty() {
         title_area.titled(title, font(fs(34.0))).map_err(de(name))?;
@@ -103,7 +120,9 @@ fn draw_pairs<DB: DrawingBackend>(
     let desc_fs = fs(if small { 21.0 } else { 27.0 });
     let ranges: Vec<(f64, f64)> = (0..m)
         .map(|k| {
-            let all = layers.iter().flat_map(|l| l.points.iter().map(move |p| p[k]));
+            let all = layers
+                .iter()
+                .flat_map(|l| l.points.iter().map(move |p| p[k]));
             let (lo, hi) = min_max(all).unwrap_or((0.0, 1.0));
             padded(lo, hi, 0.06)
         })
@@ -136,7 +155,14 @@ fn draw_pairs<DB: DrawingBackend>(
                 l.color.mix(l.alpha).stroke_width((2.0 * s).max(1.0) as u32)
             };
             let r = (l.radius * s).max(2.0) as i32;
-            draw_markers!(chart, l.kind, l.points.iter().map(|p| (p[i], p[j])), r, style, name)?;
+            draw_markers!(
+                chart,
+                l.kind,
+                l.points.iter().map(|p| (p[i], p[j])),
+                r,
+                style,
+                name
+            )?;
         }
     }
     // Legend in the first spare cell, drawn on a unit chart so markers match the panels.
@@ -157,7 +183,12 @@ fn draw_pairs<DB: DrawingBackend>(
             draw_markers!(chart, l.kind, std::iter::once((0.12, y)), r, style, name)?;
             chart
                 .draw_series(std::iter::once(Text::new(
-                    format!("{} ({} point{})", l.label, l.points.len(), if l.points.len() == 1 { "" } else { "s" }),
+                    format!(
+                        "{} ({} point{})",
+                        l.label,
+                        l.points.len(),
+                        if l.points.len() == 1 { "" } else { "s" }
+                    ),
                     (0.22, y),
                     font(fs(26.0)).pos(plotters::style::text_anchor::Pos::new(
                         plotters::style::text_anchor::HPos::Left,
@@ -175,7 +206,11 @@ pub(crate) struct Front<'f>(pub &'f ParetoFront);
 impl Drawable for Front<'_> {
     const NAME: &'static str = "Pareto front";
 
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>, _: &mut Rasters) -> Result<(), VizError> {
+    fn draw<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        _: &mut Rasters,
+    ) -> Result<(), VizError> {
         let f = self.0;
         let pick = |feasible: bool| -> Vec<&[f64]> {
             f.points
@@ -227,7 +262,11 @@ pub(crate) struct Comparison<'f>(pub &'f FrontComparison);
 impl Drawable for Comparison<'_> {
     const NAME: &'static str = "front comparison";
 
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>, _: &mut Rasters) -> Result<(), VizError> {
+    fn draw<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        _: &mut Rasters,
+    ) -> Result<(), VizError> {
         let c = self.0;
         let layers: Vec<Layer<'_>> = c
             .algorithms

@@ -80,15 +80,25 @@ impl Drawable for Side<'_, '_> {
     ) -> Result<(), VizError> {
         let scene = self.0;
         if scene.paths.is_empty() {
-            return Err(VizError::invalid("scene.paths", "none", "at least one path for the side view"));
+            return Err(VizError::invalid(
+                "scene.paths",
+                "none",
+                "at least one path for the side view",
+            ));
         }
         let (w_px, h_px) = root.dim_in_pixel();
         let s = f64::from(w_px.min(h_px * 4 / 3)) / 1600.0;
         let fs = |px: f64| (px * s).max(9.0);
-        let title_h = if scene.title.is_empty() { 10 } else { (fs(34.0) * 1.8) as u32 };
+        let title_h = if scene.title.is_empty() {
+            10
+        } else {
+            (fs(34.0) * 1.8) as u32
+        };
         let (title_area, body) = root.split_vertically(title_h);
         if !scene.title.is_empty() {
-            title_area.titled(&scene.title, font(fs(34.0))).map_err(de(NAME))?;
+            title_area
+                .titled(&scene.title, font(fs(34.0)))
+                .map_err(de(NAME))?;
         }
         let panels = body.split_evenly((scene.paths.len(), 1));
         let profiles = scene
@@ -102,7 +112,8 @@ impl Drawable for Side<'_, '_> {
             .fold(1.0, f64::max);
         let ground_fill = RGBColor(150, 120, 85);
         let band_col = RGBColor(90, 160, 220);
-        for (i, ((panel, path), prof)) in panels.iter().zip(&scene.paths).zip(&profiles).enumerate() {
+        for (i, ((panel, path), prof)) in panels.iter().zip(&scene.paths).zip(&profiles).enumerate()
+        {
             let last = i + 1 == scene.paths.len();
             let band = path.band_agl;
             let ys = prof
@@ -134,18 +145,33 @@ impl Drawable for Side<'_, '_> {
             mesh.draw().map_err(de(NAME))?;
 
             // The allowed band: ground + [min, max] AGL.
-            let mut poly: Vec<(f64, f64)> = prof.ground.iter().map(|&(d, g)| (d, g + band.max_m)).collect();
+            let mut poly: Vec<(f64, f64)> = prof
+                .ground
+                .iter()
+                .map(|&(d, g)| (d, g + band.max_m))
+                .collect();
             poly.extend(prof.ground.iter().rev().map(|&(d, g)| (d, g + band.min_m)));
             chart
                 .draw_series(std::iter::once(Polygon::new(poly, band_col.mix(0.22))))
                 .map_err(de(NAME))?
-                .label(format!("allowed band {:.0}–{:.0} m AGL", band.min_m, band.max_m))
-                .legend(move |(x, y)| Rectangle::new([(x, y - 7), (x + 20, y + 7)], band_col.mix(0.35).filled()));
+                .label(format!(
+                    "allowed band {:.0}–{:.0} m AGL",
+                    band.min_m, band.max_m
+                ))
+                .legend(move |(x, y)| {
+                    Rectangle::new([(x, y - 7), (x + 20, y + 7)], band_col.mix(0.35).filled())
+                });
             chart
-                .draw_series(AreaSeries::new(prof.ground.iter().copied(), y0, ground_fill.mix(0.85)))
+                .draw_series(AreaSeries::new(
+                    prof.ground.iter().copied(),
+                    y0,
+                    ground_fill.mix(0.85),
+                ))
                 .map_err(de(NAME))?
                 .label("terrain under the path")
-                .legend(move |(x, y)| Rectangle::new([(x, y - 7), (x + 20, y + 7)], ground_fill.filled()));
+                .legend(move |(x, y)| {
+                    Rectangle::new([(x, y - 7), (x + 20, y + 7)], ground_fill.filled())
+                });
             chart
                 .draw_series(LineSeries::new(
                     prof.ground.iter().copied(),
@@ -161,10 +187,15 @@ impl Drawable for Side<'_, '_> {
                 .zip(prof.node_altitude_m.iter().copied())
                 .collect();
             chart
-                .draw_series(std::iter::once(PathElement::new(pts.clone(), col.stroke_width(lw))))
+                .draw_series(std::iter::once(PathElement::new(
+                    pts.clone(),
+                    col.stroke_width(lw),
+                )))
                 .map_err(de(NAME))?
                 .label(format!("{} altitude", path.label))
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(4)));
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(4))
+                });
             let mr = (6.0 * s).max(3.0) as i32;
             chart
                 .draw_series(pts.iter().map(|&p| Circle::new(p, mr, col.filled())))
@@ -196,7 +227,10 @@ mod tests {
         let path = PathLine {
             label: "UAV".into(),
             points: vec![[10.5, 5.0, 50.0], [40.5, 5.0, 60.0], [40.5, 9.0, 60.0]],
-            band_agl: AglBand { min_m: 5.0, max_m: 20.0 },
+            band_agl: AglBand {
+                min_m: 5.0,
+                max_m: 20.0,
+            },
         };
         let p = side_profile(&dem, &path).unwrap();
         assert_eq!(p.node_distance_m, vec![0.0, 30.0, 34.0]);

@@ -43,7 +43,11 @@ pub fn wind_arrows(wind: &WindGrid, width_m: f64, height_m: f64) -> Vec<WindArro
             let speed = v.east_mps.hypot(v.north_mps);
             // Row 0 is the north edge, so its centre has the largest y.
             let centre = ((c as f64 + 0.5) * rw, height_m - (r as f64 + 0.5) * rh);
-            let len = if max_speed > 0.0 { full * speed / max_speed } else { 0.0 };
+            let len = if max_speed > 0.0 {
+                full * speed / max_speed
+            } else {
+                0.0
+            };
             let (ux, uy) = if speed > 0.0 {
                 (v.east_mps / speed, v.north_mps / speed)
             } else {
@@ -101,12 +105,20 @@ impl Drawable for Top<'_, '_> {
         let fs = |px: f64| (px * s).max(9.0);
         let grid = HeightGrid::from_dem(scene.terrain, 400);
         let (lo, hi) = grid.range_m().ok_or_else(|| {
-            VizError::invalid("scene.terrain", "only NoData cells", "at least one valid height")
+            VizError::invalid(
+                "scene.terrain",
+                "only NoData cells",
+                "at least one valid height",
+            )
         })?;
         let range = ValueRange::new(lo, hi);
         let (wm, hm) = (grid.width_m, grid.height_m);
 
-        let title_h = if scene.title.is_empty() { 10 } else { (fs(34.0) * 1.8) as u32 };
+        let title_h = if scene.title.is_empty() {
+            10
+        } else {
+            (fs(34.0) * 1.8) as u32
+        };
         let (title_area, body) = root.split_vertically(title_h);
         if !scene.title.is_empty() {
             title_area
@@ -172,7 +184,10 @@ impl Drawable for Top<'_, '_> {
         for (i, t) in scene.threats.iter().enumerate() {
             let pts = circle_points(t.center_x_m, t.center_y_m, t.radius_m, 96);
             let s = chart
-                .draw_series(std::iter::once(Polygon::new(pts.clone(), threat_red.mix(0.28))))
+                .draw_series(std::iter::once(Polygon::new(
+                    pts.clone(),
+                    threat_red.mix(0.28),
+                )))
                 .map_err(de(NAME))?;
             if i == 0 {
                 s.label("threat (no-fly zone)").legend(move |(x, y)| {
@@ -180,16 +195,21 @@ impl Drawable for Top<'_, '_> {
                 });
             }
             chart
-                .draw_series(std::iter::once(PathElement::new(pts, threat_red.stroke_width(2))))
+                .draw_series(std::iter::once(PathElement::new(
+                    pts,
+                    threat_red.stroke_width(2),
+                )))
                 .map_err(de(NAME))?;
             chart
                 .draw_series(std::iter::once(Text::new(
                     format!("T{}", i + 1),
                     (t.center_x_m, t.center_y_m),
-                    font(fs(24.0)).color(&threat_red).pos(plotters::style::text_anchor::Pos::new(
-                        plotters::style::text_anchor::HPos::Center,
-                        plotters::style::text_anchor::VPos::Center,
-                    )),
+                    font(fs(24.0))
+                        .color(&threat_red)
+                        .pos(plotters::style::text_anchor::Pos::new(
+                            plotters::style::text_anchor::HPos::Center,
+                            plotters::style::text_anchor::VPos::Center,
+                        )),
                 )))
                 .map_err(de(NAME))?;
         }
@@ -203,14 +223,20 @@ impl Drawable for Top<'_, '_> {
             for (k, a) in arrows.iter().enumerate() {
                 let (dx, dy) = (a.head.0 - a.tail.0, a.head.1 - a.tail.1);
                 let len = dx.hypot(dy);
-                let label_pos = (a.tail.0.min(a.head.0) + 0.5 * dx.abs(), a.tail.1.min(a.head.1) - 0.04 * hm);
+                let label_pos = (
+                    a.tail.0.min(a.head.0) + 0.5 * dx.abs(),
+                    a.tail.1.min(a.head.1) - 0.04 * hm,
+                );
                 if len > 0.0 {
                     let (ux, uy) = (dx / len, dy / len);
                     let hl = head_len.min(0.5 * len);
                     let base = (a.head.0 - hl * ux, a.head.1 - hl * uy);
                     let wing = (-uy * 0.5 * hl, ux * 0.5 * hl);
                     let sr = chart
-                        .draw_series(std::iter::once(PathElement::new(vec![a.tail, base], stroke)))
+                        .draw_series(std::iter::once(PathElement::new(
+                            vec![a.tail, base],
+                            stroke,
+                        )))
                         .map_err(de(NAME))?;
                     if k == 0 {
                         sr.label("wind (per region)").legend(move |(x, y)| {
@@ -232,10 +258,12 @@ impl Drawable for Top<'_, '_> {
                     .draw_series(std::iter::once(Text::new(
                         format!("{:.1} m/s", a.speed_mps),
                         label_pos,
-                        font(fs(20.0)).color(&blue).pos(plotters::style::text_anchor::Pos::new(
-                            plotters::style::text_anchor::HPos::Center,
-                            plotters::style::text_anchor::VPos::Top,
-                        )),
+                        font(fs(20.0))
+                            .color(&blue)
+                            .pos(plotters::style::text_anchor::Pos::new(
+                                plotters::style::text_anchor::HPos::Center,
+                                plotters::style::text_anchor::VPos::Top,
+                            )),
                     )))
                     .map_err(de(NAME))?;
             }
@@ -248,13 +276,21 @@ impl Drawable for Top<'_, '_> {
             let col = rgb(series_color(i));
             let xy: Vec<(f64, f64)> = p.points.iter().map(|q| (q[0], q[1])).collect();
             chart
-                .draw_series(std::iter::once(PathElement::new(xy.clone(), WHITE.stroke_width(lw + 3))))
+                .draw_series(std::iter::once(PathElement::new(
+                    xy.clone(),
+                    WHITE.stroke_width(lw + 3),
+                )))
                 .map_err(de(NAME))?;
             chart
-                .draw_series(std::iter::once(PathElement::new(xy.clone(), col.stroke_width(lw))))
+                .draw_series(std::iter::once(PathElement::new(
+                    xy.clone(),
+                    col.stroke_width(lw),
+                )))
                 .map_err(de(NAME))?
                 .label(p.label.clone())
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(4)));
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(4))
+                });
             chart
                 .draw_series(
                     xy[1..xy.len() - 1]
@@ -276,7 +312,8 @@ impl Drawable for Top<'_, '_> {
                 ])
                 .map_err(de(NAME))?;
             if i == 0 {
-                s1.label("start").legend(move |(x, y)| Circle::new((x + 10, y), 6, BLACK.filled()));
+                s1.label("start")
+                    .legend(move |(x, y)| Circle::new((x + 10, y), 6, BLACK.filled()));
             }
             let g1 = chart
                 .draw_series([
@@ -285,7 +322,8 @@ impl Drawable for Top<'_, '_> {
                 ])
                 .map_err(de(NAME))?;
             if i == 0 {
-                g1.label("goal").legend(move |(x, y)| TriangleMarker::new((x + 10, y), 9, BLACK.filled()));
+                g1.label("goal")
+                    .legend(move |(x, y)| TriangleMarker::new((x + 10, y), 9, BLACK.filled()));
             }
         }
 
@@ -299,7 +337,14 @@ impl Drawable for Top<'_, '_> {
             .draw()
             .map_err(de(NAME))?;
 
-        colour_bar(&bar, range, "ground height (m)", s, margin + (pad_y / 2.0) as u32, label_x)?;
+        colour_bar(
+            &bar,
+            range,
+            "ground height (m)",
+            s,
+            margin + (pad_y / 2.0) as u32,
+            label_x,
+        )?;
         Ok(())
     }
 }
@@ -319,7 +364,10 @@ pub(crate) fn colour_bar<DB: DrawingBackend>(
         .margin_top(top + (20.0 * s) as u32)
         .margin_bottom(top + bottom_label + (20.0 * s) as u32)
         .margin_left((10.0 * s) as u32)
-        .margin_right(bw.saturating_sub((bw as f64 * 0.35) as u32 + (85.0 * s) as u32).max(2))
+        .margin_right(
+            bw.saturating_sub((bw as f64 * 0.35) as u32 + (85.0 * s) as u32)
+                .max(2),
+        )
         .y_label_area_size(0)
         .right_y_label_area_size((85.0 * s) as u32)
         .build_cartesian_2d(0.0..1.0, range.lo..range.hi)
@@ -363,10 +411,22 @@ mod tests {
             rows: 2,
             cols: 2,
             vectors: vec![
-                WindVector { east_mps: 4.0, north_mps: 0.0 },
-                WindVector { east_mps: 0.0, north_mps: 2.0 },
-                WindVector { east_mps: -1.0, north_mps: 0.0 },
-                WindVector { east_mps: 0.0, north_mps: 0.0 },
+                WindVector {
+                    east_mps: 4.0,
+                    north_mps: 0.0,
+                },
+                WindVector {
+                    east_mps: 0.0,
+                    north_mps: 2.0,
+                },
+                WindVector {
+                    east_mps: -1.0,
+                    north_mps: 0.0,
+                },
+                WindVector {
+                    east_mps: 0.0,
+                    north_mps: 0.0,
+                },
             ],
         };
         let a = wind_arrows(&wind, 1000.0, 800.0);
@@ -379,7 +439,9 @@ mod tests {
         // North wind (air moving north) → +y, half the length of the 4 m/s arrow.
         assert!(a[1].head.1 > a[1].tail.1 && (a[1].head.1 - a[1].tail.1 - 140.0).abs() < 1e-9);
         // Region (1, 0) is south-west and its wind blows west.
-        assert!(a[2].head.0 < a[2].tail.0 && ((a[2].head.1 + a[2].tail.1) / 2.0 - 200.0).abs() < 1e-9);
+        assert!(
+            a[2].head.0 < a[2].tail.0 && ((a[2].head.1 + a[2].tail.1) / 2.0 - 200.0).abs() < 1e-9
+        );
         assert_eq!(a[3].head, a[3].tail);
         assert_eq!(a[1].speed_mps, 2.0);
     }

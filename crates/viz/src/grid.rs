@@ -128,7 +128,10 @@ mod tests {
         let (lo, hi) = g.range_m().unwrap();
         // Box means never exceed the true range, and a smooth peak loses < 1 % of the relief.
         assert!(hi <= true_max + 1e-9 && lo >= true_min - 1e-9);
-        assert!(true_max - hi < 0.01 * (true_max - true_min), "{true_max} vs {hi}");
+        assert!(
+            true_max - hi < 0.01 * (true_max - true_min),
+            "{true_max} vs {hi}"
+        );
         // The coarse cell centres still span the map symmetrically.
         assert!((g.x_of_col(0) - (g.width_m - g.x_of_col(g.cols - 1))).abs() < 1e-9);
         assert!((g.y_of_row(0) - (g.height_m - g.y_of_row(g.rows - 1))).abs() < 1e-9);
@@ -136,8 +139,15 @@ mod tests {
 
     #[test]
     fn small_dem_is_kept_and_nodata_blocks_are_gaps() {
-        let dem = Dem::new(2, 3, 1.0, 1.0, vec![1.0, -9999.0, 3.0, 4.0, 5.0, -9999.0], Some(-9999.0))
-            .unwrap();
+        let dem = Dem::new(
+            2,
+            3,
+            1.0,
+            1.0,
+            vec![1.0, -9999.0, 3.0, 4.0, 5.0, -9999.0],
+            Some(-9999.0),
+        )
+        .unwrap();
         let g = HeightGrid::from_dem(&dem, 10);
         assert_eq!((g.rows, g.cols), (2, 3));
         assert!(g.at(0, 1).is_nan());

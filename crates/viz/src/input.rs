@@ -156,7 +156,11 @@ pub(crate) fn check_points(field: &str, points: &[[f64; 3]]) -> Result<(), VizEr
     Ok(())
 }
 
-pub(crate) fn check_vectors(field: &str, points: &[Vec<f64>], n_obj: usize) -> Result<(), VizError> {
+pub(crate) fn check_vectors(
+    field: &str,
+    points: &[Vec<f64>],
+    n_obj: usize,
+) -> Result<(), VizError> {
     for (i, p) in points.iter().enumerate() {
         if p.len() != n_obj {
             return Err(VizError::invalid(
@@ -211,7 +215,12 @@ impl WindGrid {
         if self.rows == 0 || self.cols == 0 || self.vectors.len() != self.rows * self.cols {
             return Err(VizError::invalid(
                 "scene.wind.vectors",
-                format!("{} vectors for {} x {} regions", self.vectors.len(), self.rows, self.cols),
+                format!(
+                    "{} vectors for {} x {} regions",
+                    self.vectors.len(),
+                    self.rows,
+                    self.cols
+                ),
                 "rows*cols vectors with rows, cols >= 1",
             ));
         }
@@ -267,7 +276,11 @@ impl FrontComparison {
             ));
         }
         if self.algorithms.is_empty() {
-            return Err(VizError::invalid("comparison.algorithms", "none", "at least one algorithm"));
+            return Err(VizError::invalid(
+                "comparison.algorithms",
+                "none",
+                "at least one algorithm",
+            ));
         }
         for (name, pts) in &self.algorithms {
             check_vectors(&format!("comparison.algorithms[{name}]"), pts, m)?;
@@ -301,7 +314,11 @@ impl PathSet {
         if self.paths.is_empty() || self.paths.len() != self.objectives.len() {
             return Err(VizError::invalid(
                 &field,
-                format!("{} paths, {} objective vectors", self.paths.len(), self.objectives.len()),
+                format!(
+                    "{} paths, {} objective vectors",
+                    self.paths.len(),
+                    self.objectives.len()
+                ),
                 "the same non-zero number of paths and objective vectors",
             ));
         }

@@ -3,12 +3,20 @@
 
 /// Extra horizontal and vertical margins (px) that make a plotting area of
 /// `avail_w × avail_h` px show `data_w × data_h` metres at the same scale on both axes.
-pub(crate) fn equal_aspect_padding(avail_w: f64, avail_h: f64, data_w: f64, data_h: f64) -> (f64, f64) {
+pub(crate) fn equal_aspect_padding(
+    avail_w: f64,
+    avail_h: f64,
+    data_w: f64,
+    data_h: f64,
+) -> (f64, f64) {
     if avail_w <= 0.0 || avail_h <= 0.0 || data_w <= 0.0 || data_h <= 0.0 {
         return (0.0, 0.0);
     }
     let scale = (avail_w / data_w).min(avail_h / data_h);
-    ((avail_w - data_w * scale).max(0.0), (avail_h - data_h * scale).max(0.0))
+    (
+        (avail_w - data_w * scale).max(0.0),
+        (avail_h - data_h * scale).max(0.0),
+    )
 }
 
 /// `[lo, hi]` widened by `frac` of its span on each side (a unit span when degenerate).
@@ -36,7 +44,7 @@ pub(crate) fn tick(v: &f64) -> String {
     let a = v.abs();
     if a == 0.0 {
         "0".into()
-    } else if a >= 1e5 || a < 1e-3 {
+    } else if !(1e-3..1e5).contains(&a) {
         format!("{v:.2e}")
     } else if a >= 100.0 {
         format!("{v:.0}")

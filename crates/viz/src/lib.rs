@@ -107,7 +107,11 @@ pub fn figure_front_comparison(cmp: &FrontComparison) -> Figure<'_, 'static> {
 /// Renders `figure` as SVG text or PNG bytes of `size` pixels (e.g. [`PAPER_SIZE`]).
 ///
 /// Inputs are validated first; a bad value is a [`VizError::Invalid`] naming its field.
-pub fn render(figure: &Figure<'_, '_>, format: Format, size: (u32, u32)) -> Result<Vec<u8>, VizError> {
+pub fn render(
+    figure: &Figure<'_, '_>,
+    format: Format,
+    size: (u32, u32),
+) -> Result<Vec<u8>, VizError> {
     match *figure {
         Figure::ThreeD(s) => {
             s.validate()?;
@@ -130,7 +134,11 @@ pub fn render(figure: &Figure<'_, '_>, format: Format, size: (u32, u32)) -> Resu
                 curve.validate(i)?;
             }
             if c.is_empty() {
-                return Err(VizError::invalid("convergence", "no curves", "at least one curve"));
+                return Err(VizError::invalid(
+                    "convergence",
+                    "no curves",
+                    "at least one curve",
+                ));
             }
             canvas::render(&fig_convergence::ConvergencePlot(c), format, size)
         }

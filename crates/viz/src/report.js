@@ -7,6 +7,7 @@
     status.textContent = "Error: " + (e && e.message ? e.message : e);
     console.error(e);
   }
+  var timings = { script_start_ms: performance.now() };
   var D;
   try {
     D = JSON.parse(document.getElementById("firepath-data").textContent);
@@ -74,10 +75,10 @@
       type: "scatter3d", mode: "lines", name: ps.uav_label + " — Pareto set (" + ps.paths.length + ")",
       x: xs, y: ys, z: zs, line: { color: col(u), width: 2 }, opacity: 0.35, visible: "legendonly", hoverinfo: "skip"
     });
-    var c = pathXYZ(ps.paths[ps.chosen]);
+    // Empty until a front point is clicked, so the chosen path keeps its UAV colour.
     highlightTrace[ps.uav_label] = traces.length;
     traces.push({
-      type: "scatter3d", mode: "lines", name: ps.uav_label + " — selected", x: c.x, y: c.y, z: c.z,
+      type: "scatter3d", mode: "lines", name: ps.uav_label + " — selected", x: [], y: [], z: [],
       line: { color: "rgb(255,190,0)", width: 11 }, opacity: 0.9,
       hovertemplate: ps.uav_label + " selected solution<extra></extra>"
     });
@@ -91,7 +92,7 @@
       yaxis: { title: { text: "y north (m)" }, range: [0, H] },
       zaxis: { title: { text: "altitude (m)" }, range: [zMin - 0.02 * (top - zMin), top + 0.05 * (top - zMin)] },
       aspectmode: "manual", aspectratio: { x: W >= H ? 1 : W / H, y: W >= H ? H / W : 1, z: 0.45 },
-      camera: { eye: { x: 1.25, y: -1.6, z: 1.0 } }
+      camera: { eye: { x: 0.95, y: -1.25, z: 0.75 } }
     }
   };
   var sceneDiv = document.getElementById("scene3d");
@@ -143,7 +144,9 @@
     ]);
   }
 
+  timings.data_ms = performance.now();
   Plotly.newPlot(sceneDiv, traces, layout3d, { responsive: true, displaylogo: false }).then(function () {
+    timings.scene_ms = performance.now();
     var list = document.getElementById("front-list");
     var jobs = D.path_sets.map(function (ps, u) {
       var box = document.createElement("div"); box.className = "front";
@@ -172,7 +175,8 @@
     });
     return Promise.all(jobs);
   }).then(function () {
-    window.firepath = { data: D, select: select, fronts: fronts, highlightTrace: highlightTrace, pathTrace: pathTrace, setTrace: setTrace };
+    timings.fronts_ms = performance.now();
+    window.firepath = { timings: timings, data: D, select: select, fronts: fronts, highlightTrace: highlightTrace, pathTrace: pathTrace, setTrace: setTrace };
     document.body.setAttribute("data-ready", "1");
   }).catch(fail);
 })();

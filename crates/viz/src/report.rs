@@ -92,7 +92,10 @@ fn round_to(v: f64, step: f64) -> f64 {
 
 fn round_points(points: &[[f64; 3]]) -> Vec<[f64; 3]> {
     // Centimetres are far below anything a drone or a screen resolves.
-    points.iter().map(|p| p.map(|v| round_to(v, 0.01))).collect()
+    points
+        .iter()
+        .map(|p| p.map(|v| round_to(v, 0.01)))
+        .collect()
 }
 
 impl ReportData {
@@ -134,7 +137,10 @@ impl ReportData {
             .collect();
         let terrain = TerrainData {
             x_m: (0..g.cols).map(|j| round_to(g.x_of_col(j), 0.01)).collect(),
-            y_m: (0..g.rows).rev().map(|i| round_to(g.y_of_row(i), 0.01)).collect(),
+            y_m: (0..g.rows)
+                .rev()
+                .map(|i| round_to(g.y_of_row(i), 0.01))
+                .collect(),
             z_m,
             width_m: g.width_m,
             height_m: g.height_m,
@@ -196,7 +202,11 @@ pub fn escape_html(s: &str) -> String {
 /// Builds the whole page.
 pub fn render_report(r: &Report<'_>) -> Result<String, VizError> {
     let data = ReportData::from_report(r)?;
-    let title = if data.title.is_empty() { "firepath report".to_string() } else { data.title.clone() };
+    let title = if data.title.is_empty() {
+        "firepath report".to_string()
+    } else {
+        data.title.clone()
+    };
     let mut table = String::new();
     if !r.summary_header.is_empty() {
         table.push_str("<table id=\"summary\"><thead><tr>");
@@ -213,7 +223,11 @@ pub fn render_report(r: &Report<'_>) -> Result<String, VizError> {
         }
         table.push_str("</tbody></table>");
     }
-    let notes: String = r.notes.iter().map(|n| format!("<li>{}</li>", escape_html(n))).collect();
+    let notes: String = r
+        .notes
+        .iter()
+        .map(|n| format!("<li>{}</li>", escape_html(n)))
+        .collect();
     let json = data.to_script_json()?;
     let mut page = String::with_capacity(PLOTLY_JS.len() + json.len() + 16_384);
     let _ = write!(

@@ -9,15 +9,27 @@ use viz::*;
 
 /// Objective names with units (spec `uav-model.md` §3).
 pub fn objective_names() -> Vec<String> {
-    ["F1 length (m)", "F2 threat (m)", "F3 altitude (m)", "F4 smoothness (rad)", "F5 wind (rad)"]
-        .iter()
-        .map(|s| s.to_string())
-        .collect()
+    [
+        "F1 length (m)",
+        "F2 threat (m)",
+        "F3 altitude (m)",
+        "F4 smoothness (rad)",
+        "F5 wind (rad)",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect()
 }
 
 /// Synthetic terrain: `side × side` cells of `cell_m`.
 pub fn dem(side: usize, cell_m: f64) -> Dem {
-    generate(&SyntheticParams { rows: side, cols: side, cell_m, ..SyntheticParams::default() }).unwrap()
+    generate(&SyntheticParams {
+        rows: side,
+        cols: side,
+        cell_m,
+        ..SyntheticParams::default()
+    })
+    .unwrap()
 }
 
 /// A wavy path from `a` to `b` flying `agl_m` above the ground.
@@ -46,12 +58,26 @@ pub fn path_sets(dem: &Dem, n: usize) -> Vec<PathSet> {
             let a = (a.0 * w, a.1 * w);
             let b = (b.0 * w, b.1 * w);
             let paths: Vec<Vec<[f64; 3]>> = (0..n)
-                .map(|k| path(dem, a, b, (k as f64 - n as f64 / 2.0) * 0.03 * w, 120.0 + 5.0 * k as f64))
+                .map(|k| {
+                    path(
+                        dem,
+                        a,
+                        b,
+                        (k as f64 - n as f64 / 2.0) * 0.03 * w,
+                        120.0 + 5.0 * k as f64,
+                    )
+                })
                 .collect();
             let objectives = (0..n)
                 .map(|k| {
                     let t = k as f64 / (n.max(2) - 1) as f64;
-                    vec![1.3 * w + 0.4 * w * t, 40.0 * (1.0 - t).powi(2), 300.0 + 200.0 * (t * 7.0).sin().abs(), 2.0 + 3.0 * (1.0 - t), 0.5 + t * t]
+                    vec![
+                        1.3 * w + 0.4 * w * t,
+                        40.0 * (1.0 - t).powi(2),
+                        300.0 + 200.0 * (t * 7.0).sin().abs(),
+                        2.0 + 3.0 * (1.0 - t),
+                        0.5 + t * t,
+                    ]
                 })
                 .collect();
             PathSet {
@@ -71,26 +97,52 @@ pub fn scene<'a>(dem: &'a Dem, sets: &[PathSet]) -> Scene<'a> {
     Scene {
         title: "Synthetic terrain — two UAVs".into(),
         terrain: dem,
-        threats: [(60.0, 350.0, 500.0), (70.0, 600.0, 200.0), (80.0, 500.0, 350.0), (70.0, 350.0, 200.0), (70.0, 700.0, 550.0)]
-            .iter()
-            .map(|&(r, x, y)| ThreatCylinder { center_x_m: x * s, center_y_m: y * s, radius_m: r * s, height_m: 520.0 })
-            .collect(),
+        threats: [
+            (60.0, 350.0, 500.0),
+            (70.0, 600.0, 200.0),
+            (80.0, 500.0, 350.0),
+            (70.0, 350.0, 200.0),
+            (70.0, 700.0, 550.0),
+        ]
+        .iter()
+        .map(|&(r, x, y)| ThreatCylinder {
+            center_x_m: x * s,
+            center_y_m: y * s,
+            radius_m: r * s,
+            height_m: 520.0,
+        })
+        .collect(),
         paths: sets
             .iter()
             .map(|ps| PathLine {
                 label: ps.uav_label.clone(),
                 points: ps.paths[ps.chosen].clone(),
-                band_agl: AglBand { min_m: 100.0, max_m: 200.0 },
+                band_agl: AglBand {
+                    min_m: 100.0,
+                    max_m: 200.0,
+                },
             })
             .collect(),
         wind: Some(WindGrid {
             rows: 2,
             cols: 2,
             vectors: vec![
-                WindVector { east_mps: 4.0, north_mps: 1.0 },
-                WindVector { east_mps: 2.0, north_mps: -3.0 },
-                WindVector { east_mps: -1.0, north_mps: 2.5 },
-                WindVector { east_mps: 3.0, north_mps: 3.0 },
+                WindVector {
+                    east_mps: 4.0,
+                    north_mps: 1.0,
+                },
+                WindVector {
+                    east_mps: 2.0,
+                    north_mps: -3.0,
+                },
+                WindVector {
+                    east_mps: -1.0,
+                    north_mps: 2.5,
+                },
+                WindVector {
+                    east_mps: 3.0,
+                    north_mps: 3.0,
+                },
             ],
         }),
     }
@@ -115,7 +167,11 @@ pub fn curves() -> Vec<Convergence> {
         .map(|(a, name)| Convergence {
             label: name.to_string(),
             x: (0..=200).map(f64::from).collect(),
-            y: (0..=200).map(|i| 0.9 - 0.1 * a as f64 - 0.6 * (-(f64::from(i)) / (30.0 + 20.0 * a as f64)).exp()).collect(),
+            y: (0..=200)
+                .map(|i| {
+                    0.9 - 0.1 * a as f64 - 0.6 * (-(f64::from(i)) / (30.0 + 20.0 * a as f64)).exp()
+                })
+                .collect(),
             y_label: "hypervolume (normalised)".into(),
         })
         .collect()
@@ -124,12 +180,20 @@ pub fn curves() -> Vec<Convergence> {
 /// Three algorithms' fronts.
 pub fn comparison(sets: &[PathSet]) -> FrontComparison {
     let shifted = |d: f64| -> Vec<Vec<f64>> {
-        sets[0].objectives.iter().map(|o| o.iter().map(|v| v * (1.0 + 0.05 * d) + d).collect()).collect()
+        sets[0]
+            .objectives
+            .iter()
+            .map(|o| o.iter().map(|v| v * (1.0 + 0.05 * d) + d).collect())
+            .collect()
     };
     FrontComparison {
         title: "Pareto fronts of three algorithms".into(),
         objective_names: objective_names(),
-        algorithms: vec![("PVDE-MOJS".into(), shifted(0.0)), ("MOJS".into(), shifted(1.0)), ("MOPSO".into(), shifted(2.5))],
+        algorithms: vec![
+            ("PVDE-MOJS".into(), shifted(0.0)),
+            ("MOJS".into(), shifted(1.0)),
+            ("MOPSO".into(), shifted(2.5)),
+        ],
     }
 }
 
@@ -139,14 +203,26 @@ pub fn report<'a>(scene: &'a Scene<'a>, sets: Vec<PathSet>) -> Report<'a> {
         .iter()
         .map(|ps| {
             let o = &ps.objectives[ps.chosen];
-            vec![ps.uav_label.clone(), format!("{:.1}", o[0]), format!("{:.2}", o[1]), format!("{}", ps.paths.len()), "yes <b>".into()]
+            vec![
+                ps.uav_label.clone(),
+                format!("{:.1}", o[0]),
+                format!("{:.2}", o[1]),
+                format!("{}", ps.paths.len()),
+                "yes <b>".into(),
+            ]
         })
         .collect();
     Report {
         scene,
         path_sets: sets,
         objective_names: objective_names(),
-        summary_header: vec!["UAV".into(), "F1 length (m)".into(), "F2 threat (m)".into(), "Pareto set size".into(), "feasible".into()],
+        summary_header: vec![
+            "UAV".into(),
+            "F1 length (m)".into(),
+            "F2 threat (m)".into(),
+            "Pareto set size".into(),
+            "feasible".into(),
+        ],
         summary_rows: rows,
         notes: vec!["seed 1; synthetic terrain".into()],
     }

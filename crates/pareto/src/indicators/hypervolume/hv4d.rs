@@ -30,20 +30,37 @@ const VEC_STAIRS_MAX: usize = 512;
 /// HV of `points` (row-major, 4 values a row), every row strictly
 /// dominating `r`.
 pub(crate) fn hv4d(points: &[f64], r: &[f64]) -> f64 {
-    let mut rows: Vec<[f64; 4]> = points
-        .chunks_exact(4)
-        .map(|p| [p[0], p[1], p[2], p[3]])
-        .collect();
-    rows.sort_unstable_by(by_f4_then_sum);
-    sweep(&rows, r, VEC_STAIRS_MAX)
+    sweep(&sweep_order(points), r, VEC_STAIRS_MAX)
 }
 
-/// The sweep order: `f4` ascending, ties by `f1 + f2 + f3` ascending, so
-/// that among points with equal `f4` a weakly dominating point comes before
-/// the points it dominates, which are then rejected by one scan.
-fn by_f4_then_sum(a: &[f64; 4], b: &[f64; 4]) -> std::cmp::Ordering {
-    a[3].total_cmp(&b[3])
-        .then_with(|| (a[0] + a[1] + a[2]).total_cmp(&(b[0] + b[1] + b[2])))
+/// The rows in sweep order: `f4` ascending, ties by `f1 + f2 + f3`
+/// ascending, so that among points with equal `f4` a weakly dominating point
+/// comes before the points it dominates, which are then rejected by one
+/// scan. Sorted on precomputed integer keys (the limit sets of WFG are full
+/// of `f4` ties, and comparing floats with a computed tie-break dominated
+/// the sort).
+fn sweep_order(points: &[f64]) -> Vec<[f64; 4]> {
+    let mut keyed: Vec<(u128, [f64; 4])> = points
+        .chunks_exact(4)
+        .map(|p| {
+            let key =
+                (u128::from(order_bits(p[3])) << 64) | u128::from(order_bits(p[0] + p[1] + p[2]));
+            (key, [p[0], p[1], p[2], p[3]])
+        })
+        .collect();
+    keyed.sort_unstable_by_key(|&(key, _)| key);
+    keyed.into_iter().map(|(_, row)| row).collect()
+}
+
+/// A `u64` whose unsigned order is the numeric order of finite `x`
+/// (`−0.0` and `+0.0` map to the same key).
+fn order_bits(x: f64) -> u64 {
+    let bits = (x + 0.0).to_bits();
+    if bits >> 63 == 1 {
+        !bits
+    } else {
+        bits | (1 << 63)
+    }
 }
 
 /// The sweep over rows sorted by `f4`, with the vector staircase used while
@@ -169,6 +186,15 @@ mod tests {
     }
 
     #[test]
+    fn order_bits_is_monotone() {
+        let xs = [-1e300, -2.5, -1e-300, -0.0, 0.0, 1e-300, 0.5, 2.5, 1e300];
+        for w in xs.windows(2) {
+            assert!(order_bits(w[0]) <= order_bits(w[1]), "{w:?}");
+            assert_eq!(order_bits(w[0]) == order_bits(w[1]), w[0] == w[1], "{w:?}");
+        }
+    }
+
+    #[test]
     fn tree_and_vector_staircases_give_the_same_volume() {
         // a deterministic scatter with ties (coordinates on a 1/32 grid)
         let points: Vec<f64> = (0..300u32)
@@ -178,11 +204,7 @@ mod tests {
             })
             .collect();
         let r = [1.0; 4];
-        let mut rows: Vec<[f64; 4]> = points
-            .chunks_exact(4)
-            .map(|p| [p[0], p[1], p[2], p[3]])
-            .collect();
-        rows.sort_unstable_by(by_f4_then_sum);
+        let rows = sweep_order(&points);
         let vec_only = sweep(&rows, &r, usize::MAX);
         let tree_only = sweep(&rows, &r, 0);
         assert_eq!(hv4d(&points, &r), vec_only);

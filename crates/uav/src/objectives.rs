@@ -1,6 +1,7 @@
 //! The firepath model's objectives F1–F5 and the raw amounts of its constraint groups
-//! (spec `uav-model.md` §3–§4; paper §2.1 Eq. (1) length, §2.2 threat cost, §2.3 altitude,
-//! smoothness and wind heading deviation).
+//! (spec `uav-model.md` §3–§4; paper §2.1–§2.3: F1 length Eq. (1), F2 threat Eq. (2), F3
+//! altitude and F4 smoothness of §2.2 (the paper's text cites them as Eqs. (8) and (4)), F5 wind
+//! heading deviation Eq. (9); the constraints are the `s.t.` part of the paper's §2.4).
 //!
 //! Input: the decoded path (start, n free nodes, goal) with ground heights, so every point has
 //! an absolute altitude `z = AGL + h(x, y)`; segments `s_j = [P_j, P_{j+1}]`, j = 0..n.

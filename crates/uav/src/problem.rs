@@ -2,7 +2,7 @@
 //! [`PathProblem`] (multi-objective: F1–F5 of the firepath model, or J1, J2_fin, J3, J4 of the
 //! SPSO parity model) and [`ScalarPathProblem`] (one objective, the scalar cost of §7 / §5, for
 //! single-objective Jellyfish Search; compared as (violation, cost) by the engine's constrained
-//! domination).
+//! domination). The scalar cost is the paper's fitness Eq. (10) with the fixed scales of spec §7.
 //!
 //! Evaluation is allocation-free: the buffers live in a thread-local scratch, sized on first use
 //! per thread. [`PathProblem::evaluate_detailed`] gives everything a report or the CLI needs.

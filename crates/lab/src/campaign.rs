@@ -1,0 +1,525 @@
+//! Running a campaign: the runs, their seeds, sharding, resumption and the
+//! files each run leaves behind (jMetal's lab layout,
+//! `DIR/data/<algorithm>/<problem>/FUN<run>.csv`).
+
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use moo::crowding::truncate_by_crowding;
+use moo::{Algorithm, Executor, Problem, Solution};
+use pareto::indicators::{hypervolume, igd, igd_plus, spacing};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use crate::budget::Budget;
+use crate::error::LabError;
+
+/// What an algorithm factory is told about the run it builds for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct AlgorithmSetup {
+    /// Population size N.
+    pub population: usize,
+    /// Archive capacity for archive-based algorithms.
+    pub archive_capacity: usize,
+    /// Number of objectives of the problem.
+    pub n_obj: usize,
+}
+
+/// Builds an algorithm by name; errors are a message naming what is wrong.
+pub type AlgorithmFactory<'a> =
+    dyn Fn(&str, &AlgorithmSetup) -> Result<Box<dyn Algorithm>, String> + Sync + 'a;
+
+/// The settings that define a campaign (stored as `campaign.json`; a
+/// resumed campaign must have the same).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CampaignSpec {
+    /// Problem names (`benchmarks::lookup`).
+    pub problems: Vec<String>,
+    /// Algorithm names; the first is the baseline of the statistical tests.
+    pub algorithms: Vec<String>,
+    /// Independent runs per (algorithm, problem).
+    pub runs: usize,
+    /// Budget of every run.
+    pub budget: Budget,
+    /// Seed from which every run's seed is derived.
+    pub base_seed: u64,
+}
+
+/// One run of a campaign.
+#[derive(Debug, Clone, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+pub struct RunKey {
+    /// Problem name as given.
+    pub problem: String,
+    /// Algorithm name as given.
+    pub algorithm: String,
+    /// Run index, 0-based (`FUN0.csv`).
+    pub run: usize,
+}
+
+/// What a finished run records (`RUN<run>.json`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunRecord {
+    /// Algorithm name.
+    pub algorithm: String,
+    /// Problem name.
+    pub problem: String,
+    /// Run index.
+    pub run: usize,
+    /// The run's seed.
+    pub seed: u64,
+    /// Evaluations spent.
+    pub evaluations: usize,
+    /// Wall time of the optimization, seconds (not reproducible).
+    pub seconds: f64,
+    /// Size of the final set.
+    pub points: usize,
+    /// IGD of the final set against the problem's reference front (raw objectives).
+    pub igd: f64,
+    /// IGD+ likewise.
+    pub igd_plus: f64,
+    /// Hypervolume of the final set normalised by the true front's
+    /// ideal/nadir, reference point 1.1 in every objective.
+    pub hv: f64,
+    /// Schott's spacing (`None` for fewer than two points).
+    pub spacing: Option<f64>,
+}
+
+/// `--shard i/n`: the runs whose position in the campaign's fixed order is
+/// ≡ i − 1 (mod n).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Shard {
+    /// 1-based shard index.
+    pub index: usize,
+    /// Number of shards.
+    pub count: usize,
+}
+
+impl Shard {
+    /// The whole campaign.
+    pub const ALL: Shard = Shard { index: 1, count: 1 };
+
+    /// Parses `i/n` with 1 ≤ i ≤ n.
+    pub fn parse(text: &str) -> Result<Shard, LabError> {
+        let bad = || LabError::InvalidSetting {
+            field: "--shard".into(),
+            value: text.into(),
+            expected: "i/n with 1 <= i <= n, e.g. 3/8".into(),
+        };
+        let (i, n) = text.split_once('/').ok_or_else(bad)?;
+        let index: usize = i.trim().parse().map_err(|_| bad())?;
+        let count: usize = n.trim().parse().map_err(|_| bad())?;
+        if count == 0 || index == 0 || index > count {
+            return Err(bad());
+        }
+        Ok(Shard { index, count })
+    }
+
+    fn contains(&self, position: usize) -> bool {
+        position % self.count == self.index - 1
+    }
+}
+
+/// FNV-1a, a fixed hash so run seeds never depend on the Rust version.
+fn fnv1a(text: &str) -> u64 {
+    text.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+    })
+}
+
+/// The seed of run `run` on `problem`: shared by all algorithms (common
+/// random numbers make the pairwise comparison fairer), different across
+/// runs and problems.
+pub fn run_seed(base_seed: u64, problem: &str, run: usize) -> u64 {
+    moo::rng::splitmix64(base_seed ^ moo::rng::splitmix64(fnv1a(problem) ^ run as u64))
+}
+
+/// A campaign ready to run in an output folder.
+pub struct Campaign<'a> {
+    spec: CampaignSpec,
+    out_dir: PathBuf,
+    jobs: usize,
+    shard: Shard,
+    factory: &'a AlgorithmFactory<'a>,
+}
+
+impl std::fmt::Debug for Campaign<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Campaign")
+            .field("spec", &self.spec)
+            .field("out_dir", &self.out_dir)
+            .field("jobs", &self.jobs)
+            .field("shard", &self.shard)
+            .finish()
+    }
+}
+
+/// Progress of a campaign, reported after each finished run.
+#[derive(Debug, Clone, Copy)]
+pub struct CampaignProgress<'r> {
+    /// Runs finished in this invocation so far.
+    pub done: usize,
+    /// Runs this invocation has to do (excluding those already on disk).
+    pub pending: usize,
+    /// Runs of this shard already finished before this invocation.
+    pub skipped: usize,
+    /// The run that just finished.
+    pub record: &'r RunRecord,
+}
+
+/// What one invocation did.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CampaignOutcome {
+    /// Runs computed now.
+    pub computed: usize,
+    /// Runs of this shard found finished on disk.
+    pub skipped: usize,
+}
+
+impl<'a> Campaign<'a> {
+    /// Validates the settings (problems exist, at least one algorithm and
+    /// run, `jobs ≥ 1`) and binds the output folder.
+    pub fn new(
+        spec: CampaignSpec,
+        out_dir: impl Into<PathBuf>,
+        jobs: usize,
+        shard: Shard,
+        factory: &'a AlgorithmFactory<'a>,
+    ) -> Result<Self, LabError> {
+        let invalid = |field: &str, value: String, expected: &str| LabError::InvalidSetting {
+            field: field.into(),
+            value,
+            expected: expected.into(),
+        };
+        if spec.problems.is_empty() {
+            return Err(invalid(
+                "--problems",
+                "(none)".into(),
+                "at least one problem",
+            ));
+        }
+        if spec.algorithms.is_empty() {
+            return Err(invalid(
+                "--algorithms",
+                "(none)".into(),
+                "at least one algorithm",
+            ));
+        }
+        if spec.runs == 0 {
+            return Err(invalid("--runs", "0".into(), "at least 1 run"));
+        }
+        if jobs == 0 {
+            return Err(invalid("--jobs", "0".into(), "at least 1 job"));
+        }
+        for p in &spec.problems {
+            let problem = benchmarks::lookup(p, None)?;
+            let setup = AlgorithmSetup {
+                population: spec.budget.population(),
+                archive_capacity: spec.budget.archive_capacity(problem.n_obj()),
+                n_obj: problem.n_obj(),
+            };
+            for a in &spec.algorithms {
+                factory(a, &setup).map_err(|known| LabError::UnknownAlgorithm {
+                    name: a.clone(),
+                    known,
+                })?;
+            }
+        }
+        Ok(Self {
+            spec,
+            out_dir: out_dir.into(),
+            jobs,
+            shard,
+            factory,
+        })
+    }
+
+    /// The campaign's settings.
+    pub fn spec(&self) -> &CampaignSpec {
+        &self.spec
+    }
+
+    /// The output folder.
+    pub fn out_dir(&self) -> &Path {
+        &self.out_dir
+    }
+
+    /// Every run in the campaign's fixed order (problem, algorithm, run).
+    pub fn keys(&self) -> Vec<RunKey> {
+        let mut keys = Vec::new();
+        for problem in &self.spec.problems {
+            for algorithm in &self.spec.algorithms {
+                for run in 0..self.spec.runs {
+                    keys.push(RunKey {
+                        problem: problem.clone(),
+                        algorithm: algorithm.clone(),
+                        run,
+                    });
+                }
+            }
+        }
+        keys
+    }
+
+    /// The runs of this invocation's shard.
+    pub fn shard_keys(&self) -> Vec<RunKey> {
+        self.keys()
+            .into_iter()
+            .enumerate()
+            .filter(|(i, _)| self.shard.contains(*i))
+            .map(|(_, k)| k)
+            .collect()
+    }
+
+    /// The folder of one (algorithm, problem) cell.
+    pub fn cell_dir(&self, algorithm: &str, problem: &str) -> PathBuf {
+        self.out_dir.join("data").join(algorithm).join(problem)
+    }
+
+    /// The record file that marks a run as finished.
+    pub fn record_path(&self, key: &RunKey) -> PathBuf {
+        self.cell_dir(&key.algorithm, &key.problem)
+            .join(format!("RUN{}.json", key.run))
+    }
+
+    /// Reads a finished run's record (`Ok(None)` when not finished).
+    pub fn read_record(&self, key: &RunKey) -> Result<Option<RunRecord>, LabError> {
+        let path = self.record_path(key);
+        match fs::read_to_string(&path) {
+            Ok(text) => {
+                serde_json::from_str(&text)
+                    .map(Some)
+                    .map_err(|e| LabError::CorruptRecord {
+                        path,
+                        detail: e.to_string(),
+                    })
+            }
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
+            Err(e) => Err(LabError::io(path, e)),
+        }
+    }
+
+    fn prepare_output(&self) -> Result<(), LabError> {
+        fs::create_dir_all(&self.out_dir).map_err(|e| LabError::io(&self.out_dir, e))?;
+        let manifest = self.out_dir.join("campaign.json");
+        match fs::read_to_string(&manifest) {
+            Ok(text) => {
+                let existing: CampaignSpec =
+                    serde_json::from_str(&text).map_err(|e| LabError::CorruptRecord {
+                        path: manifest.clone(),
+                        detail: e.to_string(),
+                    })?;
+                if existing != self.spec {
+                    return Err(LabError::ManifestMismatch {
+                        path: manifest,
+                        detail: format!("stored {existing:?}, requested {:?}", self.spec),
+                    });
+                }
+            }
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+                let text = serde_json::to_string_pretty(&self.spec).expect("spec serializes");
+                outfile::write_atomic(&manifest, text + "\n")
+                    .map_err(|e| LabError::io(&manifest, e))?;
+            }
+            Err(e) => return Err(LabError::io(&manifest, e)),
+        }
+        for a in &self.spec.algorithms {
+            for p in &self.spec.problems {
+                let dir = self.cell_dir(a, p);
+                fs::create_dir_all(&dir).map_err(|e| LabError::io(&dir, e))?;
+                outfile::remove_stale_temporaries(&dir).map_err(|e| LabError::io(&dir, e))?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Runs every unfinished run of this shard, `jobs` at a time, calling
+    /// `on_run` after each. Finished runs on disk are skipped.
+    pub fn run(
+        &self,
+        on_run: &(dyn Fn(&CampaignProgress<'_>) + Sync),
+    ) -> Result<CampaignOutcome, LabError> {
+        self.prepare_output()?;
+        let mut pending = Vec::new();
+        let mut skipped = 0;
+        for key in self.shard_keys() {
+            if self.read_record(&key)?.is_some() {
+                skipped += 1;
+            } else {
+                pending.push(key);
+            }
+        }
+        let total = pending.len();
+        let done = std::sync::atomic::AtomicUsize::new(0);
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(self.jobs)
+            .build()
+            .map_err(|e| LabError::InvalidSetting {
+                field: "--jobs".into(),
+                value: self.jobs.to_string(),
+                expected: format!("a thread count the system allows ({e})"),
+            })?;
+        let results: Vec<Result<(), LabError>> = pool.install(|| {
+            pending
+                .par_iter()
+                .with_max_len(1)
+                .map(|key| {
+                    let record = self.run_one(key)?;
+                    let n = done.fetch_add(1, std::sync::atomic::Ordering::SeqCst) + 1;
+                    on_run(&CampaignProgress {
+                        done: n,
+                        pending: total,
+                        skipped,
+                        record: &record,
+                    });
+                    Ok(())
+                })
+                .collect()
+        });
+        results.into_iter().collect::<Result<Vec<()>, _>>()?;
+        Ok(CampaignOutcome {
+            computed: total,
+            skipped,
+        })
+    }
+
+    /// Runs one (algorithm, problem, run) and writes its files; the record
+    /// is written last, so its presence means the run is complete.
+    pub fn run_one(&self, key: &RunKey) -> Result<RunRecord, LabError> {
+        let problem = benchmarks::lookup(&key.problem, None)?;
+        let n_obj = problem.n_obj();
+        let setup = AlgorithmSetup {
+            population: self.spec.budget.population(),
+            archive_capacity: self.spec.budget.archive_capacity(n_obj),
+            n_obj,
+        };
+        let algorithm =
+            (self.factory)(&key.algorithm, &setup).map_err(|known| LabError::UnknownAlgorithm {
+                name: key.algorithm.clone(),
+                known,
+            })?;
+        let seed = run_seed(self.spec.base_seed, &key.problem, key.run);
+        let start = Instant::now();
+        let result = Executor::new(&problem, algorithm)
+            .seed(seed)
+            .threads(Some(1))
+            .termination(self.spec.budget.termination())
+            .run()
+            .map_err(|source| LabError::Optimizer {
+                algorithm: key.algorithm.clone(),
+                problem: key.problem.clone(),
+                source,
+            })?;
+        let seconds = start.elapsed().as_secs_f64();
+        let final_set = final_set(result.pareto_set, self.spec.budget.final_set_size(n_obj));
+        let reference = problem.natural_reference_front();
+        let record = RunRecord {
+            algorithm: key.algorithm.clone(),
+            problem: key.problem.clone(),
+            run: key.run,
+            seed,
+            evaluations: result.evaluations,
+            seconds,
+            points: final_set.len(),
+            igd: igd(&final_set, &reference),
+            igd_plus: igd_plus(&final_set, &reference),
+            hv: normalized_hypervolume(&final_set, &reference),
+            spacing: spacing(&final_set),
+        };
+        let dir = self.cell_dir(&key.algorithm, &key.problem);
+        write_matrix(
+            &dir.join(format!("FUN{}.csv", key.run)),
+            final_set.iter().map(|s| s.objectives.as_slice()),
+        )?;
+        write_matrix(
+            &dir.join(format!("VAR{}.csv", key.run)),
+            final_set.iter().map(|s| s.x.as_slice()),
+        )?;
+        let path = self.record_path(key);
+        let text = serde_json::to_string_pretty(&record).expect("record serializes");
+        outfile::write_atomic(&path, text + "\n").map_err(|e| LabError::io(&path, e))?;
+        Ok(record)
+    }
+
+    /// Every finished record of the whole campaign (all shards), in the
+    /// campaign's order; missing runs are skipped.
+    pub fn records(&self) -> Result<Vec<RunRecord>, LabError> {
+        let mut out = Vec::new();
+        for key in self.keys() {
+            if let Some(r) = self.read_record(&key)? {
+                out.push(r);
+            }
+        }
+        Ok(out)
+    }
+}
+
+/// The final non-dominated set, cut to `size` by iterative crowding
+/// truncation when it is larger (the CEC2009 rule).
+fn final_set(mut set: Vec<Solution>, size: Option<usize>) -> Vec<Solution> {
+    if let Some(k) = size {
+        if set.len() > k {
+            let keep = truncate_by_crowding(&set, k, moo::crowding::Truncation::Iterative);
+            let mut flags = vec![false; set.len()];
+            for i in keep {
+                flags[i] = true;
+            }
+            let mut i = 0;
+            set.retain(|_| {
+                let k = flags[i];
+                i += 1;
+                k
+            });
+        }
+    }
+    set
+}
+
+/// HV after normalising by the reference front's ideal and nadir points,
+/// with the reference point 1.1 in every objective (`algorithms.md` §6).
+pub fn normalized_hypervolume<P: AsRef<[f64]>>(set: &[P], reference_front: &[Vec<f64>]) -> f64 {
+    let m = match reference_front.first() {
+        Some(r) => r.len(),
+        None => return 0.0,
+    };
+    let mut ideal = vec![f64::INFINITY; m];
+    let mut nadir = vec![f64::NEG_INFINITY; m];
+    for r in reference_front {
+        for k in 0..m {
+            ideal[k] = ideal[k].min(r[k]);
+            nadir[k] = nadir[k].max(r[k]);
+        }
+    }
+    let scaled: Vec<Vec<f64>> = set
+        .iter()
+        .map(|p| {
+            p.as_ref()
+                .iter()
+                .enumerate()
+                .map(|(k, v)| {
+                    let range = nadir[k] - ideal[k];
+                    if range > 0.0 {
+                        (v - ideal[k]) / range
+                    } else {
+                        v - ideal[k]
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    hypervolume(&scaled, &vec![1.1; m])
+}
+
+/// Writes rows as CSV with the shortest round-trip decimals.
+pub(crate) fn write_matrix<'r>(
+    path: &Path,
+    rows: impl Iterator<Item = &'r [f64]>,
+) -> Result<(), LabError> {
+    let mut text = String::new();
+    for row in rows {
+        let line: Vec<String> = row.iter().map(|v| format!("{v:?}")).collect();
+        text.push_str(&line.join(","));
+        text.push('\n');
+    }
+    outfile::write_atomic(path, text).map_err(|e| LabError::io(path, e))
+}

@@ -408,7 +408,7 @@ impl<'a> Campaign<'a> {
             .map_err(|source| LabError::Optimizer {
                 algorithm: key.algorithm.clone(),
                 problem: key.problem.clone(),
-                source,
+                source: Box::new(source),
             })?;
         let seconds = start.elapsed().as_secs_f64();
         let final_set = final_set(result.pareto_set, self.spec.budget.final_set_size(n_obj));

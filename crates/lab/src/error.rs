@@ -52,7 +52,7 @@ pub enum LabError {
         /// Problem name.
         problem: String,
         /// The engine's error.
-        source: moo::MooError,
+        source: Box<moo::MooError>,
     },
     /// The algorithm factory does not know a name.
     #[error("unknown algorithm {name:?}; known: {known}")]

@@ -194,6 +194,7 @@ mod tests {
     /// Values from scipy 1.17.1 `mannwhitneyu(..., method="asymptotic",
     /// use_continuity=False)` (two-sided).
     #[test]
+    #[allow(clippy::approx_constant)] // scipy's sample data, not π
     fn rank_sum_matches_scipy() {
         let cases: [(&[f64], &[f64], f64, f64); 3] = [
             (

@@ -5,6 +5,8 @@
 //! | `pvde-mojs` | PVDE-MOJS, the paper-faithful reconstruction (§3.3; `de_mode` ReplaceActive, leader WeightedSum) |
 //! | `pvde-mojs-grid` | PVDE-MOJS with MOJS's grid-roulette leader (§3.5 item 10 ablation) |
 //! | `pvde-mojs-off` | PVDE-MOJS with DE off (pure active motion; ablation of what DE buys) |
+//! | `pvde-mojs-clamp` | PVDE-MOJS with clamping instead of the periodic wrap (ablation) |
+//! | `pvde-mojs-plus` | firepath's improved PVDE-MOJS: clamping, and `H = 0` for trials the archive dominates (beyond the paper) |
 //! | `mojs` | MOJS as Chou & Truong define it (§2) |
 //! | `mojs-tuned` | the 2025 paper's grid-tuned MOJS baseline (§2.1) |
 //! | `mopso` | MOPSO with the paper's tuned W = 0.6, c1 = c2 = 1.2 (§4) |
@@ -18,15 +20,19 @@ use crate::algorithms::jellyfish::{JellyfishParams, JellyfishSearch};
 use crate::algorithms::mojs::{Mojs, MojsParams};
 use crate::algorithms::mopso::{Mopso, MopsoParams};
 use crate::algorithms::nsga2::{Nsga2, Nsga2Params};
-use crate::algorithms::pvde_mojs::{DeMode, Leader, PvdeMojs, PvdeMojsParams};
+use crate::algorithms::pvde_mojs::{
+    BoundaryMode, DeMode, Leader, PvdeMojs, PvdeMojsParams, SelectionCrowding,
+};
 use crate::algorithms::random_search::RandomSearch;
 use crate::error::MooError;
 
 /// Every name [`by_name`] knows.
-pub const NAMES: [&str; 10] = [
+pub const NAMES: [&str; 12] = [
     "pvde-mojs",
     "pvde-mojs-grid",
     "pvde-mojs-off",
+    "pvde-mojs-clamp",
+    "pvde-mojs-plus",
     "mojs",
     "mojs-tuned",
     "mopso",
@@ -71,20 +77,41 @@ impl Default for AlgorithmOptions {
 /// ```
 pub fn by_name(name: &str, options: &AlgorithmOptions) -> Result<Box<dyn Algorithm>, MooError> {
     let n = options.population;
-    let pvde = |de_mode: DeMode, leader: Leader| -> Result<Box<dyn Algorithm>, MooError> {
+    let pvde = |de_mode: DeMode,
+                leader: Leader,
+                boundary: BoundaryMode,
+                selection_crowding: SelectionCrowding|
+     -> Result<Box<dyn Algorithm>, MooError> {
         Ok(Box::new(PvdeMojs::new(PvdeMojsParams {
             population_size: n,
             archive_size: options.archive_capacity,
             de_mode,
             leader,
+            boundary,
+            selection_crowding,
             weights: options.leader_weights.clone(),
             ..PvdeMojsParams::default()
         })?))
     };
+    let (periodic, clamp) = (BoundaryMode::Periodic, BoundaryMode::Clamp);
+    let (archive_h, dominated_zero) =
+        (SelectionCrowding::Archive, SelectionCrowding::DominatedZero);
     match name.trim().to_ascii_lowercase().as_str() {
-        "pvde-mojs" => pvde(DeMode::ReplaceActive, Leader::WeightedSum),
-        "pvde-mojs-grid" => pvde(DeMode::ReplaceActive, Leader::Grid),
-        "pvde-mojs-off" => pvde(DeMode::Off, Leader::WeightedSum),
+        "pvde-mojs" => pvde(
+            DeMode::ReplaceActive,
+            Leader::WeightedSum,
+            periodic,
+            archive_h,
+        ),
+        "pvde-mojs-grid" => pvde(DeMode::ReplaceActive, Leader::Grid, periodic, archive_h),
+        "pvde-mojs-off" => pvde(DeMode::Off, Leader::WeightedSum, periodic, archive_h),
+        "pvde-mojs-clamp" => pvde(DeMode::ReplaceActive, Leader::WeightedSum, clamp, archive_h),
+        "pvde-mojs-plus" => pvde(
+            DeMode::ReplaceActive,
+            Leader::WeightedSum,
+            clamp,
+            dominated_zero,
+        ),
         "mojs" | "mojs-tuned" => {
             let base = if name.trim().eq_ignore_ascii_case("mojs") {
                 MojsParams::untuned()

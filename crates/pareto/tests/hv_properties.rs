@@ -1,8 +1,8 @@
 //! Property tests of the exact hypervolume (`algorithms.md` §6.5, §7):
 //! monotonicity, invariance to order and duplicates, agreement with two
 //! brute-force computations (inclusion–exclusion and a compressed grid) in
-//! 2–5 objectives, and agreement between the 3-D sweep / WFG-with-3-D-base
-//! and pure WFG (2-D base).
+//! 2–6 objectives, and agreement between the production sweeps (3-D, 4-D,
+//! 5-D, WFG above) and pure WFG (2-D base).
 //!
 //! Coordinates are drawn on the grid `{0, 1/64, …, 1}` so that ties,
 //! duplicates and points on the boundary of the reference box are common,
@@ -171,6 +171,16 @@ proptest! {
     #[test]
     fn sweep_and_wfg_bases_agree_on_larger_sets((points, r) in set_and_reference(60)) {
         assert_close(hypervolume(&points, &r), hypervolume_wfg(&points, &r).unwrap(), "3-D base vs 2-D base");
+    }
+
+    #[test]
+    fn six_objectives_match_inclusion_exclusion(
+        points in prop::collection::vec(grid_point(6), 0..=7),
+        r in prop::collection::vec((40u32..=64).prop_map(|k| f64::from(k) / 64.0), 6),
+    ) {
+        let hv = hypervolume(&points, &r);
+        assert_close(hv, inclusion_exclusion(&points, &r), "6-D inclusion-exclusion");
+        assert_close(hv, hypervolume_wfg(&points, &r).unwrap(), "6-D pure WFG");
     }
 
     #[test]

@@ -25,7 +25,7 @@
 use super::hv3d::{Staircase, TreeStairs, VecStairs};
 
 /// Largest `|S|` for which the sorted-vector staircase is used.
-const VEC_STAIRS_MAX: usize = 512;
+pub(crate) const VEC_STAIRS_MAX: usize = 512;
 
 /// HV of `points` (row-major, 4 values a row), every row strictly
 /// dominating `r`.
@@ -54,7 +54,7 @@ fn sweep_order(points: &[f64]) -> Vec<[f64; 4]> {
 
 /// A `u64` whose unsigned order is the numeric order of finite `x`
 /// (`−0.0` and `+0.0` map to the same key).
-fn order_bits(x: f64) -> u64 {
+pub(crate) fn order_bits(x: f64) -> u64 {
     let bits = (x + 0.0).to_bits();
     if bits >> 63 == 1 {
         !bits
@@ -65,7 +65,7 @@ fn order_bits(x: f64) -> u64 {
 
 /// The sweep over rows sorted by `f4`, with the vector staircase used while
 /// `|S| ≤ vec_max`.
-fn sweep(rows: &[[f64; 4]], r: &[f64], vec_max: usize) -> f64 {
+pub(crate) fn sweep(rows: &[[f64; 4]], r: &[f64], vec_max: usize) -> f64 {
     let Some(first) = rows.first() else {
         return 0.0;
     };

@@ -12,7 +12,8 @@
 //! | 2 | staircase sweep (`hv2d`) | `O(n log n)` |
 //! | 3 | Beume et al. 2009 dimension sweep with a balanced tree (`hv3d`) | `O(n log n)` |
 //! | 4 | dimension sweep over `f4` with incremental 3-D contributions (HV4D sweep, Guerreiro & Fonseca 2018) (`hv4d`) | `O(n² log n)` |
-//! | ≥ 5 | non-dominated filter, then WFG (While, Bradstreet, Barone 2012) with the 4-D sweep as base case ([`wfg`]) | `O(n³ log n)` for M = 5; exponential in M in the worst case |
+//! | 5 | dimension sweep over `f5` with 4-D contributions by the 4-D sweep (FPL scheme, Fonseca, Paquete, López-Ibáñez 2006) (`hv5d`) | `O(n³ log n)` |
+//! | ≥ 6 | non-dominated filter, then WFG (While, Bradstreet, Barone 2012) down to the 5-D sweep ([`wfg`]) | exponential in M in the worst case |
 //!
 //! Every algorithm is exact up to floating-point rounding of sums of
 //! products; no sampling.
@@ -20,6 +21,7 @@
 mod hv2d;
 mod hv3d;
 mod hv4d;
+mod hv5d;
 pub mod wfg;
 
 pub use wfg::hypervolume_wfg;
@@ -87,6 +89,7 @@ pub fn try_hypervolume<A: AsRef<[f64]>>(
         2 => hv2d::hv2d(&flat, r),
         3 => hv3d::hv3d(&flat, r),
         4 => hv4d::hv4d(&flat, r),
+        5 => hv5d::hv5d(&flat, r),
         _ => wfg::wfg(&wfg::nondominated(&flat, m), m, r, wfg::Base::Sweep),
     })
 }

@@ -9,24 +9,24 @@
 //! `limit_k` has the same last coordinate as `p_k`, so the term factors into
 //! `(r_M − p_kM) · [inclhv'(p_k) − HV'(nd(limit_k'))]` in M − 1 dimensions
 //! (primes: last objective dropped, `nd`: weakly dominated points removed).
-//! The recursion bottoms out in an exact sweep: the 4-D
-//! `hv4d` sweep (production path, M ≥ 5) or the 2-D `hv2d` sweep
-//! ([`hypervolume_wfg`], a second, independent route used to test the
-//! sweeps). Worst case exponential in M (exact HV is #P-hard in M, Bringmann
-//! & Friedrich 2010); with the 4-D base, `n` calls of the `O(n² log n)` 4-D
-//! sweep for M = 5 (in practice the limit sets shrink sharply after the
-//! non-dominated filter). Memory `O(n · M)` per recursion level.
+//! The recursion bottoms out in an exact sweep: the 5-D `hv5d` sweep
+//! (production path, M ≥ 6) or the 2-D `hv2d` sweep ([`hypervolume_wfg`], a
+//! second, independent route used to test the sweeps). Worst case
+//! exponential in M (exact HV is #P-hard in M, Bringmann & Friedrich 2010):
+//! each level makes n calls of the level below on limit sets of up to n
+//! points. Memory `O(n · M)` per recursion level.
 
 use super::hv2d::hv2d;
 use super::hv3d::hv3d;
 use super::hv4d::hv4d;
+use super::hv5d::hv5d;
 use crate::error::IndicatorError;
 
 /// Which exact sweep ends the WFG recursion.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Base {
-    /// Stop at 4 objectives with the [`super::hv4d`] sweep (3 and 2 when the
-    /// input has fewer objectives).
+    /// Stop at 5 objectives with the `hv5d` sweep (4, 3 and 2 with the
+    /// other sweeps when the input has fewer objectives).
     Sweep,
     /// Stop at 2 objectives with the staircase sweep: pure WFG.
     TwoD,
@@ -73,6 +73,7 @@ pub(crate) fn wfg(points: &[f64], m: usize, r: &[f64], base: Base) -> f64 {
         (2, _) => return hv2d(points, r),
         (3, Base::Sweep) => return hv3d(points, r),
         (4, Base::Sweep) => return hv4d(points, r),
+        (5, Base::Sweep) => return hv5d(points, r),
         _ => {}
     }
     let last = m - 1;
@@ -80,10 +81,9 @@ pub(crate) fn wfg(points: &[f64], m: usize, r: &[f64], base: Base) -> f64 {
     order.sort_unstable_by(|a, b| b[last].total_cmp(&a[last]));
     let sub_r = &r[..last];
     // The sweeps take the raw limit set: they skip a dominated point in
-    // O(log n) (2-D, 3-D) or one linear scan (4-D), which measured ~20 %
-    // faster at M = 5 than filtering first. WFG levels need a non-dominated
-    // set.
-    let filter_below = !matches!((last, base), (2, _) | (3 | 4, Base::Sweep));
+    // O(log n) (2-D, 3-D) or one linear scan (4-D, 5-D), which measured
+    // ~20 % faster than filtering first. WFG levels need a non-dominated set.
+    let filter_below = !matches!((last, base), (2, _) | (3..=5, Base::Sweep));
     let mut limit: Vec<f64> = Vec::with_capacity(n * last);
     let mut volume = 0.0;
     for (k, p) in order.iter().enumerate() {

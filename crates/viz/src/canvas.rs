@@ -218,6 +218,119 @@ pub(crate) fn font(size: f64) -> TextStyle<'static> {
     (FONT, size).into_font().into()
 }
 
+/// Draws `title` centred in a band at the top of `root` and returns the area below it.
+pub(crate) fn title_band<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    title: &str,
+    name: &'static str,
+    size_px: f64,
+) -> Result<DrawingArea<DB, Shift>, VizError> {
+    if title.is_empty() {
+        let (_, body) = root.split_vertically(10);
+        return Ok(body);
+    }
+    let band = (size_px * 2.2) as u32;
+    let (top, body) = root.split_vertically(band);
+    let (w, h) = top.dim_in_pixel();
+    let centre = plotters::style::text_anchor::Pos::new(
+        plotters::style::text_anchor::HPos::Center,
+        plotters::style::text_anchor::VPos::Center,
+    );
+    top.draw(&Text::new(
+        title.to_string(),
+        ((w / 2) as i32, (h / 2) as i32),
+        font(size_px).pos(centre),
+    ))
+    .map_err(de(name))?;
+    Ok(body)
+}
+
+/// What a legend entry shows beside its label.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Swatch {
+    /// A line segment.
+    Line(RGBColor, u32),
+    /// A filled box (translucent colours allowed).
+    Box(RGBAColor),
+    /// A filled disc.
+    Disc(RGBColor),
+    /// A filled triangle.
+    Triangle(RGBColor),
+}
+
+/// Draws a boxed legend with its top-left corner at `at` (pixels of `area`).
+pub(crate) fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    name: &'static str,
+    at: (i32, i32),
+    entries: &[(Swatch, String)],
+    size_px: f64,
+) -> Result<(), VizError> {
+    if entries.is_empty() {
+        return Ok(());
+    }
+    let line_h = (size_px * 1.55) as i32;
+    let sw = (size_px * 1.4) as i32;
+    let pad = (size_px * 0.6) as i32;
+    let style = font(size_px);
+    let text_w = entries
+        .iter()
+        .map(|(_, l)| {
+            area.estimate_text_size(l, &style)
+                .map(|(w, _)| w as i32)
+                .unwrap_or(0)
+        })
+        .max()
+        .unwrap_or(0);
+    let (w, h) = (
+        pad * 3 + sw + text_w,
+        pad * 2 + line_h * entries.len() as i32,
+    );
+    area.draw(&Rectangle::new(
+        [at, (at.0 + w, at.1 + h)],
+        WHITE.mix(0.9).filled(),
+    ))
+    .map_err(de(name))?;
+    area.draw(&Rectangle::new(
+        [at, (at.0 + w, at.1 + h)],
+        BLACK.mix(0.5).stroke_width(1),
+    ))
+    .map_err(de(name))?;
+    let left = plotters::style::text_anchor::Pos::new(
+        plotters::style::text_anchor::HPos::Left,
+        plotters::style::text_anchor::VPos::Center,
+    );
+    for (k, (swatch, label)) in entries.iter().enumerate() {
+        let cy = at.1 + pad + line_h * k as i32 + line_h / 2;
+        let x0 = at.0 + pad;
+        let half = (size_px * 0.4) as i32;
+        match *swatch {
+            Swatch::Line(c, wd) => area.draw(&PathElement::new(
+                vec![(x0, cy), (x0 + sw, cy)],
+                c.stroke_width(wd),
+            )),
+            Swatch::Box(c) => area.draw(&Rectangle::new(
+                [(x0, cy - half), (x0 + sw, cy + half)],
+                c.filled(),
+            )),
+            Swatch::Disc(c) => area.draw(&Circle::new((x0 + sw / 2, cy), half, c.filled())),
+            Swatch::Triangle(c) => area.draw(&TriangleMarker::new(
+                (x0 + sw / 2, cy),
+                half + 2,
+                c.filled(),
+            )),
+        }
+        .map_err(de(name))?;
+        area.draw(&Text::new(
+            label.clone(),
+            (x0 + sw + pad, cy),
+            style.clone().pos(left),
+        ))
+        .map_err(de(name))?;
+    }
+    Ok(())
+}
+
 /// Maps a plotters error to a [`VizError::Draw`] for the figure `name`.
 pub(crate) fn de<E: std::fmt::Display>(name: &'static str) -> impl Fn(E) -> VizError {
     move |e| VizError::draw(name, e)

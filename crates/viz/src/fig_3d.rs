@@ -9,7 +9,7 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::canvas::{de, font, rgb, Drawable, Rasters};
+use crate::canvas::{de, font, rgb, title_band, Drawable, Rasters};
 use crate::color::{series_color, shade, terrain_color, ValueRange};
 use crate::error::VizError;
 use crate::fig_top::colour_bar;
@@ -95,17 +95,7 @@ impl Drawable for ThreeD<'_, '_> {
         let z0 = tlo - 0.02 * (top - tlo).max(1.0);
         let z1 = top + 0.05 * (top - tlo).max(1.0);
 
-        let title_h = if scene.title.is_empty() {
-            10
-        } else {
-            (fs(34.0) * 1.8) as u32
-        };
-        let (title_area, body) = root.split_vertically(title_h);
-        if !scene.title.is_empty() {
-            title_area
-                .titled(&scene.title, font(fs(34.0)))
-                .map_err(de(NAME))?;
-        }
+        let body = title_band(root, &scene.title, NAME, fs(34.0))?;
         let bar_w = (f64::from(w_px) * 0.12) as u32;
         let (main, bar) = body.split_horizontally(w_px - bar_w);
         let (mw, mh) = main.dim_in_pixel();
@@ -408,7 +398,7 @@ impl Drawable for ThreeD<'_, '_> {
             "ground height (m)",
             s,
             (f64::from(mh) * 0.18) as u32,
-            (f64::from(mh) * 0.1) as u32,
+            (f64::from(mh) * 0.25) as u32,
         )?;
         Ok(())
     }

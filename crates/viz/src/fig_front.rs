@@ -9,7 +9,7 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::canvas::{de, font, rgb, Drawable, Rasters};
+use crate::canvas::{de, font, rgb, title_band, Drawable, Rasters};
 use crate::color::series_color;
 use crate::error::VizError;
 use crate::input::{FrontComparison, ParetoFront};
@@ -102,15 +102,7 @@ fn draw_pairs<DB: DrawingBackend>(
     let (w_px, h_px) = root.dim_in_pixel();
     let s = f64::from(w_px.min(h_px * 4 / 3)) / 1600.0;
     let fs = |px: f64| (px * s).max(9.0);
-    let title_h = if title.is_empty() {
-        10
-    } else {
-        (fs(34.0) * 1.8) as u32
-    };
-    let (title_area, body) = root.split_vertically(title_h);
-    if !title.is_empty() {
-        title_area.titled(title, font(fs(34.0))).map_err(de(name))?;
-    }
+    let body = title_band(root, title, name, fs(34.0))?;
     let m = objective_names.len();
     let pr = pairs(m);
     let (rows, cols) = grid_shape(pr.len());

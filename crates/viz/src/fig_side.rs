@@ -9,7 +9,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use terrain::{Dem, LocalPoint};
 
-use crate::canvas::{de, font, rgb, Drawable, Rasters};
+use crate::canvas::{de, font, rgb, title_band, Drawable, Rasters};
 use crate::color::series_color;
 use crate::error::VizError;
 use crate::input::{PathLine, Scene};
@@ -89,17 +89,7 @@ impl Drawable for Side<'_, '_> {
         let (w_px, h_px) = root.dim_in_pixel();
         let s = f64::from(w_px.min(h_px * 4 / 3)) / 1600.0;
         let fs = |px: f64| (px * s).max(9.0);
-        let title_h = if scene.title.is_empty() {
-            10
-        } else {
-            (fs(34.0) * 1.8) as u32
-        };
-        let (title_area, body) = root.split_vertically(title_h);
-        if !scene.title.is_empty() {
-            title_area
-                .titled(&scene.title, font(fs(34.0)))
-                .map_err(de(NAME))?;
-        }
+        let body = title_band(root, &scene.title, NAME, fs(34.0))?;
         let panels = body.split_evenly((scene.paths.len(), 1));
         let profiles = scene
             .paths

@@ -5,7 +5,7 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::canvas::{de, font, rgb, Drawable, Rasters};
+use crate::canvas::{de, draw_legend, font, rgb, title_band, Drawable, Rasters, Swatch};
 use crate::color::{hillshade, series_color, shade, terrain_color, ValueRange};
 use crate::contour::{contour_segments, nice_levels};
 use crate::error::VizError;
@@ -114,19 +114,12 @@ impl Drawable for Top<'_, '_> {
         let range = ValueRange::new(lo, hi);
         let (wm, hm) = (grid.width_m, grid.height_m);
 
-        let title_h = if scene.title.is_empty() {
-            10
-        } else {
-            (fs(34.0) * 1.8) as u32
-        };
-        let (title_area, body) = root.split_vertically(title_h);
-        if !scene.title.is_empty() {
-            title_area
-                .titled(&scene.title, font(fs(34.0)))
-                .map_err(de(NAME))?;
-        }
-        let bar_w = (f64::from(w_px) * 0.13) as u32;
-        let (main, bar) = body.split_horizontally(w_px - bar_w);
+        let body = title_band(root, &scene.title, NAME, fs(34.0))?;
+        // Right column: colour bar above, legend below (outside the map, so it hides nothing).
+        let side_w = (f64::from(w_px) * 0.22) as u32;
+        let (main, side) = body.split_horizontally(w_px - side_w);
+        let (_, side_h) = side.dim_in_pixel();
+        let (bar, legend_area) = side.split_vertically((f64::from(side_h) * 0.55) as u32);
 
         // Equal metres per pixel on both axes.
         let (label_x, label_y) = ((fs(60.0)) as u32, (fs(95.0)) as u32);
@@ -183,17 +176,12 @@ impl Drawable for Top<'_, '_> {
         let threat_red = RGBColor(200, 20, 20);
         for (i, t) in scene.threats.iter().enumerate() {
             let pts = circle_points(t.center_x_m, t.center_y_m, t.radius_m, 96);
-            let s = chart
+            chart
                 .draw_series(std::iter::once(Polygon::new(
                     pts.clone(),
                     threat_red.mix(0.28),
                 )))
                 .map_err(de(NAME))?;
-            if i == 0 {
-                s.label("threat (no-fly zone)").legend(move |(x, y)| {
-                    Rectangle::new([(x, y - 7), (x + 20, y + 7)], threat_red.mix(0.5).filled())
-                });
-            }
             chart
                 .draw_series(std::iter::once(PathElement::new(
                     pts,
@@ -220,7 +208,7 @@ impl Drawable for Top<'_, '_> {
             let blue = RGBColor(20, 40, 140);
             let stroke = blue.stroke_width((3.0 * s).max(1.0) as u32);
             let head_len = 0.035 * wm.min(hm);
-            for (k, a) in arrows.iter().enumerate() {
+            for a in &arrows {
                 let (dx, dy) = (a.head.0 - a.tail.0, a.head.1 - a.tail.1);
                 let len = dx.hypot(dy);
                 let label_pos = (
@@ -232,17 +220,12 @@ impl Drawable for Top<'_, '_> {
                     let hl = head_len.min(0.5 * len);
                     let base = (a.head.0 - hl * ux, a.head.1 - hl * uy);
                     let wing = (-uy * 0.5 * hl, ux * 0.5 * hl);
-                    let sr = chart
+                    chart
                         .draw_series(std::iter::once(PathElement::new(
                             vec![a.tail, base],
                             stroke,
                         )))
                         .map_err(de(NAME))?;
-                    if k == 0 {
-                        sr.label("wind (per region)").legend(move |(x, y)| {
-                            PathElement::new(vec![(x, y), (x + 20, y)], blue.stroke_width(3))
-                        });
-                    }
                     chart
                         .draw_series(std::iter::once(Polygon::new(
                             vec![
@@ -286,11 +269,7 @@ impl Drawable for Top<'_, '_> {
                     xy.clone(),
                     col.stroke_width(lw),
                 )))
-                .map_err(de(NAME))?
-                .label(p.label.clone())
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(4))
-                });
+                .map_err(de(NAME))?;
             chart
                 .draw_series(
                     xy[1..xy.len() - 1]
@@ -305,37 +284,49 @@ impl Drawable for Top<'_, '_> {
             let xy: Vec<(f64, f64)> = p.points.iter().map(|q| (q[0], q[1])).collect();
             let start = xy[0];
             let goal = xy[xy.len() - 1];
-            let s1 = chart
+            chart
                 .draw_series([
                     Circle::new(start, mr + 2, WHITE.filled()),
                     Circle::new(start, mr, col.filled()),
                 ])
                 .map_err(de(NAME))?;
-            if i == 0 {
-                s1.label("start")
-                    .legend(move |(x, y)| Circle::new((x + 10, y), 6, BLACK.filled()));
-            }
-            let g1 = chart
+            chart
                 .draw_series([
                     TriangleMarker::new(goal, mr * 2 + 3, WHITE.filled()),
                     TriangleMarker::new(goal, mr * 2, col.filled()),
                 ])
                 .map_err(de(NAME))?;
-            if i == 0 {
-                g1.label("goal")
-                    .legend(move |(x, y)| TriangleMarker::new((x + 10, y), 9, BLACK.filled()));
-            }
         }
 
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.5))
-            .label_font(font(fs(24.0)))
-            .margin((10.0 * s) as u32 + 4)
-            .draw()
-            .map_err(de(NAME))?;
+        let mut entries = Vec::new();
+        for (i, p) in scene.paths.iter().enumerate() {
+            entries.push((Swatch::Line(rgb(series_color(i)), 4), p.label.clone()));
+        }
+        entries.push((Swatch::Disc(BLACK), "start".to_string()));
+        entries.push((Swatch::Triangle(BLACK), "goal".to_string()));
+        if !scene.threats.is_empty() {
+            entries.push((
+                Swatch::Box(threat_red.mix(0.5)),
+                "threat (no-fly zone)".to_string(),
+            ));
+        }
+        if scene.wind.is_some() {
+            entries.push((
+                Swatch::Line(RGBColor(20, 40, 140), 3),
+                "wind (per region)".to_string(),
+            ));
+        }
+        entries.push((
+            Swatch::Line(RGBColor(70, 50, 30), 1),
+            "terrain contours".to_string(),
+        ));
+        draw_legend(
+            &legend_area,
+            NAME,
+            ((fs(10.0)) as i32, (fs(10.0)) as i32),
+            &entries,
+            fs(21.0),
+        )?;
 
         colour_bar(
             &bar,
@@ -360,16 +351,18 @@ pub(crate) fn colour_bar<DB: DrawingBackend>(
 ) -> Result<(), VizError> {
     let fs = |px: f64| (px * s).max(9.0);
     let (bw, _) = area.dim_in_pixel();
+    let (left, bar_px, labels_px) = (
+        (10.0 * s) as u32,
+        (45.0 * s).max(8.0) as u32,
+        (110.0 * s).max(40.0) as u32,
+    );
     let mut chart = ChartBuilder::on(area)
         .margin_top(top + (20.0 * s) as u32)
-        .margin_bottom(top + bottom_label + (20.0 * s) as u32)
-        .margin_left((10.0 * s) as u32)
-        .margin_right(
-            bw.saturating_sub((bw as f64 * 0.35) as u32 + (85.0 * s) as u32)
-                .max(2),
-        )
+        .margin_bottom(bottom_label + (20.0 * s) as u32)
+        .margin_left(left)
+        .margin_right(bw.saturating_sub(left + bar_px + labels_px).max(2))
         .y_label_area_size(0)
-        .right_y_label_area_size((85.0 * s) as u32)
+        .right_y_label_area_size(labels_px)
         .build_cartesian_2d(0.0..1.0, range.lo..range.hi)
         .map_err(de(NAME))?;
     let n = 128;
@@ -386,7 +379,8 @@ pub(crate) fn colour_bar<DB: DrawingBackend>(
         .disable_mesh()
         .disable_x_axis()
         .y_desc(label)
-        .y_label_formatter(&tick)
+        // A leading space keeps the tick mark from reading as a minus sign.
+        .y_label_formatter(&|v: &f64| format!(" {}", tick(v)))
         .label_style(font(fs(22.0)))
         .axis_desc_style(font(fs(26.0)))
         .draw()

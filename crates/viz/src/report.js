@@ -40,13 +40,13 @@
       ring.x.push(x); ring.y.push(y); ring.z.push(t.height_m);
     }
     traces.push({
-      type: "surface", name: "threat T" + (k + 1), legendgroup: "threats", showlegend: k === 0,
+      type: "surface", name: "threat T" + (k + 1), legendgroup: "threat" + k, showlegend: true,
       x: xs, y: ys, z: zs, surfacecolor: [xs[0].map(function () { return 0; }), xs[0].map(function () { return 0; })],
       colorscale: [[0, red], [1, red]], showscale: false, opacity: 0.35,
       hovertemplate: "threat T" + (k + 1) + "<br>radius " + t.radius_m + " m<extra></extra>"
     });
     traces.push({
-      type: "scatter3d", mode: "lines", name: "threat T" + (k + 1) + " top", legendgroup: "threats",
+      type: "scatter3d", mode: "lines", name: "threat T" + (k + 1) + " top", legendgroup: "threat" + k,
       showlegend: false, x: ring.x, y: ring.y, z: ring.z, line: { color: red, width: 4 }, hoverinfo: "skip"
     });
   });
@@ -116,7 +116,8 @@
       tr(feas, "feasible", { color: col(u), size: 8, opacity: 0.75 }),
       tr(infeas, "infeasible", { color: "rgb(120,120,120)", size: 8, symbol: "x" }),
       tr([ps.chosen], "chosen", { color: "rgb(220,20,20)", size: 14, symbol: "diamond", line: { color: "#000", width: 1 } }),
-      tr([sel], "selected", { color: "rgba(0,0,0,0)", size: 20, symbol: "circle-open", line: { color: "rgb(255,160,0)", width: 3 } })
+      // Open symbols are stroked in marker.color.
+      tr([sel], "selected", { color: "rgb(255,160,0)", size: 20, symbol: "circle-open", line: { width: 3 } })
     ];
   }
   function frontLayout(ix, iy) {
@@ -167,13 +168,16 @@
         return Plotly.react(div, frontTraces(ps, u, f.ix, f.iy, f.selected), frontLayout(f.ix, f.iy), { displaylogo: false, responsive: true });
       }
       sx.addEventListener("change", redraw); sy.addEventListener("change", redraw);
-      return redraw().then(function () {
-        div.on("plotly_click", function (ev) {
-          if (ev && ev.points && ev.points.length) { select(u, ev.points[0].customdata).catch(fail); }
+      // Plotted only once every box is in the page, so each gets its final width.
+      return function () {
+        return redraw().then(function () {
+          div.on("plotly_click", function (ev) {
+            if (ev && ev.points && ev.points.length) { select(u, ev.points[0].customdata).catch(fail); }
+          });
         });
-      });
+      };
     });
-    return Promise.all(jobs);
+    return Promise.all(jobs.map(function (plot) { return plot(); }));
   }).then(function () {
     timings.fronts_ms = performance.now();
     window.firepath = { timings: timings, data: D, select: select, fronts: fronts, highlightTrace: highlightTrace, pathTrace: pathTrace, setTrace: setTrace };

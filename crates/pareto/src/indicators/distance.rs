@@ -6,10 +6,13 @@
 //! |inner| · M)` time, `O(|inner| · M)` extra memory (the inner set copied to a
 //! flat buffer). The square root is taken once per outer row, after the
 //! minimum: `sqrt` is monotone and correctly rounded, so `sqrt(min d²) = min
-//! sqrt(d²)` exactly. The Euclidean scan sorts the inner set by its first
-//! coordinate and walks outwards from the nearest first coordinate, stopping
-//! when the first-coordinate gap alone exceeds the best distance found: the
-//! minimum is the same value a full scan finds, only fewer rows are visited.
+//! sqrt(d²)` exactly. The scans sort the inner set by its first coordinate:
+//! the Euclidean one walks outwards from the nearest first coordinate,
+//! stopping when the first-coordinate gap alone exceeds the best distance
+//! found; the `d⁺` ones scan the side where that gap gives no bound and prune
+//! the other side the same way. The minimum is the same value a full scan
+//! finds (a minimum does not depend on the visiting order), only fewer rows
+//! are visited.
 //! Objective counts 1–6 are compiled with a constant dimension so the inner
 //! loop unrolls.
 
@@ -60,15 +63,75 @@ fn by_metric<O: AsRef<[f64]>, const M: usize>(
 ) -> Vec<f64> {
     match metric {
         Metric::Euclidean => euclidean_pruned::<O, M>(outer, inner),
-        Metric::PlusInnerOverOuter => scan::<O, M, _>(outer, inner, |o, i| {
-            let d = (i - o).max(0.0);
-            d * d
-        }),
-        Metric::PlusOuterOverInner => scan::<O, M, _>(outer, inner, |o, i| {
-            let d = (o - i).max(0.0);
-            d * d
-        }),
+        Metric::PlusInnerOverOuter => plus_pruned::<O, M>(outer, inner, true),
+        Metric::PlusOuterOverInner => plus_pruned::<O, M>(outer, inner, false),
     }
+}
+
+/// `d⁺` nearest distance with one-sided pruning. `d⁺² ≥ max(g, 0)²` for the
+/// first-coordinate gap `g` in the direction that counts (`i₀ − o₀` when the
+/// inner point is the solution, `o₀ − i₀` when the outer one is), so with
+/// the inner set sorted by its first coordinate every inner row on the
+/// "better" side must be scanned, and the rows on the other side only until
+/// the gap² reaches the best distance found.
+fn plus_pruned<O: AsRef<[f64]>, const M: usize>(
+    outer: &[O],
+    inner: &[f64],
+    inner_is_solution: bool,
+) -> Vec<f64> {
+    let mut rows: Vec<&[f64]> = inner.chunks_exact(M).collect();
+    rows.sort_unstable_by(|a, b| a[0].total_cmp(&b[0]));
+    let sorted: Vec<f64> = rows.iter().flat_map(|r| r.iter().copied()).collect();
+    let firsts: Vec<f64> = rows.iter().map(|r| r[0]).collect();
+    let n = firsts.len();
+    let term = |o: f64, i: f64| {
+        let d = if inner_is_solution { i - o } else { o - i }.max(0.0);
+        d * d
+    };
+    outer
+        .iter()
+        .map(|o| {
+            let o: &[f64; M] = o
+                .as_ref()
+                .try_into()
+                .expect("rows were validated to have M values");
+            let mut best = f64::INFINITY;
+            let visit = |j: usize, best: &mut f64| {
+                let s = row_distance(o, &sorted[j * M..j * M + M], &term);
+                if s < *best {
+                    *best = s;
+                }
+            };
+            if inner_is_solution {
+                let split = firsts.partition_point(|&x| x <= o[0]);
+                // rows with i₀ ≤ o₀ have lower bound 0; then rightwards
+                for j in (0..split).rev() {
+                    visit(j, &mut best);
+                }
+                for (j, &x) in firsts.iter().enumerate().skip(split) {
+                    let g = x - o[0];
+                    if g * g >= best {
+                        break;
+                    }
+                    visit(j, &mut best);
+                }
+            } else {
+                // rows with i₀ ≥ o₀ have lower bound 0; then leftwards
+                let split = firsts.partition_point(|&x| x < o[0]);
+                for j in split..n {
+                    visit(j, &mut best);
+                }
+                for (j, &x) in firsts[..split].iter().enumerate().rev() {
+                    let g = o[0] - x;
+                    if g * g >= best {
+                        break;
+                    }
+                    visit(j, &mut best);
+                }
+            }
+            best
+        })
+        .collect()
 }
 
 #[inline(always)]
@@ -80,6 +143,8 @@ fn row_distance<const M: usize, F: Fn(f64, f64) -> f64>(o: &[f64; M], i: &[f64],
     s
 }
 
+/// The full scan the pruned kernels are tested against.
+#[cfg(test)]
 fn scan<O: AsRef<[f64]>, const M: usize, F: Fn(f64, f64) -> f64>(
     outer: &[O],
     inner: &[f64],
@@ -216,6 +281,12 @@ mod tests {
             .collect();
         let pruned = nearest_squared(&outer, &inner, 3, Metric::Euclidean);
         let full = scan::<_, 3, _>(&outer, &inner, |o, i| (i - o) * (i - o));
+        assert_eq!(pruned, full);
+        let pruned = nearest_squared(&outer, &inner, 3, Metric::PlusInnerOverOuter);
+        let full = scan::<_, 3, _>(&outer, &inner, |o, i| (i - o).max(0.0).powi(2));
+        assert_eq!(pruned, full);
+        let pruned = nearest_squared(&outer, &inner, 3, Metric::PlusOuterOverInner);
+        let full = scan::<_, 3, _>(&outer, &inner, |o, i| (o - i).max(0.0).powi(2));
         assert_eq!(pruned, full);
     }
 

@@ -11,8 +11,10 @@ numpy into it; build and run the `indicator_timing` example in release mode to
 write the seeded point sets (200 points on the unit sphere in 3, 4, 5
 objectives; 100 vs 10,000 points for IGD) as CSV; time firepath on those files
 (`indicator_timing time`); time moocore on the same files with the same
-protocol (median of 5 batches, each >= 0.2 s); print one table with both
-times, the ratio firepath / moocore and both values.
+protocol (thread CPU time, median of 5 batches, each >= 0.2 s; CPU time
+because the machine is shared and wall time swings with its load), alternating the two tools for
+3 rounds; print one table with both times, the ratio firepath / moocore and
+both values.
 """
 
 import os
@@ -22,6 +24,7 @@ import tempfile
 from pathlib import Path
 
 VENV = Path("/tmp/firepath-moocore-venv")
+ROUNDS = 3
 CRATE = Path(__file__).resolve().parent.parent
 WORKSPACE = CRATE.parent.parent
 
@@ -35,11 +38,12 @@ def timed(f):
     per_call = []
     for _ in range(5):
         start = time.perf_counter()
+        cpu_start = time.thread_time()
         reps = 0
         while reps < 3 or time.perf_counter() - start < 0.2:
             f()
             reps += 1
-        per_call.append((time.perf_counter() - start) / reps)
+        per_call.append((time.thread_time() - cpu_start) / reps)
     per_call.sort()
     return per_call[2], value
 
@@ -78,22 +82,35 @@ def main():
     run([str(python), "-m", "pip", "install", "--quiet", "moocore", "numpy"])
 
     example = ["cargo", "run", "--quiet", "--release", "-p", "pareto", "--example", "indicator_timing", "--"]
+    rounds = []
     with tempfile.TemporaryDirectory(prefix="firepath-hv-sets-") as d:
         run(example + ["write", d], cwd=WORKSPACE)
-        ours = parse(run(example + ["time", d], cwd=WORKSPACE, capture_output=True).stdout)
-        theirs_out = run([str(python), "-c", MOOCORE_TIMER, d], capture_output=True)
-        sys.stderr.write(theirs_out.stderr)
-        theirs = parse(theirs_out.stdout)
+        # Alternate the two tools ROUNDS times so that a change in machine
+        # load hits both; report medians and the median per-round ratio.
+        for _ in range(ROUNDS):
+            ours = parse(run(example + ["time", d], cwd=WORKSPACE, capture_output=True).stdout)
+            theirs_out = run([str(python), "-c", MOOCORE_TIMER, d], capture_output=True)
+            sys.stderr.write(theirs_out.stderr)
+            rounds.append((ours, parse(theirs_out.stdout)))
+
+    def median(xs):
+        xs = sorted(xs)
+        return xs[len(xs) // 2]
+
+    ours = {k: (median([r[0][k][0] for r in rounds]), rounds[0][0][k][1]) for k in rounds[0][0]}
+    theirs = {k: (median([r[1][k][0] for r in rounds]), rounds[0][1][k][1]) for k in rounds[0][1]}
+    ratios = {k: median([r[0][k][0] / r[1][k][0] for r in rounds]) for k in ours}
 
     print()
     print(f"firepath: `indicator_timing time DIR` (release); moocore: moocore.hypervolume(points, ref=r) / moocore.igd(front, ref=reference)")
-    print(f"both: median of 5 batches of >= 0.2 s each, same CSV files, same process order; ratio < 1 means firepath is faster")
+    print(f"both: thread CPU time per call, median of 5 batches of >= 0.2 s each, same CSV files; {ROUNDS} alternating rounds, medians shown;"
+          " ratio = median of per-round ratios, < 1 means firepath is faster")
     print(f"{'case':<18} {'firepath':>12} {'moocore':>12} {'ratio fp/mc':>12}  {'firepath value':>22} {'moocore value':>22} {'rel diff':>9}")
     for name, (t_ours, v_ours) in ours.items():
         t_theirs, v_theirs = theirs[name]
         rel = abs(v_ours - v_theirs) / abs(v_theirs) if v_theirs else abs(v_ours)
         print(
-            f"{name:<18} {t_ours * 1e3:>10.4f}ms {t_theirs * 1e3:>10.4f}ms {t_ours / t_theirs:>12.3f}  "
+            f"{name:<18} {t_ours * 1e3:>10.4f}ms {t_theirs * 1e3:>10.4f}ms {ratios[name]:>12.3f}  "
             f"{v_ours:>22.17g} {v_theirs:>22.17g} {rel:>9.1e}"
         )
 

@@ -12,7 +12,9 @@
 //! counts).
 //! `time` prints one line per measurement: `name<TAB>seconds per call<TAB>value`.
 //! Each figure is the median of 5 batches; a batch repeats the call until it
-//! has run for at least 0.2 s.
+//! has run for at least 0.2 s of wall time, and is measured in CPU time of
+//! the calling thread (`/proc/thread-self/schedstat`; wall time elsewhere),
+//! as the Python side measures moocore with `time.thread_time`.
 
 use pareto::indicators::{hypervolume, igd};
 use std::io::Write;
@@ -53,18 +55,34 @@ fn read_csv(path: &Path) -> Result<Vec<Vec<f64>>, String> {
         .collect()
 }
 
-/// Median over 5 batches of the mean time per call, and the value.
+/// CPU time of the calling thread in seconds (Linux `schedstat`, ns
+/// resolution), so that other processes competing for the cores inflate the
+/// figures less than wall time; `None` where the file is missing.
+fn thread_cpu_seconds() -> Option<f64> {
+    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: f64 = text.split_whitespace().next()?.parse().ok()?;
+    Some(ns * 1e-9)
+}
+
+/// Median over 5 batches of the mean time per call (thread CPU time where
+/// available, else wall time), and the value.
 fn time<F: FnMut() -> f64>(mut f: F) -> (f64, f64) {
     let value = f();
+    let clock = thread_cpu_seconds;
     let mut per_call: Vec<f64> = (0..5)
         .map(|_| {
             let start = Instant::now();
+            let cpu_start = clock();
             let mut reps = 0u32;
             while reps < 3 || start.elapsed().as_secs_f64() < 0.2 {
                 std::hint::black_box(f());
                 reps += 1;
             }
-            start.elapsed().as_secs_f64() / f64::from(reps)
+            let elapsed = match (cpu_start, clock()) {
+                (Some(a), Some(b)) => b - a,
+                _ => start.elapsed().as_secs_f64(),
+            };
+            elapsed / f64::from(reps)
         })
         .collect();
     per_call.sort_by(f64::total_cmp);

@@ -1,7 +1,7 @@
 //! Property tests of the exact hypervolume (`algorithms.md` §6.5, §7):
 //! monotonicity, invariance to order and duplicates, agreement with two
 //! brute-force computations (inclusion–exclusion and a compressed grid) in
-//! 2–6 objectives, and agreement between the production sweeps (3-D, 4-D,
+//! 2–7 objectives, and agreement between the production sweeps (3-D, 4-D,
 //! 5-D, WFG above) and pure WFG (2-D base).
 //!
 //! Coordinates are drawn on the grid `{0, 1/64, …, 1}` so that ties,
@@ -174,13 +174,15 @@ proptest! {
     }
 
     #[test]
-    fn six_objectives_match_inclusion_exclusion(
-        points in prop::collection::vec(grid_point(6), 0..=7),
-        r in prop::collection::vec((40u32..=64).prop_map(|k| f64::from(k) / 64.0), 6),
+    fn six_and_seven_objectives_match_inclusion_exclusion(
+        (points, r) in (6usize..=7).prop_flat_map(|m| (
+            prop::collection::vec(grid_point(m), 0..=7),
+            prop::collection::vec((40u32..=64).prop_map(|k| f64::from(k) / 64.0), m),
+        )),
     ) {
         let hv = hypervolume(&points, &r);
-        assert_close(hv, inclusion_exclusion(&points, &r), "6-D inclusion-exclusion");
-        assert_close(hv, hypervolume_wfg(&points, &r).unwrap(), "6-D pure WFG");
+        assert_close(hv, inclusion_exclusion(&points, &r), "6/7-D inclusion-exclusion");
+        assert_close(hv, hypervolume_wfg(&points, &r).unwrap(), "6/7-D pure WFG");
     }
 
     #[test]

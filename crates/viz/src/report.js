@@ -32,24 +32,39 @@
     hovertemplate: "x %{x:.0f} m<br>y %{y:.0f} m<br>ground %{z:.1f} m<extra>terrain</extra>"
   });
   var red = "rgb(205,30,30)";
+  // All threat columns in one mesh3d (one trace keeps WebGL set-up cheap), top rings in one
+  // line trace split by nulls. Each column: bottom ring, top ring, top centre.
+  var SIDES = 40, mesh = { x: [], y: [], z: [], i: [], j: [], k: [], text: [] }, rings = { x: [], y: [], z: [] };
   D.threats.forEach(function (t, k) {
-    var n = 40, xs = [[], []], ys = [[], []], zs = [[], []], ring = { x: [], y: [], z: [] };
-    for (var i = 0; i <= n; i++) {
-      var a = 2 * Math.PI * i / n, x = t.center_x_m + t.radius_m * Math.cos(a), y = t.center_y_m + t.radius_m * Math.sin(a);
-      xs[0].push(x); xs[1].push(x); ys[0].push(y); ys[1].push(y); zs[0].push(zMin); zs[1].push(t.height_m);
-      ring.x.push(x); ring.y.push(y); ring.z.push(t.height_m);
+    var base = mesh.x.length, label = "threat T" + (k + 1) + " (radius " + t.radius_m + " m)";
+    for (var level = 0; level < 2; level++) {
+      for (var s = 0; s < SIDES; s++) {
+        var a = 2 * Math.PI * s / SIDES;
+        mesh.x.push(t.center_x_m + t.radius_m * Math.cos(a));
+        mesh.y.push(t.center_y_m + t.radius_m * Math.sin(a));
+        mesh.z.push(level === 0 ? zMin : t.height_m);
+        mesh.text.push(label);
+      }
     }
-    traces.push({
-      type: "surface", name: "threat T" + (k + 1), legendgroup: "threat" + k, showlegend: true,
-      x: xs, y: ys, z: zs, surfacecolor: [xs[0].map(function () { return 0; }), xs[0].map(function () { return 0; })],
-      colorscale: [[0, red], [1, red]], showscale: false, opacity: 0.35,
-      hovertemplate: "threat T" + (k + 1) + "<br>radius " + t.radius_m + " m<extra></extra>"
-    });
-    traces.push({
-      type: "scatter3d", mode: "lines", name: "threat T" + (k + 1) + " top", legendgroup: "threat" + k,
-      showlegend: false, x: ring.x, y: ring.y, z: ring.z, line: { color: red, width: 4 }, hoverinfo: "skip"
-    });
+    mesh.x.push(t.center_x_m); mesh.y.push(t.center_y_m); mesh.z.push(t.height_m); mesh.text.push(label);
+    for (var q = 0; q < SIDES; q++) {
+      var b0 = base + q, b1 = base + (q + 1) % SIDES, t0 = b0 + SIDES, t1 = b1 + SIDES;
+      mesh.i.push(b0, b1, t0); mesh.j.push(b1, t1, t1); mesh.k.push(t0, t0, base + 2 * SIDES);
+      rings.x.push(mesh.x[t0]); rings.y.push(mesh.y[t0]); rings.z.push(t.height_m);
+    }
+    rings.x.push(mesh.x[base + SIDES], null); rings.y.push(mesh.y[base + SIDES], null); rings.z.push(t.height_m, null);
   });
+  if (D.threats.length) {
+    traces.push({
+      type: "mesh3d", name: "threats (" + D.threats.length + " no-fly columns)", showlegend: true,
+      x: mesh.x, y: mesh.y, z: mesh.z, i: mesh.i, j: mesh.j, k: mesh.k, text: mesh.text,
+      color: red, opacity: 0.35, flatshading: true, hovertemplate: "%{text}<extra></extra>"
+    });
+    traces.push({
+      type: "scatter3d", mode: "lines", name: "threat tops", showlegend: false,
+      x: rings.x, y: rings.y, z: rings.z, line: { color: red, width: 4 }, hoverinfo: "skip"
+    });
+  }
   var pathTrace = {}, setTrace = {}, highlightTrace = {};
   function pathXYZ(points) {
     return { x: points.map(function (q) { return q[0]; }), y: points.map(function (q) { return q[1]; }), z: points.map(function (q) { return q[2]; }) };

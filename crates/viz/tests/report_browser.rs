@@ -78,8 +78,8 @@ fn report_renders_in_headless_chromium() {
     let r: serde_json::Value =
         serde_json::from_str(stdout.trim()).unwrap_or_else(|e| panic!("{e}: {stdout}"));
     eprintln!(
-        "browser timings (ms): ready {} total {}",
-        r["t_ready_ms"], r["t_total_ms"]
+        "browser timings (ms): launch {} load {} ready {} total {}; in page {}",
+        r["t_launch_ms"], r["t_load_ms"], r["t_ready_ms"], r["t_total_ms"], r["page_timings"]
     );
 
     assert_eq!(r["console_errors"], serde_json::json!([]), "console errors");
@@ -90,9 +90,11 @@ fn report_renders_in_headless_chromium() {
         "the page must not load anything"
     );
     for w in r["console_warnings"].as_array().unwrap() {
+        let text = w["text"].as_str().unwrap();
         assert!(
-            w.as_str().unwrap().contains(KNOWN_WARNING),
-            "unexpected warning: {w}"
+            text.contains(KNOWN_WARNING),
+            "unexpected console warning ({}): {text}",
+            w["phase"]
         );
     }
     assert_eq!(r["status_text"], "", "the page reported an error");
@@ -110,12 +112,14 @@ fn report_renders_in_headless_chromium() {
         .collect();
     let has = |name: &str, ty: &str| traces.iter().any(|(n, t)| n == name && t == ty);
     assert!(has("terrain", "surface"), "{traces:?}");
-    for k in 1..=5 {
-        assert!(
-            has(&format!("threat T{k}"), "surface"),
-            "threat T{k} missing: {traces:?}"
-        );
-    }
+    // One mesh for all five columns: per column 40 bottom + 40 top vertices + the top centre.
+    let mesh = r["traces"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|t| t["type"] == "mesh3d" && t["name"] == "threats (5 no-fly columns)")
+        .unwrap_or_else(|| panic!("threat mesh missing: {traces:?}"));
+    assert_eq!(mesh["n"], 5 * 81);
     for uav in ["UAV 1", "UAV 2"] {
         assert!(has(uav, "scatter3d"), "{uav} path missing: {traces:?}");
         assert!(

@@ -17,15 +17,19 @@ const browser = await chromium.launch({
     "--no-sandbox", "--enable-unsafe-swiftshader", "--use-angle=swiftshader", "--headless",
     "--disable-gpu-sandbox", "--disable-background-networking", "--disable-component-update",
     "--no-first-run",
+    // Not --disable-gpu-compositing: it renders the 3-D scene 3-4x faster here, but its
+    // per-frame WebGL readback prints "GL Driver Message ... GPU stall due to ReadPixels"
+    // warnings, and the test accepts no console warning but plotly's known Canvas2D one.
   ],
 });
 const t0 = Date.now();
+let phase = "load";
 const result = { console_errors: [], console_warnings: [], page_errors: [], requests_outside: [] };
 try {
   const page = await browser.newPage({ viewport: { width: 1000, height: 760 } });
   page.on("console", (m) => {
     if (m.type() === "error") result.console_errors.push(m.text());
-    if (m.type() === "warning") result.console_warnings.push(m.text());
+    if (m.type() === "warning") result.console_warnings.push({ phase, text: m.text() });
   });
   page.on("pageerror", (e) => result.page_errors.push(String(e)));
   // The page must be self-contained: any request other than the file itself is a failure.
@@ -40,7 +44,7 @@ try {
   result.page_timings = await page.evaluate(() => window.firepath && window.firepath.timings);
   Object.assign(result, await page.evaluate(() => {
     const gd = document.getElementById("scene3d");
-    const traces = (gd.data || []).map((t) => ({ name: t.name, type: t.type }));
+    const traces = (gd.data || []).map((t) => ({ name: t.name, type: t.type, n: t.x ? t.x.length : 0 }));
     const scene = gd._fullLayout && gd._fullLayout.scene && gd._fullLayout.scene._scene;
     const gl = scene && scene.glplot && scene.glplot.gl;
     const live = !!gl && typeof gl.isContextLost === "function" && !gl.isContextLost();
@@ -56,6 +60,7 @@ try {
       table_rows: document.querySelectorAll("#summary tbody tr").length,
     };
   }));
+  phase = "click";
   // Click linkage: emit a plotly click on UAV 1's front for solution 2 and read the highlight.
   result.click = await page.evaluate(async () => {
     const f = window.firepath;
@@ -69,6 +74,7 @@ try {
     const same = hl.x.length === want.length && want.every((q, k) => hl.x[k] === q[0] && hl.y[k] === q[1] && hl.z[k] === q[2]);
     return { highlight_matches: same, detail: document.getElementById("selection").textContent };
   });
+  phase = "screenshot";
   await (await page.$("#scene3d")).screenshot({ path: shot });
   result.screenshot = shot;
   result.t_total_ms = Date.now() - t0;

@@ -20,6 +20,8 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// Run a benchmark campaign (runs x problems x algorithms), resumable and shardable.
+    Bench(cmd::bench::Args),
     /// Work with digital elevation models (`dem info FILE`).
     Dem(cmd::dem::Args),
     /// Evaluate decision vectors (one per CSV line) on a benchmark problem or a scenario.
@@ -38,6 +40,7 @@ fn main() -> ExitCode {
         }
     };
     let result: anyhow::Result<()> = match cli.command {
+        Command::Bench(args) => cmd::bench::run(args),
         Command::Dem(args) => cmd::dem::run(args),
         Command::Evaluate(args) => cmd::evaluate::run(args),
         Command::Metrics(args) => cmd::metrics::run(args),

@@ -9,7 +9,6 @@ use std::time::Instant;
 use moo::crowding::truncate_by_crowding;
 use moo::{Algorithm, Executor, Problem, Solution};
 use pareto::indicators::{hypervolume, igd, igd_plus, spacing};
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::budget::Budget;
@@ -333,50 +332,78 @@ impl<'a> Campaign<'a> {
         Ok(())
     }
 
+    /// The runs of this shard not yet finished on disk, in campaign order.
+    pub fn pending_keys(&self) -> Result<Vec<RunKey>, LabError> {
+        let mut pending = Vec::new();
+        for key in self.shard_keys() {
+            if self.read_record(&key)?.is_none() {
+                pending.push(key);
+            }
+        }
+        Ok(pending)
+    }
+
     /// Runs every unfinished run of this shard, `jobs` at a time, calling
     /// `on_run` after each. Finished runs on disk are skipped.
+    ///
+    /// Workers take the pending runs strictly in campaign order (problem,
+    /// algorithm, run) from a shared counter, so a campaign stopped early
+    /// has whole problems finished rather than scattered runs; each run's
+    /// result depends only on its seed, never on which worker ran it.
+    /// After the first error no new run is started.
     pub fn run(
         &self,
         on_run: &(dyn Fn(&CampaignProgress<'_>) + Sync),
     ) -> Result<CampaignOutcome, LabError> {
+        use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
         self.prepare_output()?;
-        let mut pending = Vec::new();
-        let mut skipped = 0;
-        for key in self.shard_keys() {
-            if self.read_record(&key)?.is_some() {
-                skipped += 1;
-            } else {
-                pending.push(key);
-            }
-        }
+        let pending = self.pending_keys()?;
+        let skipped = self.shard_keys().len() - pending.len();
         let total = pending.len();
-        let done = std::sync::atomic::AtomicUsize::new(0);
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(self.jobs)
-            .build()
-            .map_err(|e| LabError::InvalidSetting {
-                field: "--jobs".into(),
-                value: self.jobs.to_string(),
-                expected: format!("a thread count the system allows ({e})"),
-            })?;
-        let results: Vec<Result<(), LabError>> = pool.install(|| {
-            pending
-                .par_iter()
-                .with_max_len(1)
-                .map(|key| {
-                    let record = self.run_one(key)?;
-                    let n = done.fetch_add(1, std::sync::atomic::Ordering::SeqCst) + 1;
+        let next = AtomicUsize::new(0);
+        let done = AtomicUsize::new(0);
+        let failed = AtomicBool::new(false);
+        let errors: std::sync::Mutex<Vec<(usize, LabError)>> = std::sync::Mutex::new(Vec::new());
+        let worker = || loop {
+            if failed.load(Ordering::SeqCst) {
+                return;
+            }
+            let i = next.fetch_add(1, Ordering::SeqCst);
+            let Some(key) = pending.get(i) else {
+                return;
+            };
+            match self.run_one(key) {
+                Ok(record) => {
+                    let n = done.fetch_add(1, Ordering::SeqCst) + 1;
                     on_run(&CampaignProgress {
                         done: n,
                         pending: total,
                         skipped,
                         record: &record,
                     });
-                    Ok(())
-                })
-                .collect()
+                }
+                Err(e) => {
+                    failed.store(true, Ordering::SeqCst);
+                    errors
+                        .lock()
+                        .unwrap_or_else(|p| p.into_inner())
+                        .push((i, e));
+                }
+            }
+        };
+        let workers = self.jobs.min(total.max(1));
+        std::thread::scope(|scope| {
+            for _ in 1..workers {
+                scope.spawn(worker);
+            }
+            worker();
         });
-        results.into_iter().collect::<Result<Vec<()>, _>>()?;
+        let mut errors = errors.into_inner().unwrap_or_else(|p| p.into_inner());
+        // report the earliest failing run in campaign order
+        errors.sort_by_key(|(i, _)| *i);
+        if let Some((_, e)) = errors.into_iter().next() {
+            return Err(e);
+        }
         Ok(CampaignOutcome {
             computed: total,
             skipped,

@@ -66,9 +66,18 @@ pub struct SegmentClearance {
 /// Number of intervals between samples on a→b (at most one cell apart).
 fn intervals(dem: &Dem, a: Point3, b: Point3) -> usize {
     let step = dem.cell_width_m().min(dem.cell_height_m());
-    let len = (b.x_m - a.x_m).hypot(b.y_m - a.y_m);
+    let (dx, dy) = (b.x_m - a.x_m, b.y_m - a.y_m);
+    // `hypot` is a slow libm call; the plain root differs from it by at most a few ulps, which
+    // can only change ⌈len / step⌉ when len / step is that close to an integer. Then (and only
+    // then) the correctly rounded `hypot` decides, so the count is always hypot's.
+    let q = (dx * dx + dy * dy).sqrt() / step;
+    let q = if q.is_finite() && (q - q.round()).abs() > 1e-9 * q.max(1.0) {
+        q
+    } else {
+        dx.hypot(dy) / step
+    };
     // Cap keeps a wild segment (e.g. 1e12 m) from looping for ever; it is far beyond any DEM.
-    ((len / step).ceil() as usize).clamp(1, 1 << 30)
+    (q.ceil() as usize).clamp(1, 1 << 30)
 }
 
 #[inline]
@@ -107,6 +116,38 @@ fn eval(dem: &Dem, p: Point3, required_m: f64) -> Result<(f64, f64), DemError> {
     let h = dem.sample_bilinear(LocalPoint::new(p.x_m, p.y_m))?;
     let agl = p.z_m - h;
     Ok((agl, (required_m - agl).max(0.0)))
+}
+
+/// [`Dem::sample_bilinear`]'s arithmetic, operation for operation (so bit-identical), on the
+/// common path: `None` (the caller then asks the DEM's sampler, which gives the same value or
+/// error) for a non-finite point or when one of the four neighbours is NoData. The clamped,
+/// non-negative fractional positions are truncated instead of `floor`ed: the same integer,
+/// without a libm call on baseline x86-64. `tests::clean_bilinear_matches_dem` compares it
+/// with the DEM's own sampler.
+#[inline]
+fn bilinear_clean(dem: &Dem, x_m: f64, y_m: f64) -> Option<f64> {
+    if !(x_m.is_finite() && y_m.is_finite()) {
+        return None;
+    }
+    let (rows, cols) = (dem.rows(), dem.cols());
+    let fc = (x_m / dem.cell_width_m() - 0.5).clamp(0.0, (cols - 1) as f64);
+    let fr = (rows as f64 - y_m / dem.cell_height_m() - 0.5).clamp(0.0, (rows - 1) as f64);
+    let c0 = (fc as usize).min(cols.saturating_sub(2));
+    let r0 = (fr as usize).min(rows.saturating_sub(2));
+    let tc = fc - c0 as f64;
+    let tr = fr - r0 as f64;
+    let c1 = (c0 + 1).min(cols - 1);
+    let r1 = (r0 + 1).min(rows - 1);
+    let h = dem.heights();
+    let (top_row, bottom_row) = (&h[r0 * cols..], &h[r1 * cols..]);
+    let v = [top_row[c0], top_row[c1], bottom_row[c0], bottom_row[c1]];
+    if v.iter().any(|&h| dem.is_nodata_value(h)) {
+        return None;
+    }
+    let [v00, v01, v10, v11] = v.map(f64::from);
+    let top = (1.0 - tc) * v00 + tc * v01;
+    let bottom = (1.0 - tc) * v10 + tc * v11;
+    Some((1.0 - tr) * top + tr * bottom)
 }
 
 /// Clearance of a→b by sampling every position (the reference the fast method must match).
@@ -211,16 +252,21 @@ impl MaxPyramid {
         let (r1, c1) = (r1.min(self.rows - 1), c1.min(self.cols - 1));
         let (r0, c0) = (r0.min(r1), c0.min(c1));
         let need = (r1 - r0 + 1).max(c1 - c0 + 1).div_ceil(2);
-        let mut k = 0;
-        while BASE_BLOCK << k < need && k + 1 < self.levels.len() {
-            k += 1;
+        // The smallest k with BASE_BLOCK·2^k ≥ need (capped at the top level), from the bit
+        // length of need − 1 instead of a search; block indices by shifts, not divisions.
+        let k = if need <= BASE_BLOCK {
+            0
+        } else {
+            (usize::BITS - (need - 1).leading_zeros()) as usize - 1
         }
-        let side = BASE_BLOCK << k;
+        .min(self.levels.len() - 1);
+        let shift = k + BASE_BLOCK.trailing_zeros() as usize;
         let (_, bc, v) = &self.levels[k];
         let mut m = f32::NEG_INFINITY;
-        for br in r0 / side..=r1 / side {
-            for b in c0 / side..=c1 / side {
-                m = m.max(v[br * bc + b]);
+        for br in r0 >> shift..=r1 >> shift {
+            let row = &v[br * bc..];
+            for &b in &row[c0 >> shift..=c1 >> shift] {
+                m = m.max(b);
             }
         }
         m
@@ -296,13 +342,21 @@ impl Walk<'_> {
         let (rows, cols) = (dem.rows() as f64, dem.cols() as f64);
         let fc = |x: f64| x / dem.cell_width_m() - 0.5;
         let fr = |y: f64| rows - y / dem.cell_height_m() - 0.5;
-        let c_lo = (fc(p.x_m.min(q.x_m)) - SLACK).floor();
-        let c_hi = (fc(p.x_m.max(q.x_m)) + SLACK).floor() + 1.0;
-        let r_lo = (fr(p.y_m.max(q.y_m)) - SLACK).floor();
-        let r_hi = (fr(p.y_m.min(q.y_m)) + SLACK).floor() + 1.0;
-        let clamp_c = |v: f64| v.clamp(0.0, cols - 1.0) as usize;
-        let clamp_r = |v: f64| v.clamp(0.0, rows - 1.0) as usize;
-        (clamp_r(r_lo), clamp_r(r_hi), clamp_c(c_lo), clamp_c(c_hi))
+        // clamp(⌊v⌋) and clamp(⌊v⌋ + 1) into [0, max], without libm's `floor`: below 0 both
+        // clamp to 0 (⌊v⌋ + 1 ≤ 0 for v < 0), and for v ≥ 0 truncation is the floor.
+        let lo = |v: f64, max: f64| if v < 0.0 { 0 } else { v.min(max) as usize };
+        let hi = |v: f64, max: f64| {
+            if v < 0.0 {
+                0
+            } else {
+                (v.min(max) as usize + 1).min(max as usize)
+            }
+        };
+        let c_lo = lo(fc(p.x_m.min(q.x_m)) - SLACK, cols - 1.0);
+        let c_hi = hi(fc(p.x_m.max(q.x_m)) + SLACK, cols - 1.0);
+        let r_lo = lo(fr(p.y_m.max(q.y_m)) - SLACK, rows - 1.0);
+        let r_hi = hi(fr(p.y_m.min(q.y_m)) + SLACK, rows - 1.0);
+        (r_lo, r_hi, c_lo, c_hi)
     }
 
     fn run(&mut self, i0: usize, i1: usize) -> Result<(), DemError> {
@@ -317,11 +371,14 @@ impl Walk<'_> {
         }
         if i1 - i0 < LEAF_SAMPLES {
             for i in i0..=i1 {
-                let (agl, d) = eval(
-                    self.dem,
-                    sample_at(self.a, self.b, i, self.n),
-                    self.required_m,
-                )?;
+                let p = sample_at(self.a, self.b, i, self.n);
+                let (agl, d) = match bilinear_clean(self.dem, p.x_m, p.y_m) {
+                    Some(h) => {
+                        let agl = p.z_m - h;
+                        (agl, (self.required_m - agl).max(0.0))
+                    }
+                    None => eval(self.dem, p, self.required_m)?,
+                };
                 self.min_sampled = self.min_sampled.min(agl);
                 self.deficit += d;
                 self.evaluated += 1;
@@ -399,6 +456,59 @@ mod tests {
     }
 
     #[test]
+    fn clean_bilinear_matches_dem() {
+        let dem = generate(&SyntheticParams {
+            rows: 37,
+            cols: 70,
+            ..SyntheticParams::default()
+        })
+        .unwrap();
+        let e = dem.extent_m();
+        let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(5);
+        for k in 0..20_000 {
+            use rand::Rng;
+            // Inside, on the edges, and beyond them (clamped like the DEM's sampler).
+            let (x, y) = match k % 4 {
+                0 => (
+                    e.max.x_m * rng.random::<f64>(),
+                    e.max.y_m * rng.random::<f64>(),
+                ),
+                1 => (f64::from(k % 71) * dem.cell_width_m(), e.max.y_m / 2.0),
+                2 => (e.max.x_m * 1.1, -3.0 * rng.random::<f64>()),
+                _ => (
+                    (f64::from(k % 140) + 0.5) * dem.cell_width_m() / 2.0,
+                    (f64::from(k % 74) + 0.5) * dem.cell_height_m() / 2.0,
+                ),
+            };
+            let want = dem.sample_bilinear(LocalPoint::new(x, y)).unwrap();
+            let got = bilinear_clean(&dem, x, y).unwrap();
+            assert_eq!(got.to_bits(), want.to_bits(), "({x}, {y})");
+        }
+        // One-row and one-column rasters use the same clamped neighbours.
+        for (r, c) in [(1, 5), (5, 1), (1, 1)] {
+            let h: Vec<f32> = (0..r * c).map(|v| v as f32 * 1.5).collect();
+            let d = Dem::new(r, c, 2.0, 3.0, h, None).unwrap();
+            for (x, y) in [(0.3, 0.2), (4.9, 7.7), (9.0, 14.0)] {
+                let want = d.sample_bilinear(LocalPoint::new(x, y)).unwrap();
+                assert_eq!(bilinear_clean(&d, x, y).unwrap().to_bits(), want.to_bits());
+            }
+        }
+    }
+
+    #[test]
+    fn sample_counts_follow_hypot() {
+        // Lengths that are whole multiples of the step, where a root differing from hypot by
+        // an ulp could change the ceiling: the count must be hypot's.
+        let dem = Dem::new(50, 50, 0.1, 0.1, vec![0.0; 2500], None).unwrap();
+        for (dx, dy) in [(0.3, 0.4), (0.6, 0.8), (3.0, 4.0), (0.7, 0.0), (0.1, 0.1)] {
+            let a = Point3::new(0.05, 0.05, 20.0);
+            let b = Point3::new(0.05 + dx, 0.05 + dy, 20.0);
+            let want = ((b.x_m - a.x_m).hypot(b.y_m - a.y_m) / 0.1).ceil() as usize;
+            assert_eq!(intervals(&dem, a, b), want.max(1), "({dx}, {dy})");
+        }
+    }
+
+    #[test]
     fn nodata_errors_match() {
         let mut h = vec![0.0f32; 400];
         h[10 * 20 + 10] = -1.0;
@@ -414,6 +524,9 @@ mod tests {
             .to_string();
         assert_eq!(e1, e2);
         assert!(e1.contains("row 10, col 10"), "{e1}");
+        // Next to the void the fast sampler defers to the DEM's (error or zero-weight value).
+        assert_eq!(bilinear_clean(&dem, 10.5, 9.5), None);
+        assert!(bilinear_clean(&dem, 3.5, 3.5).is_some());
         let other = Dem::new(3, 3, 1.0, 1.0, vec![0.0; 9], None).unwrap();
         assert!(pyr.segment_clearance(&other, a, b, 1.0).is_err());
         assert!(segment_clearance_naive(&dem, Point3::new(f64::NAN, 0.0, 0.0), b, 1.0).is_err());

@@ -19,6 +19,21 @@
 //! the UAV model; frames and units follow spec `uav-model.md` §1 (metres, x east, y north,
 //! absolute altitudes).
 //!
+//! # Use from a planner
+//! 1. Build a [`Scene`] (`terrain: &Dem` at full resolution, [`ThreatCylinder`]s, one
+//!    [`PathLine`] per UAV with `points: [x_m, y_m, altitude_m]` and its [`AglBand`], optional
+//!    [`WindGrid`] with row 0 north), a [`ParetoFront`] per UAV, [`Convergence`] curves, and for
+//!    comparisons a [`FrontComparison`].
+//! 2. `render(&figure_top(&scene), Format::Png, PAPER_SIZE)` gives the bytes;
+//!    [`write_figure`] writes them atomically.
+//! 3. For the page, one [`PathSet`] per UAV (all archive paths and objective vectors, the
+//!    chosen index) goes into a [`Report`]; [`write_report`] (or [`render_report`]) makes
+//!    `report.html`. Inputs are validated: a NaN, a length mismatch or an index out of range is
+//!    a [`VizError::Invalid`] naming the field.
+//!
+//! `cargo run -p viz --example sample_figures -- OUT_DIR` draws everything for a synthetic
+//! scene.
+//!
 //! ```
 //! use viz::{figure_front, render, Format, ParetoFront};
 //! let front = ParetoFront {

@@ -193,19 +193,22 @@ fn every_figure_renders_a_non_blank_png_of_the_requested_size() {
     let front = common::front(&sets[0]);
     let curves = common::curves();
     let cmp = common::comparison(&sets);
-    for fig in [
-        figure_3d(&scene),
-        figure_top(&scene),
-        figure_side(&scene),
-        figure_front(&front),
-        figure_convergence(&curves),
-        figure_front_comparison(&cmp),
-    ] {
+    for (name, fig) in ["3-D", "top", "side", "front", "convergence", "comparison"]
+        .into_iter()
+        .zip([
+            figure_3d(&scene),
+            figure_top(&scene),
+            figure_side(&scene),
+            figure_front(&front),
+            figure_convergence(&curves),
+            figure_front_comparison(&cmp),
+        ])
+    {
         let bytes = render(&fig, Format::Png, SIZE).unwrap();
         let (w, h, colours) = png_info(&bytes);
-        assert_eq!((w, h), SIZE);
+        assert_eq!((w, h), SIZE, "{name}");
         // Text anti-aliasing alone gives dozens of greys; a blank image has one colour.
-        assert!(colours > 60, "{fig:?}: only {colours} colours");
+        assert!(colours > 60, "{name}: only {colours} colours");
     }
 }
 

@@ -120,3 +120,56 @@ fn bad_settings_are_clear_errors() {
     let e = c2.run(&|_| {}).unwrap_err();
     assert!(e.to_string().contains("different settings"), "{e}");
 }
+
+fn failing_factory(name: &str, setup: &AlgorithmSetup) -> Result<Box<dyn Algorithm>, String> {
+    use moo::algorithms::jellyfish::{JellyfishParams, JellyfishSearch};
+    match name {
+        // single-objective JS refuses the 2- and 3-objective problems at run time
+        "fails" => Ok(Box::new(
+            JellyfishSearch::new(JellyfishParams {
+                population_size: setup.population / 10,
+                ..JellyfishParams::default()
+            })
+            .map_err(|e| e.to_string())?,
+        )),
+        other => factory(other, setup),
+    }
+}
+
+#[test]
+fn runs_go_in_campaign_order_and_stop_at_the_first_failure() {
+    let dir = tempfile::tempdir().unwrap();
+    let c = Campaign::new(spec(), dir.path(), 1, Shard::ALL, &factory).unwrap();
+    let seen = std::sync::Mutex::new(Vec::new());
+    c.run(&|p| seen.lock().unwrap().push(p.record.clone()))
+        .unwrap();
+    let order: Vec<(String, String, usize)> = seen
+        .into_inner()
+        .unwrap()
+        .into_iter()
+        .map(|r| (r.problem, r.algorithm, r.run))
+        .collect();
+    let keys: Vec<(String, String, usize)> = c
+        .keys()
+        .into_iter()
+        .map(|k| (k.problem, k.algorithm, k.run))
+        .collect();
+    assert_eq!(order, keys);
+
+    let dir = tempfile::tempdir().unwrap();
+    let mut s = spec();
+    s.algorithms = vec!["random-a".into(), "fails".into()];
+    let c = Campaign::new(s, dir.path(), 1, Shard::ALL, &failing_factory).unwrap();
+    let e = c.run(&|_| {}).unwrap_err();
+    assert!(e.to_string().contains("fails on ZDT1"), "{e}");
+    // the three runs before the failure are on disk, nothing after it was started
+    let done: Vec<bool> = c
+        .keys()
+        .iter()
+        .map(|k| c.read_record(k).unwrap().is_some())
+        .collect();
+    assert_eq!(
+        done,
+        [true, true, true, false, false, false, false, false, false, false, false, false]
+    );
+}

@@ -326,7 +326,8 @@ impl<'a> Campaign<'a> {
             for p in &self.spec.problems {
                 let dir = self.cell_dir(a, p);
                 fs::create_dir_all(&dir).map_err(|e| LabError::io(&dir, e))?;
-                outfile::remove_stale_temporaries(&dir).map_err(|e| LabError::io(&dir, e))?;
+                remove_old_temporaries(&dir, STALE_TEMPORARY_AGE)
+                    .map_err(|e| LabError::io(&dir, e))?;
             }
         }
         Ok(())
@@ -481,6 +482,40 @@ impl<'a> Campaign<'a> {
     }
 }
 
+/// Age after which a writer's temporary file (`outfile`'s hidden
+/// `.NAME.PID.N.tmp`) is certainly abandoned: a run's files take
+/// milliseconds to write.
+const STALE_TEMPORARY_AGE: std::time::Duration = std::time::Duration::from_secs(3600);
+
+/// Removes temporaries left in `dir` by writers killed mid-write, but only
+/// those older than `age`: shards of one campaign may run at the same time
+/// in the same folder (a job array, GNU parallel), and a shard starting up
+/// must not delete the temporary another shard is writing right now — that
+/// writer's rename would fail. A file that vanishes meanwhile is fine.
+fn remove_old_temporaries(dir: &Path, age: std::time::Duration) -> std::io::Result<usize> {
+    let mut removed = 0;
+    for entry in fs::read_dir(dir)? {
+        let entry = entry?;
+        let name = entry.file_name().to_string_lossy().into_owned();
+        if !(name.starts_with('.') && name.ends_with(".tmp")) {
+            continue;
+        }
+        let old = match entry.metadata() {
+            Ok(m) => m.is_file() && m.modified()?.elapsed().is_ok_and(|d| d >= age),
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => false,
+            Err(e) => return Err(e),
+        };
+        if old {
+            match fs::remove_file(entry.path()) {
+                Ok(()) => removed += 1,
+                Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+                Err(e) => return Err(e),
+            }
+        }
+    }
+    Ok(removed)
+}
+
 /// The final non-dominated set, cut to `size` by iterative crowding
 /// truncation when it is larger (the CEC2009 rule).
 fn final_set(mut set: Vec<Solution>, size: Option<usize>) -> Vec<Solution> {
@@ -549,4 +584,36 @@ pub(crate) fn write_matrix<'r>(
         text.push('\n');
     }
     outfile::write_atomic(path, text).map_err(|e| LabError::io(path, e))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn only_old_temporaries_are_removed() {
+        let dir = tempfile::tempdir().unwrap();
+        let fresh = dir.path().join(".FUN0.csv.123.0.tmp");
+        let old = dir.path().join(".VAR0.csv.123.1.tmp");
+        let kept = dir.path().join("FUN1.csv");
+        for p in [&fresh, &old, &kept] {
+            fs::write(p, "1,2\n").unwrap();
+        }
+        let two_hours_ago = std::time::SystemTime::now() - std::time::Duration::from_secs(7200);
+        for p in [&old, &kept] {
+            fs::File::options()
+                .write(true)
+                .open(p)
+                .unwrap()
+                .set_modified(two_hours_ago)
+                .unwrap();
+        }
+        assert_eq!(
+            remove_old_temporaries(dir.path(), STALE_TEMPORARY_AGE).unwrap(),
+            1
+        );
+        assert!(fresh.exists(), "a temporary being written is kept");
+        assert!(!old.exists(), "an abandoned temporary is removed");
+        assert!(kept.exists(), "finished files are never touched");
+    }
 }

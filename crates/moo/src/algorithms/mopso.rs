@@ -297,9 +297,9 @@ impl Mopso {
             }
             let mut flags = keep.into_iter();
             members.retain(|_| flags.next().unwrap_or(true));
-            grid = self
-                .build_grid(&members)
-                .expect("validated ndiv and inflation; solutions hold finite objectives of one length");
+            grid = self.build_grid(&members).expect(
+                "validated ndiv and inflation; solutions hold finite objectives of one length",
+            );
         }
         self.repository = members;
         self.grid = Some(grid);

@@ -165,6 +165,38 @@ fn shards_then_a_merge_give_the_unsharded_summary() {
     );
 }
 
+#[test]
+fn shards_running_at_the_same_time_in_one_folder_merge_cleanly() {
+    let dir = tempfile::tempdir().unwrap();
+    let whole = dir.path().join("whole");
+    ok(&bench(&whole, &[]));
+    let parts = dir.path().join("parts");
+    // as GNU parallel or a job array would start them: together, one folder
+    let children: Vec<_> = ["1/3", "2/3", "3/3"]
+        .iter()
+        .map(|shard| {
+            firepath()
+                .args(["bench", "--problems", PROBLEMS, "--algorithms", ALGORITHMS])
+                .args(["--runs", &RUNS.to_string(), "--evaluations", "300"])
+                .args(["--jobs", "1", "--seed", "7", "--shard", shard, "--out"])
+                .arg(&parts)
+                .stdout(std::process::Stdio::piped())
+                .stderr(std::process::Stdio::piped())
+                .spawn()
+                .unwrap()
+        })
+        .collect();
+    for child in children {
+        ok(&child.wait_with_output().unwrap());
+    }
+    let stderr = ok(&bench(&parts, &[]));
+    assert!(stderr.contains("0 of 12 runs to compute"), "{stderr}");
+    assert_eq!(
+        summary_without_seconds(&parts),
+        summary_without_seconds(&whole)
+    );
+}
+
 /// One `error:` line naming `needle`, exit code 2.
 fn assert_error(out: &Output, needle: &str) {
     let stderr = String::from_utf8_lossy(&out.stderr);

@@ -28,6 +28,8 @@ enum Command {
     Evaluate(cmd::evaluate::Args),
     /// Quality indicators (IGD, IGD+, GD, spacing, HV) of a front, as JSON.
     Metrics(cmd::metrics::Args),
+    /// Plan a scenario's flight paths and write the results, mission files and figures.
+    Plan(cmd::plan::Args),
 }
 
 fn main() -> ExitCode {
@@ -44,6 +46,7 @@ fn main() -> ExitCode {
         Command::Dem(args) => cmd::dem::run(args),
         Command::Evaluate(args) => cmd::evaluate::run(args),
         Command::Metrics(args) => cmd::metrics::run(args),
+        Command::Plan(args) => cmd::plan::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

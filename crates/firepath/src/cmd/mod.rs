@@ -4,3 +4,4 @@ pub mod bench;
 pub mod dem;
 pub mod evaluate;
 pub mod metrics;
+pub mod plan;

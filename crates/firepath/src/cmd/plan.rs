@@ -1,0 +1,389 @@
+//! `firepath plan`: plan a fleet's flight paths and write everything a pilot or a reviewer needs
+//! (issue #7; spec `uav-model.md` §6–§8, `architecture.md` data flow).
+//!
+//! ```text
+//! firepath plan [SCENARIO] [--algorithm pvde-mojs|mojs|mojs-tuned|mopso|nsga2|js] [--seed N]
+//!               [--threads N] [--population N] [--iterations N | --evaluations N]
+//!               [--select weighted|topsis|knee] [--dem PATH] [--out DIR] [--figures svg|png|none]
+//! firepath plan --compare pvde-mojs,mojs,mopso --runs 10 [SCENARIO] ...
+//! ```
+//!
+//! SCENARIO is a bundled name or a scenario file (default: the bundled `default`, synthetic
+//! terrain, no file needed). Command-line settings override the scenario's `[optimizer]`.
+//! The fleet is planned in priority order ([`uav::fleet::plan_fleet`]); the single-objective
+//! `js` optimizes the scenario's scalar cost ([`uav::ScalarPathProblem`], spec §7 / §5).
+//!
+//! Everything is computed in memory first; the output folder (default
+//! `firepath-out/<scenario>-<UTC timestamp>`) is created up front so an unwritable place fails
+//! before the optimization, and is removed again if anything fails later, so an error never
+//! leaves a half-written result. Every file goes through `outfile` (temp file + rename).
+//!
+//! - [`progress`]: progress bars / log lines and the convergence recorder (observers);
+//! - [`output`]: the files of one plan (run.json, per-UAV CSV/JSON, mission files, figures);
+//! - [`compare`]: `--compare`, the HV / spacing table of several algorithms over several runs.
+
+mod compare;
+mod output;
+mod progress;
+
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use anyhow::{bail, Context as _};
+use pareto::decision::DecisionRule;
+use uav::fleet::{algorithm_for, choose_by_rule, plan_fleet, FleetOptions, FleetPlan};
+use uav::scenario::{LoadOptions, OptimizerBudget, Scenario};
+use uav::{PathEvaluation, PathProblem};
+
+/// The optimizers `plan` offers (`algorithms.md`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum AlgorithmName {
+    /// PVDE-MOJS, the paper's algorithm.
+    #[value(name = "pvde-mojs")]
+    PvdeMojs,
+    /// MOJS as Chou & Truong publish it.
+    #[value(name = "mojs")]
+    Mojs,
+    /// The paper's grid-tuned MOJS baseline.
+    #[value(name = "mojs-tuned")]
+    MojsTuned,
+    /// MOPSO (paper-tuned W = 0.6, c1 = c2 = 1.2).
+    #[value(name = "mopso")]
+    Mopso,
+    /// NSGA-II.
+    #[value(name = "nsga2")]
+    Nsga2,
+    /// Single-objective Jellyfish Search on the scalar cost.
+    #[value(name = "js")]
+    Js,
+}
+
+impl AlgorithmName {
+    /// The name scenario files and the engine use.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            AlgorithmName::PvdeMojs => "pvde-mojs",
+            AlgorithmName::Mojs => "mojs",
+            AlgorithmName::MojsTuned => "mojs-tuned",
+            AlgorithmName::Mopso => "mopso",
+            AlgorithmName::Nsga2 => "nsga2",
+            AlgorithmName::Js => "js",
+        }
+    }
+}
+
+/// How the path to fly is chosen from each Pareto set (spec §7).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Select {
+    /// Weighted sum of the range-normalised objectives with the scenario's weights b.
+    Weighted,
+    /// TOPSIS with the same weights.
+    Topsis,
+    /// Knee point.
+    Knee,
+}
+
+impl Select {
+    fn rule(self) -> DecisionRule {
+        match self {
+            Select::Weighted => DecisionRule::Weighted,
+            Select::Topsis => DecisionRule::Topsis,
+            Select::Knee => DecisionRule::Knee,
+        }
+    }
+}
+
+/// Which static figures to write.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Figures {
+    /// SVG figures (and report.html).
+    Svg,
+    /// PNG figures (and report.html).
+    Png,
+    /// No figures and no report.
+    None,
+}
+
+/// Plan the flight paths of a scenario's fleet.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Scenario: a bundled name (default, paper-run-1, paper-run-2, paper-run-3,
+    /// christmas-island, spso) or a scenario file. Default: the bundled "default".
+    #[arg(value_name = "SCENARIO")]
+    pub scenario: Option<String>,
+    /// Optimizer (default: the scenario's).
+    #[arg(long, value_enum)]
+    pub algorithm: Option<AlgorithmName>,
+    /// Run seed (default: the scenario's). UAV k runs with a seed derived from it.
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Evaluation threads (default: all cores). Results do not depend on it.
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Population size N (default: the scenario's).
+    #[arg(long)]
+    pub population: Option<usize>,
+    /// Main-loop iterations T per UAV (default: the scenario's budget).
+    #[arg(long, conflicts_with = "evaluations")]
+    pub iterations: Option<usize>,
+    /// Evaluations E per UAV, initial population included.
+    #[arg(long)]
+    pub evaluations: Option<usize>,
+    /// How the path to fly is chosen from each Pareto set.
+    #[arg(long, value_enum, default_value = "weighted")]
+    pub select: Select,
+    /// DEM file replacing the scenario's terrain (default: FIREPATH_DEM for scenarios whose
+    /// terrain is a file, else the file the scenario names).
+    #[arg(long, value_name = "PATH")]
+    pub dem: Option<PathBuf>,
+    /// Output folder (default: firepath-out/<scenario>-<UTC timestamp>). Must not exist or be
+    /// empty.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Static figures' format (`none` also skips report.html).
+    #[arg(long, value_enum, default_value = "svg")]
+    pub figures: Figures,
+    /// Comparison mode: these algorithms (comma-separated), each run --runs times.
+    #[arg(long, value_enum, value_delimiter = ',', value_name = "ALGORITHMS")]
+    pub compare: Option<Vec<AlgorithmName>>,
+    /// Runs per algorithm in comparison mode (seeds seed, seed+1, …).
+    #[arg(long, requires = "compare", default_value_t = 10)]
+    pub runs: usize,
+}
+
+/// Validated settings of one plan (what run.json records to rerun it).
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Settings {
+    /// Scenario name or file, as given.
+    pub scenario: String,
+    /// `--dem`, if given.
+    pub dem: Option<PathBuf>,
+    /// Optimizer name.
+    pub algorithm: String,
+    /// Run seed.
+    pub seed: u64,
+    /// `--threads` (None: all cores).
+    pub threads: Option<usize>,
+    /// Population size.
+    pub population: usize,
+    /// Iterations per UAV (exclusive with `evaluations`).
+    pub iterations: Option<usize>,
+    /// Evaluations per UAV.
+    pub evaluations: Option<usize>,
+    /// Choice rule name.
+    pub select: String,
+}
+
+impl Settings {
+    /// The command line that reruns these settings (output folder left to the default).
+    pub fn command_line(&self) -> String {
+        let mut s = format!("firepath plan {}", shell_word(&self.scenario));
+        if let Some(d) = &self.dem {
+            s += &format!(" --dem {}", shell_word(&d.display().to_string()));
+        }
+        s += &format!(" --algorithm {} --seed {}", self.algorithm, self.seed);
+        if let Some(t) = self.threads {
+            s += &format!(" --threads {t}");
+        }
+        s += &format!(" --population {}", self.population);
+        if let Some(t) = self.iterations {
+            s += &format!(" --iterations {t}");
+        }
+        if let Some(e) = self.evaluations {
+            s += &format!(" --evaluations {e}");
+        }
+        s += &format!(" --select {}", self.select);
+        s
+    }
+}
+
+fn shell_word(s: &str) -> String {
+    if !s.is_empty()
+        && s.chars()
+            .all(|c| c.is_ascii_alphanumeric() || "-_./:=+".contains(c))
+    {
+        s.to_string()
+    } else {
+        format!("'{}'", s.replace('\'', "'\\''"))
+    }
+}
+
+/// One UAV's results beyond [`uav::fleet::UavPlan`]: its problem (with the earlier UAVs'
+/// chosen paths) and the detailed evaluation of every Pareto-set member.
+#[derive(Debug)]
+pub struct UavResult {
+    /// The UAV's multi-objective problem.
+    pub problem: PathProblem,
+    /// Detailed evaluation of each member of the final Pareto set, in archive order.
+    pub members: Vec<PathEvaluation>,
+}
+
+/// A planned fleet with everything the outputs need.
+#[derive(Debug)]
+pub struct PlannedFleet {
+    /// The fleet plan (runs, choices, pair separations).
+    pub plan: FleetPlan,
+    /// Per UAV, in priority order.
+    pub uavs: Vec<UavResult>,
+    /// Per UAV, the recorded archive snapshots.
+    pub snapshots: Vec<Vec<progress::Snapshot>>,
+    /// Wall time of `plan_fleet` (problem building included).
+    pub plan_time: Duration,
+}
+
+/// Loads the scenario of `args` (DEM override from `--dem`, else `FIREPATH_DEM`).
+fn load_scenario(name: &str, dem: Option<&Path>) -> anyhow::Result<Scenario> {
+    let mut options = LoadOptions::from_env();
+    if let Some(d) = dem {
+        if !d.is_file() {
+            bail!(
+                "--dem {}: no such file (expected a GeoTIFF, Esri ASCII grid or SRTM .hgt DEM)",
+                d.display()
+            );
+        }
+        options = options.with_dem(d);
+    }
+    Ok(Scenario::resolve_with(name, &options)?)
+}
+
+/// Applies the settings to the scenario's optimizer section and checks the algorithm accepts
+/// them (population size), so a bad value fails before anything runs.
+fn apply_settings(scenario: &mut Scenario, s: &Settings) -> anyhow::Result<()> {
+    let o = &mut scenario.optimizer;
+    o.algorithm = s.algorithm.clone();
+    o.population = s.population;
+    o.seed = s.seed;
+    o.budget = match (s.iterations, s.evaluations) {
+        (_, Some(e)) => OptimizerBudget::Evaluations(e),
+        (Some(t), None) => OptimizerBudget::Iterations(t),
+        (None, None) => o.budget,
+    };
+    if let Some(0) = s.threads {
+        bail!("--threads 0: expected at least 1 evaluation thread");
+    }
+    if let OptimizerBudget::Evaluations(e) = scenario.optimizer.budget {
+        if e < s.population {
+            bail!(
+                "--evaluations {e}: expected at least the population size {} (the initial \
+                 population alone needs that many)",
+                s.population
+            );
+        }
+    }
+    algorithm_for(scenario).map_err(|e| {
+        anyhow::anyhow!(
+            "--population {} is not accepted by {}: {e}",
+            s.population,
+            s.algorithm
+        )
+    })?;
+    Ok(())
+}
+
+/// Resolves the command line into settings, given the loaded scenario's defaults.
+fn settings_of(args: &Args, scenario_name: &str, scenario: &Scenario) -> Settings {
+    let o = &scenario.optimizer;
+    let (iterations, evaluations) = match (args.iterations, args.evaluations, o.budget) {
+        (Some(t), _, _) => (Some(t), None),
+        (None, Some(e), _) => (None, Some(e)),
+        (None, None, OptimizerBudget::Iterations(t)) => (Some(t), None),
+        (None, None, OptimizerBudget::Evaluations(e)) => (None, Some(e)),
+    };
+    Settings {
+        scenario: scenario_name.to_string(),
+        dem: args.dem.clone(),
+        algorithm: args
+            .algorithm
+            .map_or_else(|| o.algorithm.clone(), |a| a.as_str().to_string()),
+        seed: args.seed.unwrap_or(o.seed),
+        threads: args.threads,
+        population: args.population.unwrap_or(o.population),
+        iterations,
+        evaluations,
+        select: args.select.rule().name().to_string(),
+    }
+}
+
+/// Plans the fleet of `scenario` (whose optimizer section holds the settings) and evaluates
+/// every Pareto-set member in detail.
+fn plan_scenario(
+    scenario: &Scenario,
+    threads: Option<usize>,
+    rule: DecisionRule,
+    progress: &mut progress::FleetProgress,
+) -> anyhow::Result<PlannedFleet> {
+    let options = FleetOptions {
+        threads,
+        ..FleetOptions::from_scenario(scenario)
+    };
+    let mut recorder = progress::Recorder::default();
+    let started = Instant::now();
+    let plan = plan_fleet(
+        scenario,
+        |_, _| algorithm_for(scenario),
+        choose_by_rule(rule),
+        &options,
+        &mut [progress, &mut recorder],
+    )?;
+    let plan_time = started.elapsed();
+    let mut uavs = Vec::with_capacity(plan.uavs.len());
+    for (k, (spec, planned)) in scenario.uavs.iter().zip(&plan.uavs).enumerate() {
+        let earlier = plan.uavs[..k].iter().map(|p| p.path.clone()).collect();
+        let problem = PathProblem::new(scenario.path_config(spec, earlier), scenario.dem.clone())
+            .with_context(|| format!("UAV `{}`", spec.id))?;
+        let members = planned
+            .run
+            .pareto_set
+            .iter()
+            .map(|s| problem.evaluate_detailed(&s.x))
+            .collect();
+        uavs.push(UavResult { problem, members });
+    }
+    Ok(PlannedFleet {
+        plan,
+        uavs,
+        snapshots: recorder.runs,
+        plan_time,
+    })
+}
+
+/// Runs the subcommand.
+pub fn run(args: Args) -> anyhow::Result<()> {
+    let scenario_name = args
+        .scenario
+        .clone()
+        .unwrap_or_else(|| "default".to_string());
+    if let Some(algorithms) = &args.compare {
+        return compare::run(&args, &scenario_name, algorithms);
+    }
+    let t0 = Instant::now();
+    let mut scenario = load_scenario(&scenario_name, args.dem.as_deref())?;
+    let settings = settings_of(&args, &scenario_name, &scenario);
+    apply_settings(&mut scenario, &settings)?;
+    let load_time = t0.elapsed();
+    let out = output::OutputDir::create(args.out.clone(), &scenario.name)?;
+    let result = (|| -> anyhow::Result<()> {
+        let ids = scenario.uavs.iter().map(|u| u.id.clone()).collect();
+        let mut bar = progress::FleetProgress::new(ids, "");
+        let fleet = plan_scenario(&scenario, settings.threads, args.select.rule(), &mut bar)?;
+        let t1 = Instant::now();
+        let files = output::plan_files(&scenario, &settings, &fleet, args.figures, load_time)?;
+        let build_time = t1.elapsed();
+        out.write_all(&files)?;
+        output::print_summary(&scenario, &settings, &fleet, out.path(), build_time);
+        Ok(())
+    })();
+    if result.is_err() {
+        out.discard();
+    }
+    result
+}
+
+/// The shared objective names of a problem, as the figures label them.
+fn objective_labels(problem: &PathProblem) -> Vec<String> {
+    problem
+        .objective_names()
+        .iter()
+        .map(|n| n.to_string())
+        .collect()
+}

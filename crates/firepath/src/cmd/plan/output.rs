@@ -932,7 +932,7 @@ mod tests {
     fn utc_format_matches_known_dates() {
         assert_eq!(format_utc(0), "19700101T000000Z");
         // 2026-12-13 23:15:00 UTC
-        assert_eq!(format_utc(1_797_117_300), "20261213T231500Z");
+        assert_eq!(format_utc(1_797_203_700), "20261213T231500Z");
         // 2000-02-29 12:34:56 UTC (leap day)
         assert_eq!(format_utc(951_827_696), "20000229T123456Z");
     }

@@ -118,6 +118,24 @@ fn eval(dem: &Dem, p: Point3, required_m: f64) -> Result<(f64, f64), DemError> {
     Ok((agl, (required_m - agl).max(0.0)))
 }
 
+/// [`Dem::sample_bilinear`], bit for bit (same value, same error), but faster on the common
+/// path (finite point, no NoData neighbour): for hot loops such as a path evaluator's ground
+/// heights.
+///
+/// ```
+/// use terrain::{clearance::sample_bilinear_fast, Dem, LocalPoint};
+/// let dem = Dem::new(2, 2, 1.0, 1.0, vec![0.0, 1.0, 2.0, 3.0], None).unwrap();
+/// let p = LocalPoint::new(0.8, 1.1);
+/// assert_eq!(sample_bilinear_fast(&dem, p).unwrap(), dem.sample_bilinear(p).unwrap());
+/// ```
+#[inline]
+pub fn sample_bilinear_fast(dem: &Dem, p: LocalPoint) -> Result<f64, DemError> {
+    match bilinear_clean(dem, p.x_m, p.y_m) {
+        Some(h) => Ok(h),
+        None => dem.sample_bilinear(p),
+    }
+}
+
 /// [`Dem::sample_bilinear`]'s arithmetic, operation for operation (so bit-identical), on the
 /// common path: `None` (the caller then asks the DEM's sampler, which gives the same value or
 /// error) for a non-finite point or when one of the four neighbours is NoData. The clamped,

@@ -101,7 +101,8 @@ pub(crate) struct FirepathTotals {
 /// DEM maximum is used, which errs towards reporting a clearance violation, never a silent 0.
 #[inline]
 pub(crate) fn ground_m(dem: &Dem, x_m: f64, y_m: f64, fallback_m: f64) -> f64 {
-    dem.sample_bilinear(terrain::LocalPoint::new(x_m, y_m))
+    // The DEM's own bilinear sampler, bit for bit, without its libm `floor` calls.
+    terrain::clearance::sample_bilinear_fast(dem, terrain::LocalPoint::new(x_m, y_m))
         .unwrap_or(fallback_m)
 }
 

@@ -20,7 +20,7 @@ use crate::ModelError;
 use moo::{Bounds, Evaluation, Problem};
 use std::cell::RefCell;
 use std::f64::consts::PI;
-use std::sync::Arc;
+use std::sync::{Arc, Mutex, Weak};
 use terrain::clearance::MaxPyramid;
 use terrain::Dem;
 
@@ -53,6 +53,51 @@ struct Scratch {
 
 thread_local! {
     static SCRATCH: RefCell<Scratch> = RefCell::new(Scratch::default());
+}
+
+/// What a problem derives from its whole DEM: the max-height pyramid (firepath model) and the
+/// DEM maximum. Each costs a pass over every cell (about 5 ms together on the SPSO DEM, more
+/// than a fleet's optimizer overhead), and a fleet builds one problem per UAV on the same
+/// `Arc<Dem>`, so they are kept per DEM (by `Arc` identity; a `Weak` never keeps a DEM alive
+/// and a dropped DEM's entry is removed) and shared. The values are exactly what a fresh
+/// computation gives: the DEM behind an `Arc` is immutable.
+struct TerrainAux {
+    dem: Weak<Dem>,
+    pyramid: Option<Arc<MaxPyramid>>,
+    max_m: f64,
+}
+
+static TERRAIN_AUX: Mutex<Vec<TerrainAux>> = Mutex::new(Vec::new());
+
+fn terrain_aux(dem: &Arc<Dem>, want_pyramid: bool) -> (Option<Arc<MaxPyramid>>, f64) {
+    // A panic elsewhere while holding the lock leaves the list consistent (entries are pushed
+    // whole), so a poisoned lock is still usable.
+    let mut cache = TERRAIN_AUX.lock().unwrap_or_else(|e| e.into_inner());
+    cache.retain(|e| e.dem.strong_count() > 0);
+    let index = match cache
+        .iter()
+        .position(|e| e.dem.upgrade().is_some_and(|d| Arc::ptr_eq(&d, dem)))
+    {
+        Some(i) => i,
+        None => {
+            cache.push(TerrainAux {
+                dem: Arc::downgrade(dem),
+                pyramid: None,
+                max_m: dem.stats().max_m,
+            });
+            cache.len() - 1
+        }
+    };
+    let entry = &mut cache[index];
+    if want_pyramid && entry.pyramid.is_none() {
+        entry.pyramid = Some(Arc::new(MaxPyramid::new(dem)));
+    }
+    let pyramid = if want_pyramid {
+        entry.pyramid.clone()
+    } else {
+        None
+    };
+    (pyramid, entry.max_m)
 }
 
 /// Result of the shared evaluation core (fixed-size, no allocation).
@@ -192,8 +237,7 @@ impl PathProblem {
             PI * n,
             PI * (n + 1.0),
         ];
-        let pyramid = (!parity).then(|| Arc::new(MaxPyramid::new(&terrain)));
-        let dem_max_m = terrain.stats().max_m;
+        let (pyramid, dem_max_m) = terrain_aux(&terrain, !parity);
         Ok(Self {
             config,
             dem: terrain,

@@ -45,11 +45,11 @@ impl WindMap {
     pub fn at(&self, x_m: f64, y_m: f64) -> WindVector {
         let cols = self.field.cols;
         let rows = self.field.rows;
-        let col = ((x_m / self.width_m * cols as f64).floor().max(0.0) as usize).min(cols - 1);
-        let row_from_north = (((self.height_m - y_m) / self.height_m * rows as f64)
-            .floor()
-            .max(0.0) as usize)
-            .min(rows - 1);
+        // ⌊v⌋ clamped at 0 equals the truncation of max(v, 0) (NaN included: both give 0), and
+        // truncation avoids a libm `floor` call on baseline x86-64.
+        let col = ((x_m / self.width_m * cols as f64).max(0.0) as usize).min(cols - 1);
+        let row_from_north =
+            (((self.height_m - y_m) / self.height_m * rows as f64).max(0.0) as usize).min(rows - 1);
         self.field.vectors[row_from_north * cols + col]
     }
 }
@@ -129,6 +129,10 @@ mod tests {
         assert_eq!(m.at(10.0, 10.0).east_mps, 3.0); // south-west
         assert_eq!(m.at(90.0, 10.0).east_mps, 4.0); // south-east
         assert_eq!(m.at(1e9, -1e9).east_mps, 4.0); // off the map: nearest region
+        assert_eq!(m.at(-1e9, 1e9).east_mps, 1.0);
+        assert_eq!(m.at(-0.4, 49.9).east_mps, 1.0); // just west of the map, north row
+        assert_eq!(m.at(50.0, 25.0).east_mps, 4.0); // region edges belong to the east/south
+        assert_eq!(m.at(f64::NAN, f64::NAN).east_mps, 1.0); // as ⌊NaN⌋.max(0) did
     }
 
     #[test]

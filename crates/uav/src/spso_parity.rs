@@ -20,7 +20,7 @@
 //! 5·J1 + J2_fin + 10·J3 + J4.
 
 use crate::config::PlanPoint;
-use crate::threat::{beyond_reach, point_segment_distance};
+use crate::threat::point_segment_distance;
 
 /// SPSO's drone size D (cells), a constant in `MyCost.m`.
 pub const DRONE_SIZE: f64 = 1.0;
@@ -73,6 +73,19 @@ fn atan2d(y: f64, x: f64) -> f64 {
     180.0 / std::f64::consts::PI * y.atan2(x)
 }
 
+/// `v.round() as usize` (half away from zero, as Octave's `round`) without the libm call that
+/// `f64::round` is on baseline x86-64: for 0 ≤ v < 2^52 the fraction `v − ⌊v⌋` is exact, so
+/// rounding up exactly when it is ≥ 0.5 gives the same integer; other values take `round`.
+#[inline]
+fn round_half_away(v: f64) -> usize {
+    if (0.0..4_503_599_627_370_496.0).contains(&v) {
+        let t = v as usize;
+        t + usize::from(v - t as f64 >= 0.5)
+    } else {
+        v.round() as usize
+    }
+}
+
 /// The raster and threats the parity cost reads.
 #[derive(Debug)]
 pub(crate) struct ParityModel<'a> {
@@ -94,14 +107,17 @@ pub(crate) struct ParityScratch {
     pub h2: Vec<f64>,
     /// Δz_abs of each segment (m).
     pub dz: Vec<f64>,
+    /// Bounding box `[x_min, x_max, y_min, y_max]` of each segment, shared by all threats'
+    /// box pre-tests.
+    pub bbox: Vec<[f64; 4]>,
 }
 
 impl ParityModel<'_> {
     /// `H(round(y), round(x))` for a point already clamped to the raster.
     #[inline]
     pub(crate) fn height(&self, x: f64, y: f64) -> f32 {
-        let col = x.round() as usize - 1;
-        let row = y.round() as usize - 1;
+        let col = round_half_away(x) - 1;
+        let row = round_half_away(y) - 1;
         self.heights[row * self.cols + col]
     }
 
@@ -133,24 +149,32 @@ impl ParityModel<'_> {
         // J1 and per-segment projections / own climb angles.
         s.h2.clear();
         s.dz.clear();
+        s.bbox.clear();
         for k in 0..n_seg {
             let (a, b) = (pts[k], pts[k + 1]);
             let (dx, dy, dz) = (b[0] - a[0], b[1] - a[1], b[2] - a[2]);
             t.j1 += (dx * dx + dy * dy + dz * dz).sqrt();
             s.h2.push(dx * dx + dy * dy);
             s.dz.push(dz);
+            s.bbox.push([
+                a[0].min(b[0]),
+                a[0].max(b[0]),
+                a[1].min(b[1]),
+                a[1].max(b[1]),
+            ]);
         }
         // J2: threats outer, segments inner, as MyCost.m sums them.
         let mut j2_inf = false;
         for &(cx, cy, r) in self.threats {
             let far = r + DRONE_SIZE + DANGER_DIST;
             let near = r + DRONE_SIZE;
-            for k in 0..n_seg {
-                let (a, b) = (pts[k], pts[k + 1]);
-                // The box test only skips pairs that are certainly farther than R + D + S.
-                if beyond_reach(cx, cy, a[0], a[1], b[0], b[1], far) {
+            for (k, bb) in s.bbox.iter().enumerate() {
+                // The box test (`threat::beyond_reach` on the precomputed box) only skips pairs
+                // that are certainly farther than R + D + S.
+                if cx + far < bb[0] || cx - far > bb[1] || cy + far < bb[2] || cy - far > bb[3] {
                     continue;
                 }
+                let (a, b) = (pts[k], pts[k + 1]);
                 let d = point_segment_distance(cx, cy, a[0], a[1], b[0], b[1]);
                 if d > far {
                 } else if d < near {
@@ -201,5 +225,40 @@ impl ParityModel<'_> {
         t.cost = b1 * t.j1 + b2 * t.j2 + b3 * t.j3 + b4 * t.j4;
         t.scalar_cost = b1 * t.j1 + b2 * t.j2_fin + b3 * t.j3 + b4 * t.j4;
         t
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::round_half_away;
+
+    #[test]
+    fn rounding_matches_f64_round() {
+        let mut v = vec![
+            0.0,
+            0.49999999999999994,
+            0.5,
+            1.0,
+            1.5,
+            2.5,
+            1044.5,
+            1044.4999999999998,
+            1045.0,
+            878.50000000000011,
+            4_503_599_627_370_495.5,
+            4_503_599_627_370_496.0,
+            9.1e15,
+        ];
+        for k in 0..20_000 {
+            let x = f64::from(k) * 0.0527 + 1.0;
+            v.extend([
+                x,
+                x.floor() + 0.5,
+                f64::from_bits((x.floor() + 0.5).to_bits() - 1),
+            ]);
+        }
+        for x in v {
+            assert_eq!(round_half_away(x), x.round() as usize, "{x}");
+        }
     }
 }

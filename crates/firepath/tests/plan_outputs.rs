@@ -400,6 +400,20 @@ fn js_optimizes_the_scalar_cost_and_reports_all_five_objectives() {
         ],
     ));
     assert!(run.stdout.contains("js"), "{}", run.stdout);
+    // Not a terminal: plain progress lines, one start and one end line per UAV.
+    for uav in ["uav1", "uav2"] {
+        assert!(
+            run.stderr
+                .contains(&format!("{uav}: jellyfish-search on default/{uav}/scalar")),
+            "{}",
+            run.stderr
+        );
+        assert!(
+            run.stderr.contains(&format!("{uav}: done, 4 iterations")),
+            "{}",
+            run.stderr
+        );
+    }
     let (header, rows) = csv(&out.join("uav1/front.csv"));
     assert_eq!(header.len(), 10, "{header:?}");
     assert!(!rows.is_empty());

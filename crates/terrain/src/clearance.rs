@@ -71,13 +71,27 @@ fn intervals(dem: &Dem, a: Point3, b: Point3) -> usize {
     // can only change ⌈len / step⌉ when len / step is that close to an integer. Then (and only
     // then) the correctly rounded `hypot` decides, so the count is always hypot's.
     let q = (dx * dx + dy * dy).sqrt() / step;
-    let q = if q.is_finite() && (q - q.round()).abs() > 1e-9 * q.max(1.0) {
+    // Distance to the nearest integer from the exact fraction (0 ≤ q < 2^52), without libm's
+    // `round`; out of that range hypot decides, as it did when `q − round(q)` was 0 or NaN.
+    let clear_of_integer = (0.0..4_503_599_627_370_496.0).contains(&q) && {
+        let f = q - (q as usize) as f64;
+        f.min(1.0 - f) > 1e-9 * q.max(1.0)
+    };
+    let q = if clear_of_integer {
         q
     } else {
         dx.hypot(dy) / step
     };
     // Cap keeps a wild segment (e.g. 1e12 m) from looping for ever; it is far beyond any DEM.
-    (q.ceil() as usize).clamp(1, 1 << 30)
+    // ⌈q⌉ by truncation for 0 ≤ q < 2^52 (exact there; libm's `ceil` is a call on baseline
+    // x86-64), `ceil` otherwise.
+    let c = if (0.0..4_503_599_627_370_496.0).contains(&q) {
+        let t = q as usize;
+        t + usize::from((t as f64) < q)
+    } else {
+        q.ceil() as usize
+    };
+    c.clamp(1, 1 << 30)
 }
 
 #[inline]
@@ -91,6 +105,12 @@ fn sample_at(a: Point3, b: Point3, i: usize, n: usize) -> Point3 {
 }
 
 fn check_inputs(a: Point3, b: Point3, required_m: f64) -> Result<(), DemError> {
+    let all_finite = [a.x_m, a.y_m, a.z_m, b.x_m, b.y_m, b.z_m, required_m]
+        .iter()
+        .all(|v| v.is_finite());
+    if all_finite {
+        return Ok(());
+    }
     for (name, p) in [("start", a), ("end", b)] {
         if !(p.x_m.is_finite() && p.y_m.is_finite() && p.z_m.is_finite()) {
             return Err(DemError::invalid(
@@ -518,7 +538,17 @@ mod tests {
         // Lengths that are whole multiples of the step, where a root differing from hypot by
         // an ulp could change the ceiling: the count must be hypot's.
         let dem = Dem::new(50, 50, 0.1, 0.1, vec![0.0; 2500], None).unwrap();
-        for (dx, dy) in [(0.3, 0.4), (0.6, 0.8), (3.0, 4.0), (0.7, 0.0), (0.1, 0.1)] {
+        for (dx, dy) in [
+            (0.3, 0.4),
+            (0.6, 0.8),
+            (3.0, 4.0),
+            (0.7, 0.0),
+            (0.1, 0.1),
+            (0.0, 0.0),
+            (1e-300, 0.0),
+            (0.45, 0.0),
+            (2.0, 1.9999999999999998),
+        ] {
             let a = Point3::new(0.05, 0.05, 20.0);
             let b = Point3::new(0.05 + dx, 0.05 + dy, 20.0);
             let want = ((b.x_m - a.x_m).hypot(b.y_m - a.y_m) / 0.1).ceil() as usize;

@@ -854,7 +854,9 @@ fn convergence_csv(curves: &[(String, Curve)]) -> String {
     let mut s = String::from("uav,iteration,value,what\n");
     for (id, c) in curves {
         for (i, v) in c.iterations.iter().zip(&c.values) {
-            let _ = writeln!(s, "{id},{i},{},{}", num(*v), c.what);
+            // `what` holds a comma ("normalised, r = 1.1"): quoted (RFC 4180) so every row
+            // has the header's four fields.
+            let _ = writeln!(s, "{id},{i},{},\"{}\"", num(*v), c.what);
         }
     }
     s

@@ -176,6 +176,14 @@ pub fn generate(p: &SyntheticParams) -> Result<Dem, DemError> {
             "at most 12",
         ));
     }
+    // The hill list is allocated up front: an absurd count must be an error, not an abort.
+    if p.hills > 1000 {
+        return Err(DemError::invalid(
+            "synthetic hills",
+            p.hills,
+            "at most 1000",
+        ));
+    }
     let w = p.cols as f64 * p.cell_m;
     let h = p.rows as f64 * p.cell_m;
     let size = w.max(h);

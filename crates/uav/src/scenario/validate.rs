@@ -487,6 +487,7 @@ impl Validator<'_> {
                     "at most one of iterations and evaluations",
                 ))
             }
+            (Some(0), None) => return Err(self.err("optimizer.iterations", 0, "at least 1")),
             (Some(t), None) => OptimizerBudget::Iterations(t),
             (None, Some(0)) => return Err(self.err("optimizer.evaluations", 0, "at least 1")),
             (None, Some(e)) => OptimizerBudget::Evaluations(e),

@@ -1,28 +1,9 @@
 //! Bad inputs to `firepath plan` (issue #7 item 1): one clear `error:` line naming the value
 //! or limit, exit code 2, and no output folder (or file) left behind.
 
-use std::path::Path;
-use std::process::Command;
+mod common;
 
-struct Run {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
-
-fn firepath_in(cwd: &Path, args: &[&str]) -> Run {
-    let out = Command::new(env!("CARGO_BIN_EXE_firepath"))
-        .args(args)
-        .current_dir(cwd)
-        .env_remove("FIREPATH_DEM")
-        .output()
-        .expect("the firepath binary runs");
-    Run {
-        code: out.status.code().expect("exited, not killed by a signal"),
-        stdout: String::from_utf8(out.stdout).unwrap(),
-        stderr: String::from_utf8(out.stderr).unwrap(),
-    }
-}
+use common::firepath_in;
 
 /// Runs `args` in a fresh folder and checks the error contract; `out` (if any) must not exist
 /// afterwards, and no `firepath-out` folder may appear.

@@ -5,41 +5,15 @@
 //! thread count; a rerun from run.json's settings reproduces front.csv byte for byte.
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 use moo::Problem as _;
 use serde_json::Value;
 use terrain::LocalPoint;
 use uav::scenario::{LoadOptions, Scenario};
 
-struct Run {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
+mod common;
 
-fn firepath_in(cwd: &Path, args: &[&str]) -> Run {
-    let out = Command::new(env!("CARGO_BIN_EXE_firepath"))
-        .args(args)
-        .current_dir(cwd)
-        .env_remove("FIREPATH_DEM")
-        .output()
-        .expect("the firepath binary runs");
-    Run {
-        code: out.status.code().expect("exited, not killed by a signal"),
-        stdout: String::from_utf8(out.stdout).unwrap(),
-        stderr: String::from_utf8(out.stderr).unwrap(),
-    }
-}
-
-fn ok(run: Run) -> Run {
-    assert_eq!(
-        run.code, 0,
-        "stderr: {}\nstdout: {}",
-        run.stderr, run.stdout
-    );
-    run
-}
+use common::{firepath_in, ok};
 
 fn read(p: &Path) -> String {
     std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))

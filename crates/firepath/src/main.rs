@@ -8,7 +8,6 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod cmd;
-mod csv_matrix;
 
 /// Plan 3D flight paths for firefighting drones with multi-objective optimizers.
 #[derive(Debug, Parser)]

@@ -8,6 +8,8 @@
 //! - [`indicators`]: exact hypervolume in any dimension, IGD, IGD+, GD (two
 //!   forms), GD+, spacing (two divisors), and the [`indicators::QualityIndicator`]
 //!   trait.
+//! - [`csv_matrix`]: reading and writing point sets and decision vectors as
+//!   numeric CSV files (errors name file, line and column).
 //! - [`decision`]: weighted sum, TOPSIS and knee point on the normalised
 //!   front, and [`decision::DecisionRule`] to pick one by name.
 //!
@@ -18,6 +20,7 @@
 //! assert_eq!(decision::knee_point(&front), Some(1));
 //! ```
 
+pub mod csv_matrix;
 pub mod decision;
 pub mod error;
 pub mod indicators;

@@ -28,7 +28,7 @@ use std::path::PathBuf;
 use anyhow::{bail, Context as _};
 use moo::{evaluate_checked, Evaluation, Problem};
 
-use crate::csv_matrix::{format_matrix, read_matrix, write_matrix, Matrix, Width};
+use pareto::csv_matrix::{format_matrix, read_matrix, write_matrix, Matrix, Width};
 
 /// Evaluate decision vectors on a problem.
 #[derive(Debug, clap::Args)]

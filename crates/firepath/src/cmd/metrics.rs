@@ -22,7 +22,7 @@ use pareto::indicators::{
 };
 use serde::Serialize;
 
-use crate::csv_matrix::{read_matrix, values, Width};
+use pareto::csv_matrix::{read_matrix, values, Width};
 
 /// Compute quality indicators of a front.
 #[derive(Debug, clap::Args)]

@@ -29,7 +29,8 @@ pub enum DemError {
     /// The raster declares more cells than the configured [`crate::ReadLimits`] allow.
     #[error(
         "{path}: raster declares {cols} columns x {rows} rows; expected at most {max_side} per \
-         side and {max_cells} cells in total (raise ReadLimits to accept it)"
+         side and {max_cells} cells in total (raise the limits `raster_side` and `raster_cells` \
+         to accept it; firepath: `--limit raster_cells=N`)"
     )]
     TooLarge {
         /// The file.

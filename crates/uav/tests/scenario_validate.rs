@@ -285,20 +285,20 @@ fn oversized_inputs_are_refused_before_allocation() {
             "uav[1].nodes",
             "1000000000",
             "limit of 1000",
-            "max_nodes_per_uav",
+            "`nodes_per_uav`",
         ],
     );
     let m = err(&BASE.replace("rows = 50\ncols = 40", "rows = 100000\ncols = 100000"));
     assert_has(
         &m,
-        &["terrain.synthetic", "10000000000", "max_synthetic_cells"],
+        &["terrain.synthetic", "10000000000", "`synthetic_cells`"],
     );
     let many: String = (0..101)
         .map(|i| format!("\n[[uav]]\nid = \"u{i}\"\nstart = {{ x = 20.0, y = 20.0, agl_m = 150.0 }}\ngoal = {{ x = 380.0, y = 480.0, agl_m = 150.0 }}\n"))
         .collect();
     let text = format!("{}{many}", &BASE[..BASE.find("[[uav]]").unwrap()]);
     let m = err(&text);
-    assert_has(&m, &["101", "limit of 100", "max_uavs"]);
+    assert_has(&m, &["101", "limit of 100", "--limit uavs=N"]);
     // The limits are overridable.
     let o = LoadOptions {
         limits: ScenarioLimits {
@@ -325,6 +325,16 @@ fn oversized_inputs_are_refused_before_allocation() {
         .unwrap_err()
         .to_string();
     assert_has(&m, &["uav[1].nodes", "= 6", "limit of 5"]);
+    let m = err(&BASE.replace("[[uav]]", "[optimizer]\npopulation = 1000000000\n\n[[uav]]"));
+    assert_has(
+        &m,
+        &[
+            "optimizer.population",
+            "1000000000",
+            "limit of 100000",
+            "`population`",
+        ],
+    );
 }
 
 #[test]
@@ -585,4 +595,47 @@ proptest::proptest! {
         let back = uav::scenario::RasterPos::from_local(p, &dem);
         proptest::prop_assert!((back.col - col).abs() < 1e-9 && (back.row - row).abs() < 1e-9);
     }
+}
+
+#[test]
+fn the_dem_file_is_read_under_the_scenario_raster_limits() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut grid = String::from(
+        "ncols 40\nnrows 50\nxllcorner 0\nyllcorner 0\ncellsize 10\nNODATA_value -9999\n",
+    );
+    for _ in 0..50 {
+        grid.push_str(&"100 ".repeat(40));
+        grid.push('\n');
+    }
+    std::fs::write(dir.path().join("small.asc"), grid).unwrap();
+    let start = BASE.find("[terrain").unwrap();
+    let end = BASE.find("[[threat]]").unwrap();
+    let text = format!(
+        "{}[terrain]\ndem = \"small.asc\"\n{}",
+        &BASE[..start],
+        &BASE[end..]
+    );
+    assert!(Scenario::from_toml_str_with(&text, dir.path(), &opts()).is_ok());
+    let tight = LoadOptions {
+        limits: ScenarioLimits {
+            raster: terrain::ReadLimits {
+                max_side: 100_000,
+                max_cells: 1000,
+            },
+            ..ScenarioLimits::default()
+        },
+        ..opts()
+    };
+    let m = Scenario::from_toml_str_with(&text, dir.path(), &tight)
+        .unwrap_err()
+        .to_string();
+    assert_has(
+        &m,
+        &[
+            "small.asc",
+            "40 columns x 50 rows",
+            "1000 cells",
+            "`raster_cells`",
+        ],
+    );
 }

@@ -39,8 +39,8 @@ pub enum ScenarioError {
     },
     /// A documented size limit was exceeded; refused before any large allocation.
     #[error(
-        "{file}: field `{field}` = {value} exceeds the limit of {limit}; raise \
-         `ScenarioLimits::{limit_name}` to accept it"
+        "{file}: field `{field}` = {value} exceeds the limit of {limit}; raise the limit \
+         `{limit_name}` to accept it (firepath: `--limit {limit_name}=N`)"
     )]
     Limit {
         /// The file or bundled scenario.
@@ -51,7 +51,8 @@ pub enum ScenarioError {
         value: String,
         /// The limit.
         limit: String,
-        /// The name of the [`crate::scenario::ScenarioLimits`] field that sets it.
+        /// The limit's name as the CLI's `--limit NAME=N` spells it (see
+        /// [`crate::scenario::ScenarioLimits`]).
         limit_name: &'static str,
     },
     /// The DEM file the scenario needs was not found.

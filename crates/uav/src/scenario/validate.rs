@@ -25,7 +25,10 @@ use super::{
 use crate::config::{AltitudeBand, CostModel, ObjectiveWeights, UavParams, WindField, WindVector};
 
 /// Documented size limits, checked before any large allocation. Raise them explicitly (in code,
-/// or with the CLI's options) for unusually large missions.
+/// or with the CLI's `--limit NAME=N`) for unusually large missions. An exceeded limit is a
+/// [`ScenarioError::Limit`] naming the field and the limit's name as the CLI spells it (`uavs`,
+/// `nodes_per_uav`, `threats`, `wind_regions`, `synthetic_cells`, `scenario_bytes`,
+/// `population`; the DEM's are `raster_side` and `raster_cells`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct ScenarioLimits {
     /// Largest scenario file, bytes (4 MiB).
@@ -40,6 +43,10 @@ pub struct ScenarioLimits {
     pub max_wind_regions: usize,
     /// Most cells of a synthetic terrain (16 777 216 = 4096²).
     pub max_synthetic_cells: usize,
+    /// Largest `optimizer.population` (100 000).
+    pub max_population: usize,
+    /// Limits of the DEM file the scenario names (`terrain::ReadLimits`).
+    pub raster: terrain::ReadLimits,
 }
 
 impl Default for ScenarioLimits {
@@ -51,6 +58,8 @@ impl Default for ScenarioLimits {
             max_threats: 10_000,
             max_wind_regions: 10_000,
             max_synthetic_cells: 4096 * 4096,
+            max_population: 100_000,
+            raster: terrain::ReadLimits::default(),
         }
     }
 }
@@ -98,7 +107,7 @@ pub(crate) fn load_file(path: &Path, options: &LoadOptions) -> Result<Scenario, 
             field: "file size".into(),
             value: format!("{} bytes", meta.len()),
             limit: format!("{} bytes", options.limits.max_file_bytes),
-            limit_name: "max_file_bytes",
+            limit_name: "scenario_bytes",
         });
     }
     let text = std::fs::read_to_string(path).map_err(io)?;
@@ -136,7 +145,7 @@ pub(crate) fn from_text(
             field: "file size".into(),
             value: format!("{} bytes", text.len()),
             limit: format!("{} bytes", limits.max_file_bytes),
-            limit_name: "max_file_bytes",
+            limit_name: "scenario_bytes",
         });
     }
     let file: ScenarioFile = toml::from_str(text).map_err(|e| ScenarioError::Parse {
@@ -146,6 +155,7 @@ pub(crate) fn from_text(
     let v = Validator {
         label: &label,
         raster: file.coordinates == Coordinates::Raster,
+        limits,
     };
     v.check_limits(&file, limits)?;
     v.check_origin_keys(text)?;
@@ -234,6 +244,7 @@ fn toml_message(text: &str, e: &toml::de::Error) -> String {
 struct Validator<'a> {
     label: &'a str,
     raster: bool,
+    limits: &'a ScenarioLimits,
 }
 
 fn fmt_f(v: f64) -> String {
@@ -278,7 +289,7 @@ impl Validator<'_> {
             "uav (number of [[uav]] entries)",
             file.uavs.len(),
             limits.max_uavs,
-            "max_uavs",
+            "uavs",
         )?;
         for (i, u) in file.uavs.iter().enumerate() {
             if let Some(n) = u.nodes {
@@ -286,7 +297,7 @@ impl Validator<'_> {
                     format!("uav[{}].nodes", i + 1),
                     n,
                     limits.max_nodes_per_uav,
-                    "max_nodes_per_uav",
+                    "nodes_per_uav",
                 )?;
             }
         }
@@ -294,7 +305,7 @@ impl Validator<'_> {
             "threat (number of [[threat]] entries)",
             file.threats.len(),
             limits.max_threats,
-            "max_threats",
+            "threats",
         )?;
         if let Some(w) = &file.wind {
             let cols = w.regions_mps.first().map_or(0, Vec::len);
@@ -302,7 +313,15 @@ impl Validator<'_> {
                 "wind.regions_mps (rows x cols)",
                 w.regions_mps.len().saturating_mul(cols),
                 limits.max_wind_regions,
-                "max_wind_regions",
+                "wind_regions",
+            )?;
+        }
+        if let Some(population) = file.optimizer.population {
+            self.limit(
+                "optimizer.population",
+                population,
+                limits.max_population,
+                "population",
             )?;
         }
         if let Some(s) = &file.terrain.synthetic {
@@ -310,7 +329,7 @@ impl Validator<'_> {
                 "terrain.synthetic (rows x cols)",
                 s.rows.saturating_mul(s.cols),
                 limits.max_synthetic_cells,
-                "max_synthetic_cells",
+                "synthetic_cells",
             )?;
         }
         Ok(())
@@ -843,7 +862,7 @@ impl Validator<'_> {
                 tried,
             });
         }
-        Dem::open(path).map_err(|source| ScenarioError::Dem {
+        Dem::open_with_limits(path, &self.limits.raster).map_err(|source| ScenarioError::Dem {
             file: self.label.to_string(),
             error: source,
         })

@@ -35,6 +35,23 @@ pub enum BenchmarkError {
         /// The known names, comma-separated.
         known: String,
     },
+    /// A size exceeds a [`crate::ProblemLimits`] limit; refused before any allocation.
+    #[error(
+        "benchmark problem `{name}`: {what} = {value} exceeds the limit of {limit}; raise the \
+         limit `{limit_name}` to accept it (firepath: `--limit {limit_name}=N`)"
+    )]
+    TooLarge {
+        /// The name as given.
+        name: String,
+        /// `n_var` or `n_obj`.
+        what: &'static str,
+        /// The requested size.
+        value: usize,
+        /// The limit.
+        limit: usize,
+        /// The limit's name as the CLI's `--limit NAME=N` spells it.
+        limit_name: &'static str,
+    },
     /// A `NAME:M` objective-count suffix could not be used.
     #[error("benchmark problem `{name}`: bad objective count `{value}`; expected {expected}")]
     BadObjectiveCount {

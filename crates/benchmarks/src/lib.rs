@@ -28,6 +28,6 @@ pub mod zdt;
 
 pub use dtlz::{Dtlz, DtlzId};
 pub use error::BenchmarkError;
-pub use registry::{by_name, lookup, names, Benchmark};
+pub use registry::{by_name, by_name_with, lookup, lookup_with, names, Benchmark, ProblemLimits};
 pub use uf::{Uf, UfId};
 pub use zdt::{Zdt, ZdtId};

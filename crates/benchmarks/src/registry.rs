@@ -84,8 +84,56 @@ pub fn names() -> Vec<&'static str> {
         .collect()
 }
 
+/// Size limits of problems built from user text (a name such as `DTLZ2:5`
+/// and an optional `n_var`), checked before anything is allocated: without
+/// them `DTLZ2:1000000000` would ask for a 10⁹-variable box.
+///
+/// ```
+/// let tight = benchmarks::ProblemLimits { max_n_var: 10, ..Default::default() };
+/// let e = benchmarks::lookup_with("UF1", None, &tight).unwrap_err().to_string();
+/// assert!(e.contains("n_var = 30 exceeds the limit of 10"), "{e}");
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ProblemLimits {
+    /// Most decision variables (100 000); the CLI's limit `variables`.
+    pub max_n_var: usize,
+    /// Most objectives (100); the CLI's limit `objectives`.
+    pub max_n_obj: usize,
+}
+
+impl Default for ProblemLimits {
+    fn default() -> Self {
+        Self {
+            max_n_var: 100_000,
+            max_n_obj: 100,
+        }
+    }
+}
+
+impl ProblemLimits {
+    fn check(
+        &self,
+        name: &str,
+        what: &'static str,
+        value: usize,
+        limit: usize,
+        limit_name: &'static str,
+    ) -> Result<(), BenchmarkError> {
+        if value > limit {
+            return Err(BenchmarkError::TooLarge {
+                name: name.to_string(),
+                what,
+                value,
+                limit,
+                limit_name,
+            });
+        }
+        Ok(())
+    }
+}
+
 /// The benchmark called `name` with `n_var` variables (its default when
-/// `None`), as the [`Benchmark`] enum.
+/// `None`), as the [`Benchmark`] enum, under the default [`ProblemLimits`].
 ///
 /// ```
 /// use moo::Problem;
@@ -94,7 +142,19 @@ pub fn names() -> Vec<&'static str> {
 /// assert_eq!(p.natural_front_size(), 10_000);
 /// ```
 pub fn lookup(name: &str, n_var: Option<usize>) -> Result<Benchmark, BenchmarkError> {
+    lookup_with(name, n_var, &ProblemLimits::default())
+}
+
+/// [`lookup`] under explicit size limits.
+pub fn lookup_with(
+    name: &str,
+    n_var: Option<usize>,
+    limits: &ProblemLimits,
+) -> Result<Benchmark, BenchmarkError> {
     let trimmed = name.trim();
+    if let Some(n) = n_var {
+        limits.check(trimmed, "n_var", n, limits.max_n_var, "variables")?;
+    }
     let (base, suffix) = match trimmed.split_once(':') {
         Some((base, suffix)) => (base.trim(), Some(suffix.trim())),
         None => (trimmed, None),
@@ -110,7 +170,9 @@ pub fn lookup(name: &str, n_var: Option<usize>) -> Result<Benchmark, BenchmarkEr
                     expected: "an integer M >= 2, e.g. DTLZ2:5".to_string(),
                 })?,
         };
+        limits.check(trimmed, "n_obj", n_obj, limits.max_n_obj, "objectives")?;
         let n_var = n_var.unwrap_or_else(|| id.default_n_var(n_obj));
+        limits.check(trimmed, "n_var", n_var, limits.max_n_var, "variables")?;
         return Dtlz::new(id, n_obj, n_var).map(Benchmark::Dtlz);
     }
     let fixed_objectives = |problem: &str| BenchmarkError::BadObjectiveCount {
@@ -122,13 +184,17 @@ pub fn lookup(name: &str, n_var: Option<usize>) -> Result<Benchmark, BenchmarkEr
         if suffix.is_some() {
             return Err(fixed_objectives(id.name()));
         }
-        return Uf::new(id, n_var.unwrap_or(UfId::DEFAULT_N_VAR)).map(Benchmark::Uf);
+        let n_var = n_var.unwrap_or(UfId::DEFAULT_N_VAR);
+        limits.check(trimmed, "n_var", n_var, limits.max_n_var, "variables")?;
+        return Uf::new(id, n_var).map(Benchmark::Uf);
     }
     if let Some(id) = ZdtId::from_name(base) {
         if suffix.is_some() {
             return Err(fixed_objectives(id.name()));
         }
-        return Zdt::new(id, n_var.unwrap_or(id.default_n_var())).map(Benchmark::Zdt);
+        let n_var = n_var.unwrap_or(id.default_n_var());
+        limits.check(trimmed, "n_var", n_var, limits.max_n_var, "variables")?;
+        return Zdt::new(id, n_var).map(Benchmark::Zdt);
     }
     Err(BenchmarkError::UnknownProblem {
         name: trimmed.to_string(),
@@ -151,6 +217,15 @@ pub fn by_name(
     n_var: Option<usize>,
 ) -> Result<Box<dyn Problem + Send + Sync>, BenchmarkError> {
     lookup(name, n_var).map(|b| Box::new(b) as Box<dyn Problem + Send + Sync>)
+}
+
+/// [`by_name`] under explicit size limits.
+pub fn by_name_with(
+    name: &str,
+    n_var: Option<usize>,
+    limits: &ProblemLimits,
+) -> Result<Box<dyn Problem + Send + Sync>, BenchmarkError> {
+    lookup_with(name, n_var, limits).map(|b| Box::new(b) as Box<dyn Problem + Send + Sync>)
 }
 
 #[cfg(test)]
@@ -196,6 +271,45 @@ mod tests {
             lookup("UF1", Some(2)),
             Err(BenchmarkError::TooFewVariables { min: 3, .. })
         ));
+    }
+
+    #[test]
+    fn huge_sizes_are_refused_before_allocation() {
+        let e = lookup("DTLZ2:1000000000", None).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "benchmark problem `DTLZ2:1000000000`: n_obj = 1000000000 exceeds the limit of \
+             100; raise the limit `objectives` to accept it (firepath: `--limit objectives=N`)"
+        );
+        let e = lookup("uf1", Some(1_000_000_000)).unwrap_err().to_string();
+        assert!(
+            e.contains("n_var = 1000000000 exceeds the limit of 100000"),
+            "{e}"
+        );
+        assert!(e.contains("`--limit variables=N`"), "{e}");
+        // The default n_var of a many-objective DTLZ counts too.
+        let limits = ProblemLimits {
+            max_n_var: 50,
+            max_n_obj: 1000,
+        };
+        let e = lookup_with("DTLZ2:60", None, &limits)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("n_var = 69 exceeds the limit of 50"), "{e}");
+        // Raised limits accept what the defaults refuse.
+        assert!(lookup("DTLZ2:150", None).is_err());
+        let raised = ProblemLimits {
+            max_n_obj: 200,
+            ..ProblemLimits::default()
+        };
+        assert_eq!(
+            lookup_with("DTLZ2:150", None, &raised).unwrap().n_obj(),
+            150
+        );
+        assert_eq!(
+            lookup_with("ZDT1", Some(100_000), &raised).unwrap().n_var(),
+            100_000
+        );
     }
 
     #[test]

@@ -140,6 +140,26 @@ pub struct Campaign<'a> {
     jobs: usize,
     shard: Shard,
     factory: &'a AlgorithmFactory<'a>,
+    limits: CampaignLimits,
+}
+
+/// Size limits of a campaign, checked before its run list is built (a
+/// campaign of 10⁹ runs would otherwise allocate the list and hang).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct CampaignLimits {
+    /// Most runs per (algorithm, problem) (10 000); the CLI's limit `runs`.
+    pub max_runs: usize,
+    /// Limits of the problems named by the campaign.
+    pub problems: benchmarks::ProblemLimits,
+}
+
+impl Default for CampaignLimits {
+    fn default() -> Self {
+        Self {
+            max_runs: 10_000,
+            problems: benchmarks::ProblemLimits::default(),
+        }
+    }
 }
 
 impl std::fmt::Debug for Campaign<'_> {
@@ -185,6 +205,25 @@ impl<'a> Campaign<'a> {
         shard: Shard,
         factory: &'a AlgorithmFactory<'a>,
     ) -> Result<Self, LabError> {
+        Self::with_limits(
+            spec,
+            out_dir,
+            jobs,
+            shard,
+            factory,
+            CampaignLimits::default(),
+        )
+    }
+
+    /// [`Campaign::new`] under explicit size limits.
+    pub fn with_limits(
+        spec: CampaignSpec,
+        out_dir: impl Into<PathBuf>,
+        jobs: usize,
+        shard: Shard,
+        factory: &'a AlgorithmFactory<'a>,
+        limits: CampaignLimits,
+    ) -> Result<Self, LabError> {
         let invalid = |field: &str, value: String, expected: &str| LabError::InvalidSetting {
             field: field.into(),
             value,
@@ -207,11 +246,22 @@ impl<'a> Campaign<'a> {
         if spec.runs == 0 {
             return Err(invalid("--runs", "0".into(), "at least 1 run"));
         }
+        if spec.runs > limits.max_runs {
+            return Err(invalid(
+                "--runs",
+                spec.runs.to_string(),
+                &format!(
+                    "at most {} runs (raise the limit `runs` to accept more; firepath: \
+                     `--limit runs=N`)",
+                    limits.max_runs
+                ),
+            ));
+        }
         if jobs == 0 {
             return Err(invalid("--jobs", "0".into(), "at least 1 job"));
         }
         for p in &spec.problems {
-            let problem = benchmarks::lookup(p, None)?;
+            let problem = benchmarks::lookup_with(p, None, &limits.problems)?;
             let setup = AlgorithmSetup {
                 population: spec.budget.population(),
                 archive_capacity: spec.budget.archive_capacity(problem.n_obj()),
@@ -230,6 +280,7 @@ impl<'a> Campaign<'a> {
             jobs,
             shard,
             factory,
+            limits,
         })
     }
 
@@ -414,7 +465,7 @@ impl<'a> Campaign<'a> {
     /// Runs one (algorithm, problem, run) and writes its files; the record
     /// is written last, so its presence means the run is complete.
     pub fn run_one(&self, key: &RunKey) -> Result<RunRecord, LabError> {
-        let problem = benchmarks::lookup(&key.problem, None)?;
+        let problem = benchmarks::lookup_with(&key.problem, None, &self.limits.problems)?;
         let n_obj = problem.n_obj();
         let setup = AlgorithmSetup {
             population: self.spec.budget.population(),

@@ -19,5 +19,5 @@ pub mod report;
 pub mod stats;
 
 pub use budget::Budget;
-pub use campaign::{Campaign, RunKey, RunRecord, Shard};
+pub use campaign::{Campaign, CampaignLimits, RunKey, RunRecord, Shard};
 pub use error::LabError;

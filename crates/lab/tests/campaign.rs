@@ -173,3 +173,44 @@ fn runs_go_in_campaign_order_and_stop_at_the_first_failure() {
         [true, true, true, false, false, false, false, false, false, false, false, false]
     );
 }
+
+#[test]
+fn oversized_campaigns_are_refused_before_the_run_list_is_built() {
+    let dir = tempfile::tempdir().unwrap();
+    let huge = CampaignSpec {
+        runs: 1_000_000_000,
+        ..spec()
+    };
+    let e = Campaign::new(huge.clone(), dir.path(), 2, Shard::ALL, &factory)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("--runs") && e.contains("1000000000"), "{e}");
+    assert!(
+        e.contains("at most 10000 runs") && e.contains("`runs`"),
+        "{e}"
+    );
+    let many_objectives = CampaignSpec {
+        problems: vec!["DTLZ2:1000000000".into()],
+        ..spec()
+    };
+    let e = Campaign::new(many_objectives, dir.path(), 2, Shard::ALL, &factory)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("n_obj = 1000000000 exceeds the limit of 100"),
+        "{e}"
+    );
+    // Raised limits accept a campaign the defaults refuse (the run list is built lazily
+    // enough that 20,000 keys are cheap).
+    let raised = lab::CampaignLimits {
+        max_runs: 20_000,
+        ..lab::CampaignLimits::default()
+    };
+    let wide = CampaignSpec {
+        runs: 20_000,
+        ..spec()
+    };
+    assert!(Campaign::new(wide.clone(), dir.path(), 2, Shard::ALL, &factory).is_err());
+    let c = Campaign::with_limits(wide, dir.path(), 2, Shard::ALL, &factory, raised).unwrap();
+    assert_eq!(c.keys().len(), 80_000);
+}

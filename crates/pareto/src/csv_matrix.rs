@@ -32,6 +32,13 @@ pub enum CsvError {
         path: PathBuf,
         error: std::io::Error,
     },
+    /// The file is larger than [`CsvLimits::max_bytes`]; refused before reading it.
+    #[error(
+        "{}: file is larger than the limit of {max_bytes} bytes; raise the limit `csv_bytes` to \
+         accept it (firepath: `--limit csv_bytes=N`)",
+        path.display()
+    )]
+    TooLarge { path: PathBuf, max_bytes: u64 },
     /// No non-blank line.
     #[error("{}: no data rows (the file is empty or blank); expected lines of comma-separated numbers", path.display())]
     Empty { path: PathBuf },
@@ -98,13 +105,63 @@ pub struct Matrix {
     pub lines: Vec<usize>,
 }
 
-/// Reads the matrix in `path`. With `width`, every line must have
-/// `width.columns` cells; without, every line must match the first.
+/// How large a file [`read_matrix_with`] accepts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct CsvLimits {
+    /// Largest file, bytes (256 MiB: about ten million values); the CLI's limit `csv_bytes`.
+    pub max_bytes: u64,
+}
+
+impl Default for CsvLimits {
+    fn default() -> Self {
+        Self {
+            max_bytes: 256 << 20,
+        }
+    }
+}
+
+/// Reads the matrix in `path` under the default [`CsvLimits`]. With
+/// `width`, every line must have `width.columns` cells; without, every line
+/// must match the first.
 pub fn read_matrix(path: &Path, width: Option<&Width>) -> Result<Matrix, CsvError> {
-    let text = std::fs::read_to_string(path).map_err(|error| CsvError::Read {
+    read_matrix_with(path, width, &CsvLimits::default())
+}
+
+/// [`read_matrix`] under explicit limits. The size is checked before reading
+/// and again while reading, so a file that grows, or a device such as
+/// `/dev/zero` that reports no size, cannot make it read without bound.
+pub fn read_matrix_with(
+    path: &Path,
+    width: Option<&Width>,
+    limits: &CsvLimits,
+) -> Result<Matrix, CsvError> {
+    use std::io::Read as _;
+    let read_err = |error| CsvError::Read {
         path: path.to_path_buf(),
         error,
-    })?;
+    };
+    let too_large = || CsvError::TooLarge {
+        path: path.to_path_buf(),
+        max_bytes: limits.max_bytes,
+    };
+    let file = std::fs::File::open(path).map_err(read_err)?;
+    let meta = file.metadata().map_err(read_err)?;
+    if meta.is_dir() {
+        return Err(read_err(std::io::Error::new(
+            std::io::ErrorKind::InvalidInput,
+            "it is a folder; expected a CSV file",
+        )));
+    }
+    if meta.len() > limits.max_bytes {
+        return Err(too_large());
+    }
+    let mut text = String::new();
+    file.take(limits.max_bytes.saturating_add(1))
+        .read_to_string(&mut text)
+        .map_err(read_err)?;
+    if text.len() as u64 > limits.max_bytes {
+        return Err(too_large());
+    }
     parse_matrix(&text, path, width)
 }
 
@@ -273,6 +330,39 @@ mod tests {
         for (a, b) in back.rows.iter().flatten().zip(rows.iter().flatten()) {
             assert_eq!(a.to_bits(), b.to_bits());
         }
+    }
+
+    #[test]
+    fn files_over_the_byte_limit_are_refused() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("X.csv");
+        std::fs::write(&path, "1,2\n3,4\n").unwrap();
+        let tight = CsvLimits { max_bytes: 7 };
+        let e = read_matrix_with(&path, None, &tight)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("X.csv: file is larger than the limit of 7 bytes"),
+            "{e}"
+        );
+        assert!(e.contains("`--limit csv_bytes=N`"), "{e}");
+        let exact = CsvLimits { max_bytes: 8 };
+        assert_eq!(read_matrix_with(&path, None, &exact).unwrap().rows.len(), 2);
+        let e = read_matrix(dir.path(), None).unwrap_err().to_string();
+        assert!(e.contains("it is a folder"), "{e}");
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn an_endless_device_stops_at_the_limit() {
+        let tight = CsvLimits { max_bytes: 1 << 16 };
+        let e = read_matrix_with(Path::new("/dev/zero"), None, &tight)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("/dev/zero: file is larger than the limit"),
+            "{e}"
+        );
     }
 
     #[test]

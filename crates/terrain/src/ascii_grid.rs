@@ -6,7 +6,6 @@
 //! The format carries no CRS (a sibling `.prj` is not read): the georeference is kept with
 //! [`Crs::Unknown`] and `cellsize` is taken to be metres.
 
-use std::fs::File;
 use std::io::{BufRead, BufReader, BufWriter, Write};
 use std::path::Path;
 
@@ -14,14 +13,12 @@ use crate::dem::Dem;
 use crate::error::DemError;
 use crate::georef::{Crs, GeoReference, RasterType};
 use crate::limits::ReadLimits;
+use crate::open::open_regular_file;
 use crate::write::atomic_write;
 
 /// Reads an Esri ASCII grid.
 pub fn read_ascii_grid(path: &Path, limits: &ReadLimits) -> Result<Dem, DemError> {
-    let file = File::open(path).map_err(|source| DemError::Io {
-        path: path.into(),
-        source,
-    })?;
+    let file = open_regular_file(path)?;
     read_ascii_grid_from(BufReader::new(file), path, limits)
 }
 

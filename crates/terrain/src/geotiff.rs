@@ -16,7 +16,6 @@
 //! - before decoding, the declared size is checked against [`ReadLimits`] and every strip/tile
 //!   must lie inside the file.
 
-use std::fs::File;
 use std::io::{BufReader, Read, Seek};
 use std::path::Path;
 
@@ -28,6 +27,7 @@ use crate::dem::Dem;
 use crate::error::DemError;
 use crate::georef::{equivalent_epsg, Crs, GeoReference, RasterType};
 use crate::limits::ReadLimits;
+use crate::open::open_regular_file;
 use crate::tm;
 
 const TAG_PIXEL_SCALE: u16 = 33550;
@@ -58,10 +58,7 @@ const AFFINE_TOL: f64 = 1e-9;
 
 /// Reads a GeoTIFF file.
 pub fn read_geotiff(path: &Path, limits: &ReadLimits) -> Result<Dem, DemError> {
-    let file = File::open(path).map_err(|source| DemError::Io {
-        path: path.into(),
-        source,
-    })?;
+    let file = open_regular_file(path)?;
     let len = file
         .metadata()
         .map_err(|source| DemError::Io {

@@ -8,7 +8,6 @@
 //! tile's central latitude (east-west shrinks with cos φ; over a 1° tile at 45° the true
 //! east-west spacing varies by ±1.8 % from that value).
 
-use std::fs::File;
 use std::io::Read;
 use std::path::Path;
 
@@ -18,6 +17,7 @@ use crate::frames::LatLon;
 use crate::georef::{Crs, GeoReference, RasterType};
 use crate::geotiff::geographic_cell_m;
 use crate::limits::ReadLimits;
+use crate::open::open_regular_file;
 
 /// The void value of SRTM files.
 pub const HGT_VOID: i16 = -32768;
@@ -60,37 +60,79 @@ pub fn hgt_corner_from_name(path: &Path) -> Result<LatLon, DemError> {
     Ok(LatLon::new(lat, lon))
 }
 
-/// Reads an SRTM `.hgt` tile.
+/// Bytes of a 3 arc-second tile (1201² big-endian i16).
+pub const HGT_3ARCSEC_BYTES: u64 = 1201 * 1201 * 2;
+/// Bytes of a 1 arc-second tile (3601² big-endian i16).
+pub const HGT_1ARCSEC_BYTES: u64 = 3601 * 3601 * 2;
+
+/// Reads an SRTM `.hgt` tile; the corner comes from the file name ([`hgt_corner_from_name`]).
+///
+/// Only regular files are read, and never more than the largest tile size: the size is checked
+/// from the metadata first, and a file that grows while it is read is refused.
 pub fn read_hgt(path: &Path, limits: &ReadLimits) -> Result<Dem, DemError> {
     let sw = hgt_corner_from_name(path)?;
     let io = |source| DemError::Io {
         path: path.into(),
         source,
     };
-    let mut file = File::open(path).map_err(io)?;
+    let file = open_regular_file(path)?;
     let len = file.metadata().map_err(io)?.len();
-    let side: u64 = match len {
-        2_884_802 => 1201,
-        25_934_402 => 3601,
-        _ => {
-            return Err(DemError::format(
-                path,
-                format!("file has {len} bytes"),
-                "1201x1201x2 = 2884802 (3\") or 3601x3601x2 = 25934402 (1\") bytes",
-            ))
-        }
-    };
-    let cells = limits.check(path, side, side)?;
-    let mut bytes = Vec::with_capacity(cells * 2);
-    file.read_to_end(&mut bytes).map_err(io)?;
-    if bytes.len() != cells * 2 {
-        return Err(DemError::Truncated {
-            path: path.into(),
-            what: "height samples".into(),
-            needed: cells as u64 * 2,
-            len: bytes.len() as u64,
-        });
+    side_of(len, path)?;
+    let mut bytes = Vec::with_capacity(len as usize);
+    // One byte more than declared: a file that grew since the metadata was read is refused
+    // below instead of being read without bound.
+    file.take(len + 1).read_to_end(&mut bytes).map_err(io)?;
+    read_hgt_from(&bytes, sw, path, limits)
+}
+
+/// Tile side (1201 or 3601) from a byte length.
+fn side_of(len: u64, path: &Path) -> Result<u64, DemError> {
+    match len {
+        HGT_3ARCSEC_BYTES => Ok(1201),
+        HGT_1ARCSEC_BYTES => Ok(3601),
+        _ => Err(DemError::format(
+            path,
+            format!("file has {len} bytes"),
+            "1201x1201x2 = 2884802 (3\") or 3601x3601x2 = 25934402 (1\") bytes",
+        )),
     }
+}
+
+/// Reads an SRTM tile from its bytes: the side (1201 or 3601) is inferred from the length,
+/// `sw` is the tile's south-west corner (whole degrees, as [`hgt_corner_from_name`] gives);
+/// `path` only names the tile in errors.
+///
+/// ```
+/// use std::path::Path;
+/// use terrain::{hgt::read_hgt_from, LatLon, ReadLimits};
+/// let bytes = vec![0u8; 1201 * 1201 * 2];
+/// let dem = read_hgt_from(&bytes, LatLon::new(10.0, 105.0), Path::new("N10E105.hgt"),
+///     &ReadLimits::default()).unwrap();
+/// assert_eq!((dem.rows(), dem.cols()), (1201, 1201));
+/// let err = read_hgt_from(&bytes[..100], LatLon::new(10.0, 105.0), Path::new("x.hgt"),
+///     &ReadLimits::default()).unwrap_err();
+/// assert!(err.to_string().contains("x.hgt"));
+/// ```
+pub fn read_hgt_from(
+    bytes: &[u8],
+    sw: LatLon,
+    path: &Path,
+    limits: &ReadLimits,
+) -> Result<Dem, DemError> {
+    if !(sw.lat_deg.is_finite()
+        && sw.lon_deg.is_finite()
+        && (-90.0..90.0).contains(&sw.lat_deg)
+        && (-180.0..180.0).contains(&sw.lon_deg))
+    {
+        return Err(DemError::format(
+            path,
+            format!("tile corner ({}, {})", sw.lat_deg, sw.lon_deg),
+            "latitude in [-90, 90) and longitude in [-180, 180) degrees",
+        ));
+    }
+    let side = side_of(bytes.len() as u64, path)?;
+    let cells = limits.check(path, side, side)?;
+    debug_assert_eq!(bytes.len(), cells * 2);
     let heights: Vec<f32> = bytes
         .chunks_exact(2)
         .map(|b| f32::from(i16::from_be_bytes([b[0], b[1]])))

@@ -21,10 +21,7 @@ impl Dem {
         let path = path.as_ref();
         let mut head = [0u8; 8];
         let n = {
-            let mut f = File::open(path).map_err(|source| DemError::Io {
-                path: path.into(),
-                source,
-            })?;
+            let mut f = open_regular_file(path)?;
             let mut n = 0;
             while n < head.len() {
                 match f.read(&mut head[n..]) {
@@ -75,4 +72,40 @@ impl Dem {
             supported: "GeoTIFF (.tif), Esri ASCII grid (.asc), SRTM (.hgt)".into(),
         })
     }
+}
+
+/// Opens `path` for reading if it is a regular file (symlinks followed). Devices, FIFOs and
+/// folders are refused before `open`: `/dev/zero` would be read without end, and opening a
+/// FIFO blocks until a writer appears.
+pub(crate) fn open_regular_file(path: &Path) -> Result<File, DemError> {
+    let io = |source| DemError::Io {
+        path: path.into(),
+        source,
+    };
+    let not_regular = |kind: &str| DemError::Unsupported {
+        path: path.into(),
+        what: format!("file kind ({kind})"),
+        supported: "regular files".into(),
+    };
+    let kind = |m: &std::fs::Metadata| {
+        let t = m.file_type();
+        if t.is_dir() {
+            "a folder"
+        } else if t.is_symlink() {
+            "a symbolic link"
+        } else {
+            "a device, FIFO or socket"
+        }
+    };
+    let meta = std::fs::metadata(path).map_err(io)?;
+    if !meta.is_file() {
+        return Err(not_regular(kind(&meta)));
+    }
+    let file = File::open(path).map_err(io)?;
+    // The path may have been replaced between the two calls; judge what was opened.
+    let meta = file.metadata().map_err(io)?;
+    if !meta.is_file() {
+        return Err(not_regular(kind(&meta)));
+    }
+    Ok(file)
 }

@@ -639,3 +639,33 @@ fn the_dem_file_is_read_under_the_scenario_raster_limits() {
         ],
     );
 }
+
+#[test]
+fn huge_numbers_are_refused_naming_the_field_in_exponent_form() {
+    for (from, to, expected) in [
+        (
+            "agl_m = 150.0 }\ngoal",
+            "agl_m = 1e308 }\ngoal",
+            "field `uav[1].start.agl_m` = 1e308: expected a number within ±1e9",
+        ),
+        (
+            "radius_m = 50.0",
+            "radius_m = 2e9",
+            "field `threat[1].radius_m` = 2000000000: expected a number within ±1e9",
+        ),
+        (
+            "cell_m = 10.0",
+            "cell_m = 1e300",
+            "field `terrain.synthetic.cell_m` = 1e300: expected a number within ±1e9",
+        ),
+        (
+            "nodes = 6",
+            "nodes = 6\nairspeed_mps = -1e200",
+            "field `uav[1].airspeed_mps` = -1e200: expected a number within ±1e9",
+        ),
+    ] {
+        assert!(BASE.contains(from), "{from}");
+        let m = err(&BASE.replacen(from, to, 1));
+        assert!(m.contains(expected), "{m}\nlacks {expected}");
+    }
+}

@@ -247,9 +247,22 @@ struct Validator<'a> {
     limits: &'a ScenarioLimits,
 }
 
+/// A value as the messages show it: plain decimals for everyday magnitudes, exponent form
+/// beyond (`1e308`, not a 309-digit number).
 fn fmt_f(v: f64) -> String {
-    format!("{v}")
+    let a = v.abs();
+    if a == 0.0 || !a.is_finite() || (1e-4..1e15).contains(&a) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
 }
+
+/// Largest magnitude of any number in a scenario. Far beyond every physical quantity it holds
+/// (map coordinates in UTM metres are below 1e7), and small enough that squares, sums over
+/// nodes and weights × objectives stay finite: `1e308` reached the engine as an infinite
+/// objective or bound, reported without the field's name.
+const MAX_MAGNITUDE: f64 = 1e9;
 
 impl Validator<'_> {
     fn err(
@@ -362,10 +375,12 @@ impl Validator<'_> {
     }
 
     fn finite(&self, field: &str, v: f64) -> Result<f64, ScenarioError> {
-        if v.is_finite() {
-            Ok(v)
-        } else {
+        if !v.is_finite() {
             Err(self.err(field, fmt_f(v), "a finite number"))
+        } else if v.abs() > MAX_MAGNITUDE {
+            Err(self.err(field, fmt_f(v), "a number within ±1e9"))
+        } else {
+            Ok(v)
         }
     }
 
@@ -881,14 +896,14 @@ impl Validator<'_> {
             if !(o.lat_deg.is_finite() && (-90.0..=90.0).contains(&o.lat_deg)) {
                 return Err(self.err(
                     "terrain.synthetic.origin.lat_deg",
-                    o.lat_deg,
+                    fmt_f(o.lat_deg),
                     "degrees in [-90, 90]",
                 ));
             }
             if !(o.lon_deg.is_finite() && (-180.0..=180.0).contains(&o.lon_deg)) {
                 return Err(self.err(
                     "terrain.synthetic.origin.lon_deg",
-                    o.lon_deg,
+                    fmt_f(o.lon_deg),
                     "degrees in [-180, 180]",
                 ));
             }

@@ -661,7 +661,7 @@ fn huge_numbers_are_refused_naming_the_field_in_exponent_form() {
         (
             "nodes = 6",
             "nodes = 6\nairspeed_mps = -1e200",
-            "field `uav[1].airspeed_mps` = -1e200: expected a number within ±1e9",
+            "field `uav[1].airspeed_mps` = -1e200: expected a finite number > 0",
         ),
     ] {
         assert!(BASE.contains(from), "{from}");

@@ -386,8 +386,7 @@ impl Validator<'_> {
 
     /// A finite value `> 0` (`strict`) or `≥ 0`.
     fn non_negative(&self, field: &str, v: f64, strict: bool) -> Result<f64, ScenarioError> {
-        self.finite(field, v)?;
-        if v < 0.0 || (strict && v == 0.0) {
+        if v.is_finite() && (v < 0.0 || (strict && v == 0.0)) {
             let what = if strict {
                 "a finite number > 0"
             } else {
@@ -395,7 +394,7 @@ impl Validator<'_> {
             };
             return Err(self.err(field, fmt_f(v), what));
         }
-        Ok(v)
+        self.finite(field, v)
     }
 
     fn angle_deg(
@@ -604,9 +603,20 @@ impl Validator<'_> {
         x: f64,
         y: f64,
         dem: &Dem,
+        on_map: bool,
     ) -> Result<(LocalPoint, RasterPos), ScenarioError> {
-        self.finite(&format!("{field}.x"), x)?;
-        self.finite(&format!("{field}.y"), y)?;
+        // A point that must lie on the map gets the map-extent check later, which says more
+        // than the magnitude cap.
+        for (axis, v) in [("x", x), ("y", y)] {
+            let name = format!("{field}.{axis}");
+            if on_map {
+                if !v.is_finite() {
+                    return Err(self.err(name, fmt_f(v), "a finite number"));
+                }
+            } else {
+                self.finite(&name, v)?;
+            }
+        }
         Ok(if self.raster {
             let r = RasterPos { col: x, row: y };
             (r.to_local(dem), r)
@@ -618,7 +628,7 @@ impl Validator<'_> {
 
     fn threat(&self, i: usize, t: &ThreatSpec, dem: &Dem) -> Result<ScenarioThreat, ScenarioError> {
         let field = format!("threat[{}]", i + 1);
-        let (centre, centre_raster) = self.position(&field, t.x, t.y, dem)?;
+        let (centre, centre_raster) = self.position(&field, t.x, t.y, dem, false)?;
         let cell = dem.cell_width_m();
         let (radius_m, radius_cells) = match (t.radius, t.radius_m) {
             (None, None) => {
@@ -693,7 +703,7 @@ impl Validator<'_> {
         threats: &[ScenarioThreat],
         diameter_m: f64,
     ) -> Result<ScenarioPoint, ScenarioError> {
-        let (local, raster) = self.position(field, p.x, p.y, dem)?;
+        let (local, raster) = self.position(field, p.x, p.y, dem, true)?;
         let agl_m = self.non_negative(&format!("{field}.agl_m"), p.agl_m, false)?;
         // Inside the pixel-centre extent: the box decoding clamps nodes into (§2).
         let (cw, ch) = (dem.cell_width_m(), dem.cell_height_m());

@@ -8,11 +8,16 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod cmd;
+mod limits;
 
 /// Plan 3D flight paths for firefighting drones with multi-objective optimizers.
 #[derive(Debug, Parser)]
 #[command(name = "firepath", version, about, long_about = None)]
 struct Cli {
+    /// Raise (or lower) a resource limit, e.g. `--limit uavs=500`; repeatable. `firepath limits`
+    /// lists them.
+    #[arg(long = "limit", value_name = "NAME=N", global = true)]
+    limits: Vec<String>,
     #[command(subcommand)]
     command: Command,
 }
@@ -25,6 +30,8 @@ enum Command {
     Dem(cmd::dem::Args),
     /// Evaluate decision vectors (one per CSV line) on a benchmark problem or a scenario.
     Evaluate(cmd::evaluate::Args),
+    /// List the resource limits (sizes refused before any large allocation) and their values.
+    Limits(limits::Args),
     /// Quality indicators (IGD, IGD+, GD, spacing, HV) of a front, as JSON.
     Metrics(cmd::metrics::Args),
     /// Plan a scenario's flight paths and write the results, mission files and figures.
@@ -40,18 +47,65 @@ fn main() -> ExitCode {
             return ExitCode::from(code);
         }
     };
-    let result: anyhow::Result<()> = match cli.command {
-        Command::Bench(args) => cmd::bench::run(args),
-        Command::Dem(args) => cmd::dem::run(args),
-        Command::Evaluate(args) => cmd::evaluate::run(args),
-        Command::Metrics(args) => cmd::metrics::run(args),
-        Command::Plan(args) => cmd::plan::run(args),
-    };
+    // clap keeps only the occurrences after the subcommand when `--limit` is given on both
+    // sides of it; every occurrence counts, in order, so they are collected from the raw
+    // arguments (clap has already checked that each has a value).
+    let specs = limit_specs(std::env::args_os());
+    let result: anyhow::Result<()> =
+        limits::Limits::from_specs(&specs).and_then(|limits| match cli.command {
+            Command::Bench(args) => cmd::bench::run(args, &limits),
+            Command::Dem(args) => cmd::dem::run(args, &limits),
+            Command::Evaluate(args) => cmd::evaluate::run(args, &limits),
+            Command::Limits(args) => limits::run(args, &limits),
+            Command::Metrics(args) => cmd::metrics::run(args, &limits),
+            Command::Plan(args) => cmd::plan::run(args, &limits),
+        });
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e:#}");
             ExitCode::from(2)
         }
+    }
+}
+
+/// The values of every `--limit V` and `--limit=V` in `args`, in order, up to a `--`.
+fn limit_specs(args: impl IntoIterator<Item = std::ffi::OsString>) -> Vec<String> {
+    let mut specs = Vec::new();
+    let mut args = args.into_iter().map(|a| a.to_string_lossy().into_owned());
+    while let Some(arg) = args.next() {
+        if arg == "--" {
+            break;
+        } else if arg == "--limit" {
+            specs.extend(args.next());
+        } else if let Some(v) = arg.strip_prefix("--limit=") {
+            specs.push(v.to_string());
+        }
+    }
+    specs
+}
+
+#[cfg(test)]
+mod tests {
+    use super::limit_specs;
+
+    #[test]
+    fn every_limit_occurrence_counts_in_order() {
+        let args = [
+            "firepath",
+            "--limit",
+            "runs=5",
+            "bench",
+            "--limit=uavs=2",
+            "--out",
+            "x",
+            "--limit",
+            "runs=7",
+            "--",
+            "--limit",
+            "threads=1",
+        ];
+        let specs = limit_specs(args.iter().map(std::ffi::OsString::from));
+        assert_eq!(specs, ["runs=5", "uavs=2", "runs=7"]);
     }
 }

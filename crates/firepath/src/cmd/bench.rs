@@ -26,6 +26,8 @@ use lab::{Budget, Campaign, Shard};
 use moo::algorithms::registry::{by_name, AlgorithmOptions, NAMES};
 use moo::Algorithm;
 
+use crate::limits::Limits;
+
 /// Run a benchmark campaign and write its summary and tables.
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -161,8 +163,21 @@ impl Progress {
 }
 
 /// Runs the subcommand.
-pub fn run(args: Args) -> anyhow::Result<()> {
+pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
     let budget = budget(&args)?;
+    if let Budget::Evaluations(n) = budget {
+        if n < budget.population() {
+            bail!(
+                "--evaluations {n}: expected at least the population size {} (the initial \
+                 population alone needs that many)",
+                budget.population()
+            );
+        }
+    }
+    limits.check("--runs", args.runs, "runs")?;
+    if let Some(jobs) = args.jobs {
+        limits.check("--jobs", jobs, "threads")?;
+    }
     let shard = match &args.shard {
         Some(text) => Shard::parse(text)?,
         None => Shard::ALL,
@@ -184,7 +199,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         budget,
         base_seed: args.seed,
     };
-    let campaign = Campaign::new(spec, &args.out, jobs, shard, &factory)?;
+    let campaign =
+        Campaign::with_limits(spec, &args.out, jobs, shard, &factory, limits.campaign())?;
     let pending = campaign.pending_keys()?.len();
     let shard_total = campaign.shard_keys().len();
     eprintln!(

@@ -7,6 +7,8 @@ use std::path::PathBuf;
 use serde::Serialize;
 use terrain::{Dem, LatLon, LocalPoint, RasterType};
 
+use crate::limits::Limits;
+
 /// Work with digital elevation models.
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -74,9 +76,9 @@ struct GeoExtent {
 }
 
 /// Runs `firepath dem …`.
-pub fn run(args: Args) -> anyhow::Result<()> {
+pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
     match args.command {
-        DemCommand::Info(a) => info(a),
+        DemCommand::Info(a) => info(a, limits),
     }
 }
 
@@ -84,9 +86,10 @@ fn finite(v: f64) -> Option<f64> {
     v.is_finite().then_some(v)
 }
 
-fn info(args: InfoArgs) -> anyhow::Result<()> {
+fn info(args: InfoArgs, limits: &Limits) -> anyhow::Result<()> {
     // The DemError message already names the file; keep it one line.
-    let dem = Dem::open(&args.file).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let dem =
+        Dem::open_with_limits(&args.file, &limits.raster).map_err(|e| anyhow::anyhow!("{e}"))?;
     let ext = dem.extent_m();
     let corners = [
         ext.min,

@@ -28,7 +28,9 @@ use std::path::PathBuf;
 use anyhow::{bail, Context as _};
 use moo::{evaluate_checked, Evaluation, Problem};
 
-use pareto::csv_matrix::{format_matrix, read_matrix, write_matrix, Matrix, Width};
+use pareto::csv_matrix::{format_matrix, read_matrix_with, write_matrix, Matrix, Width};
+
+use crate::limits::Limits;
 
 /// Evaluate decision vectors on a problem.
 #[derive(Debug, clap::Args)]
@@ -80,9 +82,13 @@ pub enum Format {
 
 /// The problem the arguments name. Exactly one source must be given; today
 /// the only source is `--problem` (a scenario source would be a second arm).
-fn build_problem(args: &Args) -> anyhow::Result<Box<dyn Problem + Send + Sync>> {
+fn build_problem(args: &Args, limits: &Limits) -> anyhow::Result<Box<dyn Problem + Send + Sync>> {
     match &args.problem {
-        Some(name) => Ok(benchmarks::by_name(name, args.n_var)?),
+        Some(name) => Ok(benchmarks::by_name_with(
+            name,
+            args.n_var,
+            &limits.problems,
+        )?),
         None => bail!(
             "evaluate: no problem given; pass --problem NAME (one of {}) or --scenario FILE|NAME",
             benchmarks::names().join(", ")
@@ -112,11 +118,11 @@ fn check_bounds(problem: &dyn Problem, input: &Matrix) -> anyhow::Result<()> {
 }
 
 /// Runs the subcommand.
-pub fn run(args: Args) -> anyhow::Result<()> {
+pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
     if let Some(name) = &args.scenario {
-        return run_scenario(&args, name);
+        return run_scenario(&args, name, limits);
     }
-    let problem = build_problem(&args)?;
+    let problem = build_problem(&args, limits)?;
     let width = Width {
         columns: problem.n_var(),
         why: format!(
@@ -125,7 +131,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             problem.name()
         ),
     };
-    let input = read_matrix(&args.input, Some(&width))?;
+    let input = read_matrix_with(&args.input, Some(&width), &limits.csv)?;
     check_bounds(problem.as_ref(), &input)?;
 
     let mut out = Evaluation::for_problem(problem.as_ref());
@@ -171,12 +177,13 @@ fn emit(path: Option<&std::path::Path>, text: &str) -> anyhow::Result<()> {
 
 /// `evaluate --scenario`: rows on one UAV of a scenario, reported by
 /// `uav::scenario::report`.
-fn run_scenario(args: &Args, name: &str) -> anyhow::Result<()> {
+fn run_scenario(args: &Args, name: &str, limits: &Limits) -> anyhow::Result<()> {
     use uav::scenario::report::{evaluate_rows_at, to_csv, to_json, RowKind};
     use uav::scenario::{LoadOptions, Scenario};
 
     let mut options = LoadOptions::from_env();
     options.dem_override = args.dem.clone();
+    options.limits = limits.scenario;
     let scenario = Scenario::resolve_with(name, &options)?;
     let uav = match &args.uav {
         Some(id) => scenario.uav(id)?,
@@ -192,7 +199,7 @@ fn run_scenario(args: &Args, name: &str) -> anyhow::Result<()> {
         columns: 3 * n,
         why,
     };
-    let input = read_matrix(&args.input, Some(&width))?;
+    let input = read_matrix_with(&args.input, Some(&width), &limits.csv)?;
     let kind = if args.waypoints {
         RowKind::Waypoints
     } else {

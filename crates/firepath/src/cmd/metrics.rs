@@ -22,7 +22,9 @@ use pareto::indicators::{
 };
 use serde::Serialize;
 
-use pareto::csv_matrix::{read_matrix, values, Width};
+use pareto::csv_matrix::{read_matrix_with, values, Width};
+
+use crate::limits::Limits;
 
 /// Compute quality indicators of a front.
 #[derive(Debug, clap::Args)]
@@ -60,14 +62,14 @@ struct Report {
 }
 
 /// The reference set and a description of where it came from.
-fn reference_set(args: &Args) -> anyhow::Result<(Vec<Vec<f64>>, String)> {
+fn reference_set(args: &Args, limits: &Limits) -> anyhow::Result<(Vec<Vec<f64>>, String)> {
     match (&args.reference, &args.problem) {
         (Some(path), None) => {
-            let z = read_matrix(path, None)?;
+            let z = read_matrix_with(path, None, &limits.csv)?;
             Ok((z.rows, format!("the reference set {}", path.display())))
         }
         (None, Some(name)) => {
-            let problem = benchmarks::lookup(name, None)?;
+            let problem = benchmarks::lookup_with(name, None, &limits.problems)?;
             let front = problem.natural_reference_front();
             let about = format!("the objectives of {}", moo::Problem::name(&problem));
             Ok((front, about))
@@ -78,14 +80,14 @@ fn reference_set(args: &Args) -> anyhow::Result<(Vec<Vec<f64>>, String)> {
 }
 
 /// Runs the subcommand.
-pub fn run(args: Args) -> anyhow::Result<()> {
-    let (z, about) = reference_set(&args)?;
+pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
+    let (z, about) = reference_set(&args, limits)?;
     let n_obj = z.first().map_or(0, Vec::len);
     let width = Width {
         columns: n_obj,
         why: format!("{n_obj} objectives, as in {about}"),
     };
-    let front = read_matrix(&args.front, Some(&width))?;
+    let front = read_matrix_with(&args.front, Some(&width), &limits.csv)?;
     let a = &front.rows;
 
     let hypervolume = match &args.hv_reference {

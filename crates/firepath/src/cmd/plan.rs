@@ -35,6 +35,8 @@ use uav::fleet::{algorithm_for, choose_by_rule, plan_fleet, FleetOptions, FleetP
 use uav::scenario::{LoadOptions, OptimizerBudget, Scenario};
 use uav::{PathEvaluation, PathProblem};
 
+use crate::limits::Limits;
+
 /// The optimizers `plan` offers (`algorithms.md`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum AlgorithmName {
@@ -232,8 +234,9 @@ pub struct PlannedFleet {
 }
 
 /// Loads the scenario of `args` (DEM override from `--dem`, else `FIREPATH_DEM`).
-fn load_scenario(name: &str, dem: Option<&Path>) -> anyhow::Result<Scenario> {
+fn load_scenario(name: &str, dem: Option<&Path>, limits: &Limits) -> anyhow::Result<Scenario> {
     let mut options = LoadOptions::from_env();
+    options.limits = limits.scenario;
     if let Some(d) = dem {
         if !d.is_file() {
             bail!(
@@ -248,7 +251,21 @@ fn load_scenario(name: &str, dem: Option<&Path>) -> anyhow::Result<Scenario> {
 
 /// Applies the settings to the scenario's optimizer section and checks the algorithm accepts
 /// them (population size), so a bad value fails before anything runs.
-fn apply_settings(scenario: &mut Scenario, s: &Settings) -> anyhow::Result<()> {
+fn apply_settings(scenario: &mut Scenario, s: &Settings, limits: &Limits) -> anyhow::Result<()> {
+    // Zero and oversized values of the flags are refused here, naming the flag; the scenario
+    // file's own values were checked (naming its fields) when it was loaded.
+    match (s.iterations, s.evaluations) {
+        (Some(0), _) => bail!("--iterations 0: expected at least 1 iteration"),
+        (_, Some(0)) => bail!("--evaluations 0: expected at least 1 evaluation"),
+        _ => {}
+    }
+    if s.population == 0 {
+        bail!("--population 0: expected at least 1 individual");
+    }
+    limits.check("--population", s.population, "population")?;
+    if let Some(t) = s.threads {
+        limits.check("--threads", t, "threads")?;
+    }
     let o = &mut scenario.optimizer;
     o.algorithm = s.algorithm.clone();
     o.population = s.population;
@@ -348,18 +365,18 @@ fn plan_scenario(
 }
 
 /// Runs the subcommand.
-pub fn run(args: Args) -> anyhow::Result<()> {
+pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
     let scenario_name = args
         .scenario
         .clone()
         .unwrap_or_else(|| "default".to_string());
     if let Some(algorithms) = &args.compare {
-        return compare::run(&args, &scenario_name, algorithms);
+        return compare::run(&args, &scenario_name, algorithms, limits);
     }
     let t0 = Instant::now();
-    let mut scenario = load_scenario(&scenario_name, args.dem.as_deref())?;
+    let mut scenario = load_scenario(&scenario_name, args.dem.as_deref(), limits)?;
     let settings = settings_of(&args, &scenario_name, &scenario);
-    apply_settings(&mut scenario, &settings)?;
+    apply_settings(&mut scenario, &settings, limits)?;
     let load_time = t0.elapsed();
     let out = output::OutputDir::create(args.out.clone(), &scenario.name)?;
     let result = (|| -> anyhow::Result<()> {

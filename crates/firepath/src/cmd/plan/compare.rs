@@ -26,6 +26,7 @@ use serde_json::json;
 use super::output::{OutFile, OutputDir};
 use super::progress::{normalize, normalized_hv, FleetProgress};
 use super::{apply_settings, load_scenario, plan_scenario, settings_of, AlgorithmName, Args};
+use crate::limits::Limits;
 
 /// Per UAV, per algorithm, per run: the feasible objective vectors of the final Pareto set.
 type Fronts = Vec<Vec<Vec<Vec<Vec<f64>>>>>;
@@ -56,24 +57,30 @@ struct Row {
 }
 
 /// Runs the comparison.
-pub fn run(args: &Args, scenario_name: &str, algorithms: &[AlgorithmName]) -> anyhow::Result<()> {
+pub fn run(
+    args: &Args,
+    scenario_name: &str,
+    algorithms: &[AlgorithmName],
+    limits: &Limits,
+) -> anyhow::Result<()> {
     if args.runs == 0 {
         bail!("--runs 0: expected at least 1 run per algorithm");
     }
+    limits.check("--runs", args.runs, "runs")?;
     let mut algs: Vec<AlgorithmName> = Vec::new();
     for a in algorithms {
         if !algs.contains(a) {
             algs.push(*a);
         }
     }
-    let base = load_scenario(scenario_name, args.dem.as_deref())?;
+    let base = load_scenario(scenario_name, args.dem.as_deref(), limits)?;
     // Validate every algorithm's settings before anything runs.
     let mut scenarios = Vec::new();
     for a in &algs {
         let mut s = base.clone();
         let mut settings = settings_of(args, scenario_name, &base);
         settings.algorithm = a.as_str().to_string();
-        apply_settings(&mut s, &settings)?;
+        apply_settings(&mut s, &settings, limits)?;
         scenarios.push((s, settings));
     }
     let out = OutputDir::create(args.out.clone(), &format!("{}-compare", base.name))?;

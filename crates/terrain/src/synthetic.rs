@@ -72,6 +72,12 @@ impl Default for SyntheticParams {
     }
 }
 
+/// Most landform-term and noise-octave evaluations of one [`generate`] call, over all cells:
+/// `rows × cols × (hills + octaves + ridge + valley)` ≤ 2²⁸ = 4096² × 16, a few seconds of
+/// work in a release build. The default 200 × 200 map needs 480 000; a 4096² map (the
+/// scenario limit) may have 16 terms (the defaults have 12), a 1000-hill map about 500² cells.
+pub const MAX_TERM_EVALUATIONS: usize = 1 << 28;
+
 /// Per-component stream numbers.
 const STREAM_HILLS: u64 = 1;
 const STREAM_RIDGE: u64 = 2;
@@ -184,8 +190,56 @@ pub fn generate(p: &SyntheticParams) -> Result<Dem, DemError> {
             "at most 1000",
         ));
     }
+    // Every landform term (hill, ridge, valley) and every noise octave is evaluated at every
+    // cell: bound the product, not only each factor (4096² cells with 1000 hills took minutes).
+    let terms = p.hills + p.octaves as usize + usize::from(p.ridge) + usize::from(p.valley);
+    let cells = p.rows * p.cols;
+    if cells.saturating_mul(terms) > MAX_TERM_EVALUATIONS {
+        return Err(DemError::invalid(
+            "synthetic terrain work rows x cols x (hills + octaves + ridge + valley)",
+            format!(
+                "{} x {} x ({} + {} + {} + {}) = {}",
+                p.rows,
+                p.cols,
+                p.hills,
+                p.octaves,
+                u8::from(p.ridge),
+                u8::from(p.valley),
+                cells.saturating_mul(terms)
+            ),
+            format!("at most {MAX_TERM_EVALUATIONS} (fewer cells, hills or octaves)"),
+        ));
+    }
     let w = p.cols as f64 * p.cell_m;
     let h = p.rows as f64 * p.cell_m;
+    if !(w.is_finite() && h.is_finite()) {
+        return Err(DemError::invalid(
+            "synthetic map size cols x cell_m, rows x cell_m (m)",
+            format!("{w} x {h}"),
+            "finite sizes (a smaller cell_m)",
+        ));
+    }
+    // The noise lattice of the finest octave gets one node per `spacing`: finer than a cell it
+    // adds nothing the grid can show, and its gradient table would outgrow the raster
+    // (detail_wavelength_m = 0.01 asked for 6.4 GB on a 10 x 10 map). At one node per cell the
+    // lattices of all octaves together hold at most about 4/3 × (rows + 3) × (cols + 3) nodes.
+    if p.octaves > 0 {
+        let finest_m = p.detail_wavelength_m / f64::from(1u32 << (p.octaves - 1));
+        if finest_m < p.cell_m {
+            return Err(DemError::invalid(
+                "synthetic finest noise wavelength detail_wavelength_m / 2^(octaves - 1) (m)",
+                format!(
+                    "{} / 2^{} = {finest_m}",
+                    p.detail_wavelength_m,
+                    p.octaves - 1
+                ),
+                format!(
+                    "at least one cell, cell_m = {} (a longer wavelength or fewer octaves)",
+                    p.cell_m
+                ),
+            ));
+        }
+    }
     let size = w.max(h);
 
     // Landforms.
@@ -412,6 +466,52 @@ mod tests {
             ..d.clone()
         })
         .is_err());
-        assert!(generate(&SyntheticParams { octaves: 40, ..d }).is_err());
+        assert!(generate(&SyntheticParams {
+            octaves: 40,
+            ..d.clone()
+        })
+        .is_err());
+    }
+
+    #[test]
+    fn work_lattice_and_extent_are_bounded() {
+        let d = SyntheticParams::default();
+        let msg = |p: SyntheticParams| generate(&p).unwrap_err().to_string();
+        // Found by fuzzing the scenario reader: each refused before any allocation or loop.
+        let e = msg(SyntheticParams {
+            rows: 4096,
+            cols: 4096,
+            hills: 1000,
+            ..d.clone()
+        });
+        assert!(
+            e.contains("rows x cols x (hills + octaves + ridge + valley)")
+                && e.contains("4096 x 4096 x (1000 + 5 + 1 + 1)")
+                && e.contains(&format!("at most {MAX_TERM_EVALUATIONS}")),
+            "{e}"
+        );
+        let e = msg(SyntheticParams {
+            detail_wavelength_m: 1e-300,
+            ..d.clone()
+        });
+        assert!(
+            e.contains("detail_wavelength_m / 2^(octaves - 1)") && e.contains("cell_m = 5"),
+            "{e}"
+        );
+        let e = msg(SyntheticParams {
+            cell_m: 1e308,
+            ..d.clone()
+        });
+        assert!(e.contains("cols x cell_m") && e.contains("inf"), "{e}");
+        // The limits admit the scenario-sized default map and the finest sensible detail.
+        let p = SyntheticParams {
+            rows: 4,
+            cols: 3,
+            detail_wavelength_m: 5.0 * 16.0,
+            ..d.clone()
+        };
+        assert_eq!(generate(&p).unwrap().heights().len(), 12);
+        let terms = d.hills + d.octaves as usize + 2;
+        assert!(4096 * 4096 * terms <= MAX_TERM_EVALUATIONS);
     }
 }

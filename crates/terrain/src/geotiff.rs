@@ -104,9 +104,9 @@ pub fn read_geotiff_from<R: Read + Seek>(
             supported: "8, 16, 32 or 64 bits per sample".into(),
         });
     }
-    check_chunks_in_file(&mut dec, path, len)?;
-
     let bytes = cells.saturating_mul(usize::from(bits / 8));
+    check_chunks_in_file(&mut dec, path, len, bytes as u64)?;
+
     // Our ReadLimits already bound the raster; the decoder's own limits (which also cap tag
     // arrays) only need to admit a raster of that size.
     let mut dl = Limits::default();
@@ -172,11 +172,20 @@ fn tiff_error(path: &Path, e: tiff::TiffError) -> DemError {
     }
 }
 
-/// Every strip or tile must lie inside the file (a truncated file fails here, clearly).
+/// Largest ratio of decoded to stored bytes accepted for a compressed strip or tile. Deflate
+/// cannot exceed 1032:1 and TIFF's LZW (codes of at most 12 bits, table reset every 4094
+/// codes) about 1400:1; PackBits 64:1.
+const MAX_COMPRESSION_RATIO: u64 = 4096;
+
+/// Every strip or tile must lie inside the file (a truncated file fails here, clearly), and
+/// together they must be able to hold the `decoded_bytes` of the raster: the decoder allocates
+/// the whole raster before reading a strip, so a 150-byte file declaring 20000 x 20000
+/// doubles asked for 3.2 GB.
 fn check_chunks_in_file<R: Read + Seek>(
     dec: &mut Decoder<R>,
     path: &Path,
     len: u64,
+    decoded_bytes: u64,
 ) -> Result<(), DemError> {
     let tiled = dec
         .find_tag(Tag::TileOffsets)
@@ -204,6 +213,7 @@ fn check_chunks_in_file<R: Read + Seek>(
             "one byte count per offset",
         ));
     }
+    let mut stored = 0u64;
     for (i, (&o, &c)) in offsets.iter().zip(&counts).enumerate() {
         let end = o.saturating_add(c);
         if end > len {
@@ -214,6 +224,30 @@ fn check_chunks_in_file<R: Read + Seek>(
                 len,
             });
         }
+        stored = stored.saturating_add(c);
+    }
+    let compression = dec
+        .find_tag_unsigned::<u64>(Tag::Compression)
+        .map_err(|e| tiff_error(path, e))?
+        .unwrap_or(1);
+    let (ratio, kind) = if compression == 1 {
+        (1, "uncompressed")
+    } else {
+        (MAX_COMPRESSION_RATIO, "compressed")
+    };
+    if stored.saturating_mul(ratio) < decoded_bytes {
+        return Err(DemError::format(
+            path,
+            format!(
+                "{} {what}s hold {stored} bytes ({kind}, compression {compression}) but the \
+                 declared raster needs {decoded_bytes} bytes",
+                offsets.len()
+            ),
+            format!(
+                "{what} byte counts that can hold the raster (uncompressed: at least its size; \
+                 compressed: at least 1/{MAX_COMPRESSION_RATIO} of it)"
+            ),
+        ));
     }
     Ok(())
 }

@@ -33,6 +33,7 @@ mod error;
 pub mod fleet;
 pub mod objectives;
 pub mod problem;
+pub mod reachability;
 pub mod scenario;
 pub mod separation;
 pub mod spso_parity;

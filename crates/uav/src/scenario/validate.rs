@@ -749,6 +749,51 @@ impl Validator<'_> {
         })
     }
 
+    /// Refuses a goal that the threat disks cut off from the start (`crate::reachability`).
+    fn reachable(
+        &self,
+        f: &str,
+        start: &ScenarioPoint,
+        goal: &ScenarioPoint,
+        goal_in_file: (f64, f64),
+        dem: &Dem,
+        threats: &[ScenarioThreat],
+    ) -> Result<(), ScenarioError> {
+        use crate::reachability::{separating_threats, Disk, Reachability};
+        let (cw, ch) = (dem.cell_width_m(), dem.cell_height_m());
+        let min = LocalPoint::new(0.5 * cw, 0.5 * ch);
+        let max = LocalPoint::new(
+            (dem.cols() as f64 - 0.5) * cw,
+            (dem.rows() as f64 - 0.5) * ch,
+        );
+        let disks: Vec<Disk> = threats
+            .iter()
+            .map(|t| Disk {
+                centre: t.centre,
+                radius_m: t.radius_m,
+            })
+            .collect();
+        match separating_threats(min, max, start.local, goal.local, &disks) {
+            Reachability::Separated(around) => {
+                let names: Vec<&str> = around.iter().map(|&k| threats[k].name.as_str()).collect();
+                Err(self.err(
+                    format!("{f}.goal"),
+                    format!(
+                        "(x, y) = ({}, {})",
+                        fmt_f(goal_in_file.0),
+                        fmt_f(goal_in_file.1)
+                    ),
+                    format!(
+                        "a goal reachable from {f}.start within the map: the threat circles of \
+                         {} wall one of them off, so every path would cross a threat",
+                        names.join(", ")
+                    ),
+                ))
+            }
+            Reachability::NoBarrierFound | Reachability::NotChecked => Ok(()),
+        }
+    }
+
     fn uav(
         &self,
         i: usize,
@@ -791,6 +836,7 @@ impl Validator<'_> {
                 "a goal different from the start",
             ));
         }
+        self.reachable(&f, &start, &goal, (u.goal.x, u.goal.y), dem, threats)?;
         Ok(UavSpec {
             id: u.id.clone(),
             start,

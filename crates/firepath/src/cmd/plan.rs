@@ -142,6 +142,11 @@ pub struct Args {
     /// empty.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// Also write flight-plan files (QGC .plan, .waypoints) for a UAV whose chosen path is
+    /// infeasible (crosses a threat, too close to the ground or another UAV, too sharp a turn).
+    /// Without it those files are withheld: a ground-control station would fly them as given.
+    #[arg(long)]
+    pub allow_infeasible: bool,
     /// Static figures' format (`none` also skips report.html).
     #[arg(long, value_enum, default_value = "svg")]
     pub figures: Figures,
@@ -174,6 +179,8 @@ pub struct Settings {
     pub evaluations: Option<usize>,
     /// Choice rule name.
     pub select: String,
+    /// `--allow-infeasible`: flight-plan files even for infeasible chosen paths.
+    pub allow_infeasible: bool,
 }
 
 impl Settings {
@@ -195,6 +202,9 @@ impl Settings {
             s += &format!(" --evaluations {e}");
         }
         s += &format!(" --select {}", self.select);
+        if self.allow_infeasible {
+            s += " --allow-infeasible";
+        }
         s
     }
 }
@@ -318,6 +328,7 @@ fn settings_of(args: &Args, scenario_name: &str, scenario: &Scenario) -> Setting
         iterations,
         evaluations,
         select: args.select.rule().name().to_string(),
+        allow_infeasible: args.allow_infeasible,
     }
 }
 

@@ -747,9 +747,17 @@ fn notes(
     }
     for p in &fleet.plan.uavs {
         if !p.is_feasible() {
+            let files = if !geographic {
+                ""
+            } else if settings.allow_infeasible {
+                "; its flight-plan files were written anyway (--allow-infeasible)"
+            } else {
+                "; no flight-plan files (.plan, .waypoints) were written for it (pass \
+                 --allow-infeasible to write them)"
+            };
             n.push(format!(
                 "{}: no feasible path in the Pareto set; the least-violating one is reported \
-                 (violation {})",
+                 (violation {}){files}",
                 p.uav_id, p.evaluation.violation
             ));
         }
@@ -794,11 +802,14 @@ pub fn plan_files(
             let fp = flight_plan(scenario, &p.uav_id, &u.members[p.chosen_index], airspeed)
                 .with_context(|| format!("{}: a path point has no WGS84 position", p.uav_id))?;
             let name = |ext: &str| dir.join(format!("{}.{ext}", p.uav_id));
-            files.push((
-                name("plan"),
-                mission::qgc_plan::to_qgc_plan(&fp)?.into_bytes(),
-            ));
-            files.push((name("waypoints"), mission::wpl::to_wpl(&fp)?.into_bytes()));
+            // KML/GeoJSON show every path (for review); only flyable ones become flight plans.
+            if p.is_feasible() || settings.allow_infeasible {
+                files.push((
+                    name("plan"),
+                    mission::qgc_plan::to_qgc_plan(&fp)?.into_bytes(),
+                ));
+                files.push((name("waypoints"), mission::wpl::to_wpl(&fp)?.into_bytes()));
+            }
             plans.push(fp);
         }
     }

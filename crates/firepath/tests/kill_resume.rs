@@ -172,7 +172,11 @@ fn summary_without_seconds(dir: &Path) -> Vec<String> {
 fn a_killed_bench_campaign_resumes_to_the_uninterrupted_summary() {
     let tmp = tempfile::tempdir().unwrap();
     let reference = tmp.path().join("reference");
+    let reference_started = Instant::now();
     let out = bench_command(&reference).output().unwrap();
+    // Kill delays scale with the machine's speed: at most a tenth of the whole campaign, so a
+    // fast machine cannot finish every run inside one delay and leave nothing to interrupt.
+    let max_delay_ms = (reference_started.elapsed().as_millis() as u64 / 10).clamp(1, 100);
     assert!(
         out.status.success(),
         "{}",
@@ -195,7 +199,7 @@ fn a_killed_bench_campaign_resumes_to_the_uninterrupted_summary() {
             );
             std::thread::sleep(Duration::from_millis(2));
         }
-        std::thread::sleep(delay(round, 100));
+        std::thread::sleep(delay(round, max_delay_ms));
         if kill(&mut child) {
             interrupted += 1;
         }

@@ -6,7 +6,7 @@
 //! The format carries no CRS (a sibling `.prj` is not read): the georeference is kept with
 //! [`Crs::Unknown`] and `cellsize` is taken to be metres.
 
-use std::io::{BufRead, BufReader, BufWriter, Write};
+use std::io::{BufRead, BufReader};
 use std::path::Path;
 
 use crate::dem::Dem;
@@ -201,8 +201,7 @@ pub fn write_ascii_grid(dem: &Dem, path: &Path) -> Result<(), DemError> {
         .map_or((dem.cell_width_m(), dem.cell_height_m()), |g| {
             (g.pixel_scale_x, g.pixel_scale_y)
         });
-    atomic_write(path, |f| {
-        let mut w = BufWriter::new(f);
+    atomic_write(path, |w| {
         writeln!(w, "ncols {}", dem.cols())?;
         writeln!(w, "nrows {}", dem.rows())?;
         writeln!(w, "xllcorner {x0:?}")?;

@@ -16,6 +16,15 @@ pub enum DemError {
         #[source]
         source: std::io::Error,
     },
+    /// The file could not be written (the message of `outfile` names the path).
+    #[error("{source}")]
+    Write {
+        /// The file.
+        path: PathBuf,
+        /// The OS error, with the path.
+        #[source]
+        source: std::io::Error,
+    },
     /// The content is malformed: `what` was found where `expected` was required.
     #[error("{path}: {what}; expected {expected}")]
     Format {

@@ -4,7 +4,6 @@
 //! PixelIsArea or PixelIsPoint, projected EPSG, user-defined or geographic CRSs, GDAL_NODATA.
 //! Also usable to export synthetic terrain for GIS tools.
 
-use std::io::Write;
 use std::path::Path;
 
 use crate::dem::Dem;

@@ -1,37 +1,40 @@
-//! Atomic file output: write to a temporary file in the same folder, then rename, so a crash
-//! never leaves half a file (team rules).
+//! Atomic file output for the DEM writers, through the workspace's `outfile` crate (temporary
+//! file in the same folder, synced, then renamed), so a crash never leaves half a file.
 
-use std::fs::File;
-use std::io;
+use std::io::{self, Write};
 use std::path::Path;
 
 use crate::error::DemError;
 
+/// Writes `path` atomically with `body`, which receives a buffered writer.
 pub(crate) fn atomic_write(
     path: &Path,
-    body: impl FnOnce(&mut File) -> io::Result<()>,
+    body: impl FnOnce(&mut dyn Write) -> io::Result<()>,
 ) -> Result<(), DemError> {
-    let io_err = |source| DemError::Io {
+    outfile::write_atomic_with(path, |w| body(w)).map_err(|source| DemError::Write {
         path: path.into(),
         source,
-    };
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let tmp = dir.join(format!(".{name}.tmp{}", std::process::id()));
-    let result = (|| {
-        let mut f = File::create(&tmp)?;
-        body(&mut f)?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, path)
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_write_error_says_write_and_names_the_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("no/such/folder/out.asc");
+        let e = atomic_write(&path, |w| w.write_all(b"x")).unwrap_err();
+        let m = e.to_string();
+        assert!(matches!(e, DemError::Write { .. }), "{m}");
+        assert!(
+            m.starts_with("cannot write ") && m.contains("out.asc"),
+            "{m}"
+        );
+        let ok = dir.path().join("out.asc");
+        atomic_write(&ok, |w| w.write_all(b"ncols 1\n")).unwrap();
+        assert_eq!(std::fs::read(&ok).unwrap(), b"ncols 1\n");
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
     }
-    result.map_err(io_err)
 }

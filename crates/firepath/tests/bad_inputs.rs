@@ -9,7 +9,8 @@
 //! test itself, with their expectations inline.
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
+
+mod common;
 
 fn data_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/bad")
@@ -91,10 +92,9 @@ fn check(case: &Case) -> Vec<String> {
                 .replace("{out}", out.to_str().unwrap())
         })
         .collect();
-    let run = Command::new(env!("CARGO_BIN_EXE_firepath"))
+    let run = common::command()
         .args(&args)
         .current_dir(cwd.path())
-        .env_remove("FIREPATH_DEM")
         .env("RUST_BACKTRACE", "1")
         .output()
         .expect("the firepath binary runs");

@@ -5,19 +5,18 @@
 
 use std::fs;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
+
+mod common;
+use common::command;
 
 const PROBLEMS: &str = "ZDT1,UF8";
 const ALGORITHMS: &str = "nsga2,random-search";
 const RUNS: usize = 3;
 
-fn firepath() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_firepath"))
-}
-
 /// A tiny campaign: 2 problems × 2 algorithms × 3 runs of 300 evaluations.
 fn bench(out: &Path, extra: &[&str]) -> Output {
-    firepath()
+    command()
         .args(["bench", "--problems", PROBLEMS, "--algorithms", ALGORITHMS])
         .args(["--runs", &RUNS.to_string(), "--evaluations", "300"])
         .args(["--jobs", "2", "--seed", "7", "--out"])
@@ -175,7 +174,7 @@ fn shards_running_at_the_same_time_in_one_folder_merge_cleanly() {
     let children: Vec<_> = ["1/3", "2/3", "3/3"]
         .iter()
         .map(|shard| {
-            firepath()
+            command()
                 .args(["bench", "--problems", PROBLEMS, "--algorithms", ALGORITHMS])
                 .args(["--runs", &RUNS.to_string(), "--evaluations", "300"])
                 .args(["--jobs", "1", "--seed", "7", "--shard", shard, "--out"])
@@ -212,21 +211,21 @@ fn bad_arguments_are_one_clear_error_line() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("c");
     assert_error(&bench(&out, &["--shard", "3/2"]), "--shard = 3/2");
-    let bad_runs = firepath()
+    let bad_runs = command()
         .args(["bench", "--problems", "ZDT1", "--algorithms", "nsga2"])
         .args(["--runs", "0", "--evaluations", "300", "--out"])
         .arg(&out)
         .output()
         .unwrap();
     assert_error(&bad_runs, "--runs = 0");
-    let unknown_problem = firepath()
+    let unknown_problem = command()
         .args(["bench", "--problems", "ZDT1,UF99", "--algorithms", "nsga2"])
         .args(["--runs", "1", "--evaluations", "300", "--out"])
         .arg(&out)
         .output()
         .unwrap();
     assert_error(&unknown_problem, "UF99");
-    let unknown_algorithm = firepath()
+    let unknown_algorithm = command()
         .args([
             "bench",
             "--problems",
@@ -239,7 +238,7 @@ fn bad_arguments_are_one_clear_error_line() {
         .output()
         .unwrap();
     assert_error(&unknown_algorithm, "unknown algorithm \"simplex\"");
-    let no_budget = firepath()
+    let no_budget = command()
         .args([
             "bench",
             "--problems",
@@ -252,7 +251,7 @@ fn bad_arguments_are_one_clear_error_line() {
         .output()
         .unwrap();
     assert_error(&no_budget, "--budget");
-    let bad_budget = firepath()
+    let bad_budget = command()
         .args(["bench", "--problems", "ZDT1", "--algorithms", "nsga2"])
         .args(["--budget", "lots", "--out"])
         .arg(&out)

@@ -3,45 +3,12 @@
 //! against the moocore/numpy oracles (`shared/oracles/indicators/`), and
 //! every error case's one-line message and exit code 2.
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::path::Path;
 
 use serde_json::Value;
 
-struct Run {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
-
-fn firepath(args: &[&str]) -> Run {
-    let out = Command::new(env!("CARGO_BIN_EXE_firepath"))
-        .args(args)
-        .output()
-        .expect("the firepath binary runs");
-    Run {
-        code: out.status.code().expect("exited, not killed by a signal"),
-        stdout: String::from_utf8(out.stdout).unwrap(),
-        stderr: String::from_utf8(out.stderr).unwrap(),
-    }
-}
-
-fn p(path: &Path) -> &str {
-    path.to_str().unwrap()
-}
-
-fn write_rows(dir: &Path, name: &str, rows: &[Vec<f64>]) -> PathBuf {
-    let path = dir.join(name);
-    let text: String = rows
-        .iter()
-        .map(|r| {
-            let cells: Vec<String> = r.iter().map(|v| format!("{v:?}")).collect();
-            cells.join(",") + "\n"
-        })
-        .collect();
-    std::fs::write(&path, text).unwrap();
-    path
-}
+mod common;
+use common::{firepath, p, write_rows, Run};
 
 fn parse_rows(text: &str) -> Vec<Vec<f64>> {
     text.lines()

@@ -3,48 +3,10 @@
 //! and through `FIREPATH_DEM`), the `default` scenario runs with no file (decision vectors and
 //! `--waypoints`, JSON and CSV), and every error case gives one clear line and exit code 2.
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
-
 use serde_json::Value;
 
-struct Run {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
-
-/// Runs the binary in `cwd` with `FIREPATH_DEM` removed unless given in `env`.
-fn firepath_in(cwd: &Path, args: &[&str], env: &[(&str, &str)]) -> Run {
-    let mut cmd = Command::new(env!("CARGO_BIN_EXE_firepath"));
-    cmd.args(args).current_dir(cwd).env_remove("FIREPATH_DEM");
-    for (k, v) in env {
-        cmd.env(k, v);
-    }
-    let out = cmd.output().expect("the firepath binary runs");
-    Run {
-        code: out.status.code().expect("exited, not killed by a signal"),
-        stdout: String::from_utf8(out.stdout).unwrap(),
-        stderr: String::from_utf8(out.stderr).unwrap(),
-    }
-}
-
-fn p(path: &Path) -> &str {
-    path.to_str().unwrap()
-}
-
-fn write_rows(dir: &Path, name: &str, rows: &[Vec<f64>]) -> PathBuf {
-    let path = dir.join(name);
-    let text: String = rows
-        .iter()
-        .map(|r| {
-            let cells: Vec<String> = r.iter().map(|v| format!("{v:?}")).collect();
-            cells.join(",") + "\n"
-        })
-        .collect();
-    std::fs::write(&path, text).unwrap();
-    path
-}
+mod common;
+use common::{firepath_with_env, p, write_rows, Run};
 
 fn assert_error(run: &Run, fragments: &[&str]) {
     assert_eq!(run.code, 2, "stderr: {}", run.stderr);
@@ -138,7 +100,7 @@ fn spso_scenario_reproduces_the_oracle_costs() {
     let (cases, rows) = oracle_rows(&doc, 12);
     let dir = tempfile::tempdir().unwrap();
     let input = write_rows(dir.path(), "x.csv", &rows);
-    let run = firepath_in(
+    let run = firepath_with_env(
         dir.path(),
         &[
             "evaluate",
@@ -154,7 +116,7 @@ fn spso_scenario_reproduces_the_oracle_costs() {
     assert_eq!(run.code, 0, "{}", run.stderr);
     check_spso_output(&run.stdout, &cases);
     // FIREPATH_DEM supplies the same DEM.
-    let run = firepath_in(
+    let run = firepath_with_env(
         dir.path(),
         &["evaluate", "--scenario", "spso", "--input", p(&input)],
         &[("FIREPATH_DEM", p(&dem))],
@@ -162,7 +124,7 @@ fn spso_scenario_reproduces_the_oracle_costs() {
     assert_eq!(run.code, 0, "{}", run.stderr);
     check_spso_output(&run.stdout, &cases);
     // CSV: one header and one line per row, SPSO's cost as a column.
-    let run = firepath_in(
+    let run = firepath_with_env(
         dir.path(),
         &[
             "evaluate",
@@ -205,7 +167,7 @@ fn default_scenario_runs_with_no_file() {
         wild[3 * j + 2] = -7.0;
     }
     let input = write_rows(dir.path(), "x.csv", &[vec![0.0; 36], wild]);
-    let run = firepath_in(
+    let run = firepath_with_env(
         dir.path(),
         &["evaluate", "--scenario", "default", "--input", p(&input)],
         &[],
@@ -255,7 +217,7 @@ fn default_scenario_runs_with_no_file() {
         })
         .collect();
     let wp = write_rows(dir.path(), "w.csv", std::slice::from_ref(&row));
-    let run = firepath_in(
+    let run = firepath_with_env(
         dir.path(),
         &[
             "evaluate",
@@ -290,7 +252,7 @@ fn default_scenario_runs_with_no_file() {
     assert_eq!(num(&turn["raw"]), 0.0);
     // --output writes the same JSON to a file.
     let out_file = dir.path().join("out.json");
-    let run = firepath_in(
+    let run = firepath_with_env(
         dir.path(),
         &[
             "evaluate",
@@ -318,7 +280,7 @@ fn scenario_errors_are_one_clear_line_with_exit_code_2() {
     let ok = write_rows(dir.path(), "ok.csv", &[vec![0.0; 36]]);
     let d = dir.path();
 
-    let run = firepath_in(
+    let run = firepath_with_env(
         d,
         &["evaluate", "--scenario", "everest", "--input", p(&ok)],
         &[],
@@ -329,7 +291,7 @@ fn scenario_errors_are_one_clear_line_with_exit_code_2() {
     );
 
     // The DEM is neither given nor in the working folder.
-    let run = firepath_in(
+    let run = firepath_with_env(
         d,
         &["evaluate", "--scenario", "paper-run-1", "--input", p(&ok)],
         &[],
@@ -342,7 +304,7 @@ fn scenario_errors_are_one_clear_line_with_exit_code_2() {
             "FIREPATH_DEM",
         ],
     );
-    let run = firepath_in(
+    let run = firepath_with_env(
         d,
         &[
             "evaluate",
@@ -363,7 +325,7 @@ fn scenario_errors_are_one_clear_line_with_exit_code_2() {
         format!("{}\n0,x{}\n", vec!["0"; 36].join(","), ",0".repeat(34)),
     )
     .unwrap();
-    let run = firepath_in(
+    let run = firepath_with_env(
         d,
         &["evaluate", "--scenario", "default", "--input", p(&bad)],
         &[],
@@ -371,7 +333,7 @@ fn scenario_errors_are_one_clear_line_with_exit_code_2() {
     assert_error(&run, &["bad.csv", "line 2"]);
 
     let short = write_rows(d, "short.csv", &[vec![0.0; 35]]);
-    let run = firepath_in(
+    let run = firepath_with_env(
         d,
         &["evaluate", "--scenario", "default", "--input", p(&short)],
         &[],
@@ -381,7 +343,7 @@ fn scenario_errors_are_one_clear_line_with_exit_code_2() {
         &["short.csv", "line 1", "36", "free nodes of UAV uav1"],
     );
 
-    let run = firepath_in(
+    let run = firepath_with_env(
         d,
         &[
             "evaluate",
@@ -405,7 +367,7 @@ fn scenario_errors_are_one_clear_line_with_exit_code_2() {
     }
     off[0] = 5000.0;
     let off = write_rows(d, "off.csv", &[off]);
-    let run = firepath_in(
+    let run = firepath_with_env(
         d,
         &[
             "evaluate",
@@ -426,7 +388,7 @@ fn scenario_errors_are_one_clear_line_with_exit_code_2() {
         .1
         .replace("h_max_m = 200.0", "h_max_m = 90.0");
     std::fs::write(&file, text).unwrap();
-    let run = firepath_in(
+    let run = firepath_with_env(
         d,
         &["evaluate", "--scenario", p(&file), "--input", p(&ok)],
         &[],
@@ -434,7 +396,7 @@ fn scenario_errors_are_one_clear_line_with_exit_code_2() {
     assert_error(&run, &["broken.toml", "altitude.h_min_m", "h_max_m = 90"]);
 
     // Exactly one of --problem and --scenario.
-    let run = firepath_in(
+    let run = firepath_with_env(
         d,
         &[
             "evaluate",
@@ -453,7 +415,7 @@ fn scenario_errors_are_one_clear_line_with_exit_code_2() {
         "{}",
         run.stderr
     );
-    let run = firepath_in(d, &["evaluate", "--input", p(&ok)], &[]);
+    let run = firepath_with_env(d, &["evaluate", "--input", p(&ok)], &[]);
     assert_error(&run, &["no problem given", "--problem", "--scenario"]);
 }
 
@@ -462,7 +424,7 @@ fn problems_default_to_csv_and_accept_json() {
     let dir = tempfile::tempdir().unwrap();
     // ZDT1 with 30 variables at x = 0: f1 = 0, g = 1, f2 = 1.
     let input = write_rows(dir.path(), "z.csv", &[vec![0.0; 30]]);
-    let csv = firepath_in(
+    let csv = firepath_with_env(
         dir.path(),
         &["evaluate", "--problem", "ZDT1", "--input", p(&input)],
         &[],
@@ -475,7 +437,7 @@ fn problems_default_to_csv_and_accept_json() {
         .map(|c| c.parse().unwrap())
         .collect();
     assert_eq!(cells, [0.0, 1.0]);
-    let json = firepath_in(
+    let json = firepath_with_env(
         dir.path(),
         &[
             "evaluate",

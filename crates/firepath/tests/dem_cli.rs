@@ -1,20 +1,13 @@
 //! End-to-end tests of `firepath dem info` on the built binary: the shared SPSO DEM (text and
 //! JSON) and corrupt / missing files (one error line naming the file, exit code 2).
 
-use std::process::Command;
-
-fn firepath() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_firepath"))
-}
+mod common;
+use common::command;
 
 #[test]
 fn info_on_the_shared_dem_text_and_json() {
     let path = testkit::require_shared!("data/ChrismasTerrain.tif");
-    let out = firepath()
-        .args(["dem", "info"])
-        .arg(&path)
-        .output()
-        .unwrap();
+    let out = command().args(["dem", "info"]).arg(&path).output().unwrap();
     assert!(
         out.status.success(),
         "{}",
@@ -31,7 +24,7 @@ fn info_on_the_shared_dem_text_and_json() {
     assert!(text.contains("min 48.92 m, max 296.04 m"), "{text}");
     assert!(text.contains("0 cells"), "{text}");
 
-    let out = firepath()
+    let out = command()
         .args(["dem", "info", "--json"])
         .arg(&path)
         .output()
@@ -70,7 +63,7 @@ fn corrupt_and_missing_files_fail_with_one_line_and_code_2() {
         files.push(t);
     }
     for f in files {
-        let out = firepath().args(["dem", "info"]).arg(&f).output().unwrap();
+        let out = command().args(["dem", "info"]).arg(&f).output().unwrap();
         assert_eq!(out.status.code(), Some(2), "{}", f.display());
         let err = String::from_utf8(out.stderr).unwrap();
         assert_eq!(err.trim_end().lines().count(), 1, "{err}");

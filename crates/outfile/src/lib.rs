@@ -5,6 +5,12 @@
 //! written to a temporary file in the destination folder, flushed to disk,
 //! and renamed over the destination. A crash or a `SIGKILL` at any moment
 //! leaves either the old file or the complete new one, never half a file.
+//!
+//! Two destinations are not replaced: a symbolic link keeps being a link (the file it points
+//! to is replaced atomically), and a destination that exists and is not a regular file — a
+//! device such as `/dev/stdout` or `/dev/null`, a FIFO — is written into directly, since
+//! renaming over it would swap the device for a plain file (as root, `--output /dev/full`
+//! did exactly that).
 
 use std::fs::{self, File};
 use std::io::{self, Write};
@@ -43,7 +49,22 @@ pub fn write_atomic_with(
     path: impl AsRef<Path>,
     fill: impl FnOnce(&mut io::BufWriter<&File>) -> io::Result<()>,
 ) -> io::Result<()> {
-    let path = path.as_ref();
+    let given = path.as_ref();
+    let with_path =
+        |e: io::Error| io::Error::new(e.kind(), format!("cannot write {}: {e}", given.display()));
+    if let Ok(meta) = fs::metadata(given) {
+        let kind = meta.file_type();
+        if !kind.is_file() && !kind.is_dir() {
+            return write_in_place(given, fill).map_err(with_path);
+        }
+    }
+    let resolved;
+    let path = if fs::symlink_metadata(given).is_ok_and(|m| m.file_type().is_symlink()) {
+        resolved = fs::canonicalize(given).map_err(with_path)?;
+        resolved.as_path()
+    } else {
+        given
+    };
     let tmp = temp_path(path);
     let result = (|| {
         let file = File::create(&tmp)?;
@@ -57,12 +78,20 @@ pub fn write_atomic_with(
     })();
     if let Err(e) = result {
         let _ = fs::remove_file(&tmp);
-        return Err(io::Error::new(
-            e.kind(),
-            format!("cannot write {}: {e}", path.display()),
-        ));
+        return Err(with_path(e));
     }
     Ok(())
+}
+
+/// Streams into an existing non-regular destination (device, FIFO) without replacing it.
+fn write_in_place(
+    path: &Path,
+    fill: impl FnOnce(&mut io::BufWriter<&File>) -> io::Result<()>,
+) -> io::Result<()> {
+    let file = fs::OpenOptions::new().write(true).open(path)?;
+    let mut w = io::BufWriter::new(&file);
+    fill(&mut w)?;
+    w.flush()
 }
 
 /// Removes temporary files left in `dir` by writers that were killed
@@ -110,6 +139,53 @@ mod tests {
         assert_eq!(fs::read_dir(dir.path()).unwrap().count(), 1);
         let missing = dir.path().join("no/such/dir/c.txt");
         assert!(write_atomic(&missing, "x").is_err());
+    }
+
+    /// A FIFO in a temporary folder stands for `/dev/stdout` and other devices (a test must
+    /// never risk replacing a real device node).
+    #[cfg(unix)]
+    #[test]
+    fn a_fifo_is_written_into_not_replaced() {
+        let dir = tempfile::tempdir().unwrap();
+        let fifo = dir.path().join("pipe");
+        let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+        assert!(made.is_ok_and(|s| s.success()), "mkfifo failed");
+        let reader = {
+            let fifo = fifo.clone();
+            std::thread::spawn(move || fs::read_to_string(fifo).unwrap())
+        };
+        write_atomic(&fifo, "through the pipe\n").unwrap();
+        // Checked before joining: had the FIFO been replaced, the reader would wait forever.
+        assert!(!fs::symlink_metadata(&fifo).unwrap().file_type().is_file());
+        assert_eq!(reader.join().unwrap(), "through the pipe\n");
+        // Nothing else was created beside it.
+        assert_eq!(fs::read_dir(dir.path()).unwrap().count(), 1);
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_symlink_stays_a_link_to_the_replaced_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let target = dir.path().join("real.csv");
+        let link = dir.path().join("link.csv");
+        fs::write(&target, "old").unwrap();
+        std::os::unix::fs::symlink(&target, &link).unwrap();
+        write_atomic(&link, "new").unwrap();
+        assert!(fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink());
+        assert_eq!(fs::read_to_string(&target).unwrap(), "new");
+        assert_eq!(fs::read_dir(dir.path()).unwrap().count(), 2);
+        // A dangling link is an error naming it, not a silent replacement.
+        let dangling = dir.path().join("dangling.csv");
+        std::os::unix::fs::symlink(dir.path().join("gone.csv"), &dangling).unwrap();
+        let e = write_atomic(&dangling, "x").unwrap_err();
+        assert!(e.to_string().contains("dangling.csv"), "{e}");
+        assert!(fs::symlink_metadata(&dangling)
+            .unwrap()
+            .file_type()
+            .is_symlink());
     }
 
     #[test]

@@ -391,6 +391,19 @@ fn metrics_errors_are_one_clear_line_with_exit_code_2() {
         "1.1",
     ]);
     assert_error(&run, &["--hv-reference has 1 value;", "expected 2"]);
+    // A reference so far away that the volume overflows is an error, not `null`.
+    let run = firepath(&[
+        "metrics",
+        "--front",
+        p(&front),
+        "--problem",
+        "UF1",
+        "--hv-reference=1e308,1e308",
+    ]);
+    assert_error(
+        &run,
+        &["--hv-reference 1e308,1e308", "overflows to inf", "F.csv"],
+    );
 
     let ragged = d.join("ragged.csv");
     std::fs::write(&ragged, "0,1\n1,0,5\n").unwrap();

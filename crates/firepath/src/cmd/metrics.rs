@@ -106,7 +106,19 @@ pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
                     k + 1
                 );
             }
-            Some(try_hypervolume(a, r)?)
+            let hv = try_hypervolume(a, r)?;
+            if !hv.is_finite() {
+                bail!(
+                    "--hv-reference {}: the hypervolume of {} overflows to {hv}; expected a \
+                     reference point close enough to the front for a finite volume",
+                    r.iter()
+                        .map(|v| format!("{v:?}"))
+                        .collect::<Vec<_>>()
+                        .join(","),
+                    front.path.display()
+                );
+            }
+            Some(hv)
         }
     };
     let spacing = match try_spacing(a) {

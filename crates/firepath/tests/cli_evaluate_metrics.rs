@@ -391,6 +391,11 @@ fn metrics_errors_are_one_clear_line_with_exit_code_2() {
         "1.1",
     ]);
     assert_error(&run, &["--hv-reference has 1 value;", "expected 2"]);
+    // Coordinates whose squared distances overflow are an error, not `null`.
+    let huge = d.join("huge.csv");
+    std::fs::write(&huge, "1e200,0.9\n0.5,0.5\n").unwrap();
+    let run = firepath(&["metrics", "--front", p(&huge), "--problem", "ZDT1"]);
+    assert_error(&run, &["gd of ", "huge.csv", "overflows to inf"]);
     // A reference so far away that the volume overflows is an error, not `null`.
     let run = firepath(&[
         "metrics",

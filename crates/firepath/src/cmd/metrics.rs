@@ -134,6 +134,24 @@ pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
         spacing,
         hypervolume,
     };
+    // Squared differences overflow beyond about 1e154; JSON would show the result as null.
+    let values = [
+        ("igd", Some(report.igd)),
+        ("igd_plus", Some(report.igd_plus)),
+        ("gd", Some(report.gd)),
+        ("gd_p2", Some(report.gd_p2)),
+        ("spacing", report.spacing),
+    ];
+    if let Some((name, v)) = values
+        .iter()
+        .find_map(|(n, v)| v.filter(|x| !x.is_finite()).map(|x| (n, x)))
+    {
+        bail!(
+            "{name} of {} against {about} overflows to {v}; expected coordinates small enough \
+             for squared distances (|value| below about 1e150)",
+            front.path.display()
+        );
+    }
     println!("{}", serde_json::to_string(&report)?);
     Ok(())
 }

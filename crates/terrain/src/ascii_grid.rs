@@ -70,6 +70,14 @@ pub fn read_ascii_grid_from<R: BufRead>(
                 "`key value`",
             )
         })?;
+        // `ncols 2 junk` is not silently `ncols 2`.
+        if let Some(extra) = it.next() {
+            return Err(DemError::format(
+                path,
+                format!("line {line_no}: header key {k:?} has more than one value ({extra:?})"),
+                "`key value`",
+            ));
+        }
         let num = |what: &str| -> Result<f64, DemError> {
             v.parse::<f64>()
                 .ok()
@@ -135,9 +143,22 @@ pub fn read_ascii_grid_from<R: BufRead>(
         ));
     }
     let cells = limits.check(path, nrows, ncols)?;
+    let x0 = if x_centre { xll - 0.5 * dx } else { xll };
+    let y0 = if y_centre { yll - 0.5 * dy } else { yll };
+    let (x1, y1) = (x0 + ncols as f64 * dx, y0 + nrows as f64 * dy);
+    if !(x0.is_finite() && y0.is_finite() && x1.is_finite() && y1.is_finite()) {
+        return Err(DemError::format(
+            path,
+            format!("grid from ({x0}, {y0}) to ({x1}, {y1}) (corner + ncols/nrows x cell size)"),
+            "finite corner coordinates",
+        ));
+    }
     let nodata = h.nodata.map(|v| v as f32);
 
-    let mut heights = Vec::with_capacity(cells);
+    // The header alone does not prove the values are there: reserve at most 1 Mi values up
+    // front (a 40-byte header declaring 20000 x 20000 reserved 1.6 GB); the vector then grows
+    // with the values actually read.
+    let mut heights = Vec::with_capacity(cells.min(1 << 20));
     let mut push_line = |t: &str, line_no: usize| -> Result<(), DemError> {
         for tok in t.split_whitespace() {
             let v: f32 = tok.parse().map_err(|_| {
@@ -172,12 +193,10 @@ pub fn read_ascii_grid_from<R: BufRead>(
             format!("ncols x nrows = {ncols} x {nrows} = {cells} values"),
         ));
     }
-    let x0 = if x_centre { xll - 0.5 * dx } else { xll };
-    let y0 = if y_centre { yll - 0.5 * dy } else { yll };
     let georef = GeoReference {
         crs: Crs::Unknown,
         top_left_x: x0,
-        top_left_y: y0 + nrows as f64 * dy,
+        top_left_y: y1,
         pixel_scale_x: dx,
         pixel_scale_y: dy,
         raster_type: RasterType::PixelIsArea,

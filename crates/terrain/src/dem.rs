@@ -105,6 +105,16 @@ impl Dem {
         }
         check_cell("cell width (m)", cell_width_m)?;
         check_cell("cell height (m)", cell_height_m)?;
+        // Huge cells on many columns overflow the extent, and every model-frame position
+        // with it.
+        let (w_m, h_m) = (cols as f64 * cell_width_m, rows as f64 * cell_height_m);
+        if !(w_m.is_finite() && h_m.is_finite()) {
+            return Err(DemError::invalid(
+                "DEM extent (cols x cell width, rows x cell height), m",
+                format!("{w_m} x {h_m}"),
+                "finite sizes",
+            ));
+        }
         Ok(Self {
             rows,
             cols,
@@ -127,6 +137,14 @@ impl Dem {
     /// [`Dem::to_wgs84`] still finds the right place on Earth through the raster position.
     pub fn with_cell_size_m(mut self, cell_m: f64) -> Result<Self, DemError> {
         check_cell("cell size override (m)", cell_m)?;
+        let (w_m, h_m) = (self.cols as f64 * cell_m, self.rows as f64 * cell_m);
+        if !(w_m.is_finite() && h_m.is_finite()) {
+            return Err(DemError::invalid(
+                "DEM extent with the cell size override (cols x cell, rows x cell), m",
+                format!("{w_m} x {h_m}"),
+                "finite sizes",
+            ));
+        }
         self.cell_width_m = cell_m;
         self.cell_height_m = cell_m;
         Ok(self)
@@ -461,6 +479,14 @@ mod tests {
         assert!(Dem::new(0, 3, 1.0, 1.0, vec![], None).is_err());
         assert!(Dem::new(2, 2, 1.0, 1.0, vec![0.0; 3], None).is_err());
         assert!(Dem::new(1, 1, 0.0, 1.0, vec![0.0], None).is_err());
+        // Finite cells, infinite extent (2 x 1e308 m).
+        let e = Dem::new(1, 2, 1e308, 1.0, vec![0.0; 2], None).unwrap_err();
+        assert!(
+            e.to_string().contains("DEM extent") && e.to_string().contains("inf x 1"),
+            "{e}"
+        );
+        let two = Dem::new(2, 1, 1.0, 1.0, vec![0.0; 2], None).unwrap();
+        assert!(two.with_cell_size_m(1e308).is_err());
         let dem = Dem::new(1, 1, 1.0, 1.0, vec![4.0], None).unwrap();
         assert!(dem.sample_bilinear(LocalPoint::new(f64::NAN, 0.0)).is_err());
         assert!(dem.clone().with_cell_size_m(-1.0).is_err());

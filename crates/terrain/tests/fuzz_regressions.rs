@@ -1,8 +1,9 @@
 //! Regression inputs found with the `geotiff`, `ascii_grid` and `hgt` fuzz targets
 //! (`fuzz/run.sh`), and non-regular files: every file in `tests/data/fuzz/` is read by the
 //! reader its name starts with (`geotiff-`, `ascii_grid-`, `hgt-`) and must give a clean error
-//! whose message names the file and contains each line of its `.expect` sibling; devices,
-//! folders and FIFOs must be refused, never read without end or waited on.
+//! whose message names the file and contains each line of its `.expect` sibling, within a
+//! 1 GiB address space (so a huge up-front reservation fails the test); devices, folders and
+//! FIFOs must be refused, never read without end or waited on.
 
 use std::io::Cursor;
 use std::path::{Path, PathBuf};
@@ -57,8 +58,46 @@ fn read_as_fuzzed(name: &str, bytes: Vec<u8>) -> Result<Dem, DemError> {
     }
 }
 
+/// Address-space limit of the child process that reads the stored inputs: a reader that
+/// reserves gigabytes for a tiny file (as the GeoTIFF decoder and the ASCII reader did) aborts
+/// there instead of passing because the OS hands out untouched pages lazily.
+const CHILD_ADDRESS_SPACE_KIB: u64 = 1 << 20;
+const CHILD_ENV: &str = "TERRAIN_FUZZ_REGRESSION_CHILD";
+
 #[test]
 fn stored_fuzz_inputs_are_clean_errors() {
+    if std::env::var_os(CHILD_ENV).is_none() && cfg!(target_os = "linux") {
+        // Rerun just this test in a child whose address space is capped with `ulimit -v`.
+        let out = std::process::Command::new("sh")
+            .arg("-c")
+            .arg(format!(
+                "ulimit -v {CHILD_ADDRESS_SPACE_KIB} && exec \"$0\" \"$@\""
+            ))
+            .arg(std::env::current_exe().unwrap())
+            .args([
+                "--exact",
+                "stored_fuzz_inputs_are_clean_errors",
+                "--test-threads",
+                "1",
+            ])
+            .env(CHILD_ENV, "1")
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "reading the stored inputs under a {CHILD_ADDRESS_SPACE_KIB} KiB address space \
+             failed ({}):\n{}\n{}",
+            out.status,
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert!(
+            String::from_utf8_lossy(&out.stdout).contains("1 passed"),
+            "the child ran no test: {}",
+            String::from_utf8_lossy(&out.stdout)
+        );
+        return;
+    }
     let mut inputs: Vec<PathBuf> = std::fs::read_dir(data_dir())
         .unwrap()
         .map(|e| e.unwrap().path())

@@ -2,7 +2,8 @@
 //! with the default `ReadLimits`.
 //!
 //! Properties: a successful read has ncols × nrows heights within the limits, finite positive
-//! cell sizes and a finite corner; every error message names the path given.
+//! cell sizes, a finite model-frame extent and a finite corner; every error message names the
+//! path given.
 
 #![no_main]
 
@@ -24,6 +25,8 @@ fuzz_target!(|data: &[u8]| {
             for c in [dem.cell_width_m(), dem.cell_height_m()] {
                 assert!(c.is_finite() && c > 0.0, "cell size {c}");
             }
+            let ext = dem.extent_m().max;
+            assert!(ext.x_m.is_finite() && ext.y_m.is_finite(), "extent {ext:?}");
             let g = dem.georef().expect("ASCII grids always carry their corner");
             assert!(
                 g.top_left_x.is_finite() && g.top_left_y.is_finite(),

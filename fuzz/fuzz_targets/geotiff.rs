@@ -3,7 +3,8 @@
 //!
 //! Properties beyond "no panic, no hang, no huge allocation": a successful read has
 //! rows × cols heights, a size the tiff decoder reports for the same bytes and the limits
-//! accept, and finite positive cell sizes; every error message names the path given.
+//! accept, finite positive cell sizes and a finite model-frame extent; every error message
+//! names the path given.
 
 #![no_main]
 
@@ -29,6 +30,8 @@ fuzz_target!(|data: &[u8]| {
             for c in [dem.cell_width_m(), dem.cell_height_m()] {
                 assert!(c.is_finite() && c > 0.0, "cell size {c}");
             }
+            let ext = dem.extent_m().max;
+            assert!(ext.x_m.is_finite() && ext.y_m.is_finite(), "extent {ext:?}");
         }
         Err(e) => {
             let msg = e.to_string();

@@ -1,8 +1,8 @@
 //! Writes seed inputs for the fuzz targets into `CORPUS_ROOT/<target>/`, for what the
 //! project's own test folders do not hold as files: small valid GeoTIFFs of every layout,
-//! sample type, CRS and compression the reader supports, an ASCII grid (corner and centre
-//! forms), and `.hgt` inputs in the hgt target's layout. All are generated here (no
-//! third-party data). Usage: `fuzz-seeds CORPUS_ROOT` (run.sh calls it).
+//! sample type, CRS and compression the reader supports, ASCII grids (corner and centre
+//! forms), and `.hgt` and CSV inputs in the hgt and csv_matrix targets' layouts. All are
+//! generated here (no third-party data). Usage: `fuzz-seeds CORPUS_ROOT` (run.sh calls it).
 
 use std::io::Cursor;
 use std::path::{Path, PathBuf};
@@ -136,4 +136,9 @@ fn main() {
     let hgt = root.join("hgt");
     write(&hgt, "gen-tiled.bin", &[1, 10, 70, 0x01, 0x2c, 0x80, 0x00, 0xff, 0xfe]);
     write(&hgt, "gen-raw.bin", &[0, 200, 200, 0x00, 0x10, 0x00, 0x20]);
+    // csv_matrix target layout: width byte (7 = any width), then the text.
+    let csv = root.join("csv_matrix");
+    write(&csv, "gen-any.csv", b"\x071,2,3\n\n4.5, -6e-3 ,7E2\r\n");
+    write(&csv, "gen-two.csv", b"\x02\xef\xbb\xbf0.1,-0.0\n1e300,5e-324\n");
+    write(&csv, "gen-bad.csv", b"\x031,,3\n1,2\nnan,inf,x\n");
 }

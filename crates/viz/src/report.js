@@ -65,6 +65,35 @@
       x: rings.x, y: rings.y, z: rings.z, line: { color: red, width: 4 }, hoverinfo: "skip"
     });
   }
+  // Wind (spec §3, F5): one cone per region at its centre, pointing where the air moves, above
+  // the highest ground; the hover gives the speed and the compass bearing it blows toward.
+  if (D.wind && D.wind.vectors.length) {
+    var WG = D.wind, cone = { x: [], y: [], z: [], u: [], v: [], w: [], text: [] };
+    var zWind = zMax + 0.5 * Math.max(top - zMax, 40);
+    top = Math.max(top, zWind);
+    for (var wr = 0; wr < WG.rows; wr++) {
+      for (var wc = 0; wc < WG.cols; wc++) {
+        var wv = WG.vectors[wr * WG.cols + wc];
+        var speed = Math.sqrt(wv.east_mps * wv.east_mps + wv.north_mps * wv.north_mps);
+        var toward = (Math.atan2(wv.east_mps, wv.north_mps) * 180 / Math.PI + 360) % 360;
+        cone.x.push((wc + 0.5) * T.width_m / WG.cols);
+        cone.y.push(T.height_m - (wr + 0.5) * T.height_m / WG.rows); // region row 1 is north
+        cone.z.push(zWind);
+        cone.u.push(wv.east_mps); cone.v.push(wv.north_mps); cone.w.push(0);
+        cone.text.push("wind region " + (wr + 1) + "," + (wc + 1) + ": " + speed.toFixed(1) +
+          " m/s toward " + toward.toFixed(0) + "°");
+      }
+    }
+    var blue = "rgb(40,90,200)";
+    traces.push({
+      type: "cone", name: "wind (" + WG.vectors.length + " regions)", showlegend: true, showscale: false,
+      x: cone.x, y: cone.y, z: cone.z, u: cone.u, v: cone.v, w: cone.w, text: cone.text,
+      // "scaled": sizes relative to the spacing of the region centres and the strongest wind.
+      anchor: "center", sizemode: "scaled", sizeref: 0.2, opacity: 0.8,
+      colorscale: [[0, blue], [1, blue]],
+      hovertemplate: "%{text}<extra></extra>"
+    });
+  }
   var pathTrace = {}, setTrace = {}, highlightTrace = {};
   function pathXYZ(points) {
     return { x: points.map(function (q) { return q[0]; }), y: points.map(function (q) { return q[1]; }), z: points.map(function (q) { return q[2]; }) };

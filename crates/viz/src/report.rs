@@ -4,7 +4,8 @@
 //! page script (`report.js`) and the data as JSON in a `<script type="application/json">`
 //! element. The page shows
 //! - the 3-D scene: terrain surface (downsampled to at most [`REPORT_GRID_SIDE`]² cells),
-//!   threat cylinders, each UAV's chosen path and, on demand, its whole Pareto set;
+//!   threat cylinders, one wind cone per wind region, each UAV's chosen path and, on demand,
+//!   its whole Pareto set;
 //! - one Pareto-front scatter per UAV with selectable objective axes: clicking a point shows
 //!   that solution's path highlighted in the 3-D view and its objective values;
 //! - the summary table given by the caller.

@@ -120,6 +120,14 @@ fn report_renders_in_headless_chromium() {
         .find(|t| t["type"] == "mesh3d" && t["name"] == "threats (5 no-fly columns)")
         .unwrap_or_else(|| panic!("threat mesh missing: {traces:?}"));
     assert_eq!(mesh["n"], 5 * 81);
+    // The 2 × 2 wind grid: one cone per region.
+    let wind = r["traces"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|t| t["type"] == "cone" && t["name"] == "wind (4 regions)")
+        .unwrap_or_else(|| panic!("wind cones missing: {traces:?}"));
+    assert_eq!(wind["n"], 4);
     for uav in ["UAV 1", "UAV 2"] {
         assert!(has(uav, "scatter3d"), "{uav} path missing: {traces:?}");
         assert!(

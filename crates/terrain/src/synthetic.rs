@@ -43,7 +43,8 @@ pub struct SyntheticParams {
     pub detail_m: f64,
     /// Wavelength of the first noise octave (m).
     pub detail_wavelength_m: f64,
-    /// Number of noise octaves (each half the wavelength of the previous one).
+    /// Number of noise octaves (each half the wavelength of the previous one; octaves finer
+    /// than a cell are left out).
     pub octaves: u32,
     /// Amplitude ratio between successive octaves.
     pub persistence: f64,
@@ -219,26 +220,20 @@ pub fn generate(p: &SyntheticParams) -> Result<Dem, DemError> {
             "finite sizes (a smaller cell_m)",
         ));
     }
-    // The noise lattice of the finest octave gets one node per `spacing`: finer than a cell it
-    // adds nothing the grid can show, and its gradient table would outgrow the raster
-    // (detail_wavelength_m = 0.01 asked for 6.4 GB on a 10 x 10 map). At one node per cell the
-    // lattices of all octaves together hold at most about 4/3 × (rows + 3) × (cols + 3) nodes.
-    if p.octaves > 0 {
-        let finest_m = p.detail_wavelength_m / f64::from(1u32 << (p.octaves - 1));
-        if finest_m < p.cell_m {
-            return Err(DemError::invalid(
-                "synthetic finest noise wavelength detail_wavelength_m / 2^(octaves - 1) (m)",
-                format!(
-                    "{} / 2^{} = {finest_m}",
-                    p.detail_wavelength_m,
-                    p.octaves - 1
-                ),
-                format!(
-                    "at least one cell, cell_m = {} (a longer wavelength or fewer octaves)",
-                    p.cell_m
-                ),
-            ));
-        }
+    // A noise lattice gets one node per `spacing`: finer than a cell it adds nothing the grid
+    // can show, and its gradient table would outgrow the raster (detail_wavelength_m = 0.01
+    // asked for 6.4 GB on a 10 x 10 map). A first octave finer than a cell is refused; later
+    // octaves that halve below a cell are left out (they could only alias), so the lattices
+    // of all octaves used hold at most about 4/3 × (rows + 3) × (cols + 3) nodes.
+    if p.octaves > 0 && p.detail_m != 0.0 && p.detail_wavelength_m < p.cell_m {
+        return Err(DemError::invalid(
+            "synthetic detail_wavelength_m (m)",
+            p.detail_wavelength_m,
+            format!(
+                "at least one cell, cell_m = {} (a longer wavelength, or detail_m = 0)",
+                p.cell_m
+            ),
+        ));
     }
     let size = w.max(h);
 
@@ -325,6 +320,7 @@ pub fn generate(p: &SyntheticParams) -> Result<Dem, DemError> {
 
     // Fractal detail.
     let octaves: Vec<(GradientNoise, f64)> = (0..p.octaves)
+        .take_while(|&k| p.detail_wavelength_m / f64::from(1u32 << k) >= p.cell_m)
         .map(|k| {
             let mut rng = stream(p.seed, STREAM_NOISE + u64::from(k));
             let spacing = p.detail_wavelength_m / f64::from(1u32 << k);
@@ -495,7 +491,7 @@ mod tests {
             ..d.clone()
         });
         assert!(
-            e.contains("detail_wavelength_m / 2^(octaves - 1)") && e.contains("cell_m = 5"),
+            e.contains("detail_wavelength_m") && e.contains("cell_m = 5"),
             "{e}"
         );
         let e = msg(SyntheticParams {
@@ -513,5 +509,22 @@ mod tests {
         assert_eq!(generate(&p).unwrap().heights().len(), 12);
         let terms = d.hills + d.octaves as usize + 2;
         assert!(4096 * 4096 * terms <= MAX_TERM_EVALUATIONS);
+    }
+
+    #[test]
+    fn octaves_finer_than_a_cell_are_left_out() {
+        // 50 m cells: octaves of 250, 125 and 62.5 m are drawn, 31.25 and 15.6 m are not.
+        let coarse = |octaves| SyntheticParams {
+            rows: 30,
+            cols: 40,
+            cell_m: 50.0,
+            octaves,
+            ..SyntheticParams::default()
+        };
+        let five = generate(&coarse(5)).unwrap();
+        let three = generate(&coarse(3)).unwrap();
+        let two = generate(&coarse(2)).unwrap();
+        assert_eq!(five.heights(), three.heights());
+        assert_ne!(three.heights(), two.heights());
     }
 }

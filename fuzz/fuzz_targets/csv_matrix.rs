@@ -41,7 +41,9 @@ fuzz_target!(|data: &[u8]| {
             let back = parse_matrix(&out, path, width.as_ref())
                 .unwrap_or_else(|e| panic!("formatted rows do not parse back: {e}\n{out}"));
             let bits = |rows: &[Vec<f64>]| -> Vec<Vec<u64>> {
-                rows.iter().map(|r| r.iter().map(|v| v.to_bits()).collect()).collect()
+                rows.iter()
+                    .map(|r| r.iter().map(|v| v.to_bits()).collect())
+                    .collect()
             };
             assert_eq!(bits(&back.rows), bits(&m.rows), "round trip changed values");
             assert_eq!(format_matrix(&back.rows), out, "formatting is not stable");

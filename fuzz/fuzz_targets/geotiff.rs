@@ -19,7 +19,12 @@ const PATH: &str = "fuzz-input.tif";
 
 fuzz_target!(|data: &[u8]| {
     let limits = ReadLimits::default();
-    match read_geotiff_from(Cursor::new(data), data.len() as u64, Path::new(PATH), &limits) {
+    match read_geotiff_from(
+        Cursor::new(data),
+        data.len() as u64,
+        Path::new(PATH),
+        &limits,
+    ) {
         Ok(dem) => {
             assert_eq!(dem.heights().len(), dem.rows() * dem.cols());
             assert!(dem.rows() as u64 <= limits.max_side && dem.cols() as u64 <= limits.max_side);

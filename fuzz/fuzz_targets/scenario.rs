@@ -52,7 +52,10 @@ fuzz_target!(|data: &[u8]| {
         }
         Err(e) => {
             let msg = e.to_string();
-            assert!(msg.contains(LABEL), "error does not name the scenario: {msg}");
+            assert!(
+                msg.contains(LABEL),
+                "error does not name the scenario: {msg}"
+            );
         }
     }
 });

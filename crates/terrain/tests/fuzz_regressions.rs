@@ -39,14 +39,14 @@ fn read_as_fuzzed(name: &str, bytes: Vec<u8>) -> Result<Dem, DemError> {
     } else if name.starts_with("ascii_grid-") {
         ascii_grid::read_ascii_grid_from(Cursor::new(bytes), &path, &limits)
     } else if name.starts_with("hgt-") {
-        // The hgt target's layout: mode byte (bit 0: repeat the body to a full 1201² tile),
-        // latitude and longitude bytes, then the body.
+        // The hgt target's layout: mode byte (low 3 bits 001: repeat the body to a full
+        // 1201² tile), latitude and longitude bytes, then the body.
         assert!(
             bytes.len() >= 3,
             "{name}: shorter than the hgt target's 3-byte prefix"
         );
         let body = &bytes[3..];
-        let tile: Vec<u8> = if bytes[0] & 1 == 1 && !body.is_empty() {
+        let tile: Vec<u8> = if bytes[0] & 7 == 1 && !body.is_empty() {
             body.iter().copied().cycle().take(1201 * 1201 * 2).collect()
         } else {
             body.to_vec()

@@ -11,7 +11,9 @@ use terrain::geotiff_write::{encode_geotiff, Layout, SampleKind, WriteOptions};
 use terrain::{Crs, Dem, GeoReference, RasterType};
 
 fn dem(rows: usize, cols: usize) -> Dem {
-    let h = (0..rows * cols).map(|i| (i % 37) as f32 * 3.0 - 20.0).collect();
+    let h = (0..rows * cols)
+        .map(|i| (i % 37) as f32 * 3.0 - 20.0)
+        .collect();
     Dem::new(rows, cols, 10.0, 10.0, h, Some(-9999.0)).expect("seed DEM")
 }
 
@@ -118,7 +120,11 @@ fn geotiffs(dir: &Path) {
 }
 
 fn main() {
-    let root = PathBuf::from(std::env::args_os().nth(1).expect("usage: fuzz-seeds CORPUS_ROOT"));
+    let root = PathBuf::from(
+        std::env::args_os()
+            .nth(1)
+            .expect("usage: fuzz-seeds CORPUS_ROOT"),
+    );
     geotiffs(&root.join("geotiff"));
     let asc = root.join("ascii_grid");
     write(
@@ -134,11 +140,19 @@ fn main() {
     );
     // hgt target layout: mode byte, lat, lon, then the body (tiled to a full 1201² tile).
     let hgt = root.join("hgt");
-    write(&hgt, "gen-tiled.bin", &[1, 10, 70, 0x01, 0x2c, 0x80, 0x00, 0xff, 0xfe]);
+    write(
+        &hgt,
+        "gen-tiled.bin",
+        &[1, 10, 70, 0x01, 0x2c, 0x80, 0x00, 0xff, 0xfe],
+    );
     write(&hgt, "gen-raw.bin", &[0, 200, 200, 0x00, 0x10, 0x00, 0x20]);
     // csv_matrix target layout: width byte (7 = any width), then the text.
     let csv = root.join("csv_matrix");
     write(&csv, "gen-any.csv", b"\x071,2,3\n\n4.5, -6e-3 ,7E2\r\n");
-    write(&csv, "gen-two.csv", b"\x02\xef\xbb\xbf0.1,-0.0\n1e300,5e-324\n");
+    write(
+        &csv,
+        "gen-two.csv",
+        b"\x02\xef\xbb\xbf0.1,-0.0\n1e300,5e-324\n",
+    );
     write(&csv, "gen-bad.csv", b"\x031,,3\n1,2\nnan,inf,x\n");
 }

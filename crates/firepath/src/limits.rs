@@ -110,6 +110,12 @@ const ENTRIES: &[Entry] = &[
         set: |l, v| l.scenario.max_synthetic_cells = to_usize(v),
     },
     Entry {
+        name: "synthetic_work",
+        what: "synthetic terrain work, rows x cols x (hills + octaves + ridge + valley)",
+        get: |l| l.scenario.max_synthetic_work as u64,
+        set: |l, v| l.scenario.max_synthetic_work = to_usize(v),
+    },
+    Entry {
         name: "population",
         what: "optimizer population (scenario or --population)",
         get: |l| l.scenario.max_population as u64,

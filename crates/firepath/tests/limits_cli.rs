@@ -203,6 +203,16 @@ fn a_raised_limit_accepts_what_the_default_refuses_and_a_lowered_one_refuses() {
         ],
     );
     assert!(!d.join("p").exists());
+    // The synthetic terrain's work bound is a limit too (the default map needs 480,000).
+    refused(
+        firepath_in(d, &["--limit", "synthetic_work=1000", "plan", "--out", "p"]),
+        &[
+            "synthetic terrain work",
+            "200 x 200 x (5 + 5 + 1 + 1) = 480000",
+            "`--limit synthetic_work=N`",
+        ],
+    );
+    assert!(!d.join("p").exists());
 }
 
 #[test]

@@ -143,6 +143,15 @@ impl GradientNoise {
 /// assert_eq!((a.rows(), a.cols(), a.cell_width_m()), (40, 50, 5.0));
 /// ```
 pub fn generate(p: &SyntheticParams) -> Result<Dem, DemError> {
+    generate_with_limit(p, MAX_TERM_EVALUATIONS)
+}
+
+/// [`generate`] with another bound on the work than [`MAX_TERM_EVALUATIONS`] (the CLI's limit
+/// `synthetic_work`).
+pub fn generate_with_limit(
+    p: &SyntheticParams,
+    max_term_evaluations: usize,
+) -> Result<Dem, DemError> {
     if p.rows == 0 || p.cols == 0 || p.rows.saturating_mul(p.cols) > 100_000_000 {
         return Err(DemError::invalid(
             "synthetic terrain size",
@@ -195,7 +204,7 @@ pub fn generate(p: &SyntheticParams) -> Result<Dem, DemError> {
     // cell: bound the product, not only each factor (4096² cells with 1000 hills took minutes).
     let terms = p.hills + p.octaves as usize + usize::from(p.ridge) + usize::from(p.valley);
     let cells = p.rows * p.cols;
-    if cells.saturating_mul(terms) > MAX_TERM_EVALUATIONS {
+    if cells.saturating_mul(terms) > max_term_evaluations {
         return Err(DemError::invalid(
             "synthetic terrain work rows x cols x (hills + octaves + ridge + valley)",
             format!(
@@ -208,7 +217,10 @@ pub fn generate(p: &SyntheticParams) -> Result<Dem, DemError> {
                 u8::from(p.valley),
                 cells.saturating_mul(terms)
             ),
-            format!("at most {MAX_TERM_EVALUATIONS} (fewer cells, hills or octaves)"),
+            format!(
+                "at most {max_term_evaluations} (fewer cells, hills or octaves; or raise the \
+                 limit `synthetic_work`, firepath: `--limit synthetic_work=N`)"
+            ),
         ));
     }
     let w = p.cols as f64 * p.cell_m;

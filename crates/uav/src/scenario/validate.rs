@@ -27,8 +27,8 @@ use crate::config::{AltitudeBand, CostModel, ObjectiveWeights, UavParams, WindFi
 /// Documented size limits, checked before any large allocation. Raise them explicitly (in code,
 /// or with the CLI's `--limit NAME=N`) for unusually large missions. An exceeded limit is a
 /// [`ScenarioError::Limit`] naming the field and the limit's name as the CLI spells it (`uavs`,
-/// `nodes_per_uav`, `threats`, `wind_regions`, `synthetic_cells`, `scenario_bytes`,
-/// `population`; the DEM's are `raster_side` and `raster_cells`).
+/// `nodes_per_uav`, `threats`, `wind_regions`, `synthetic_cells`, `synthetic_work`,
+/// `scenario_bytes`, `population`; the DEM's are `raster_side` and `raster_cells`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct ScenarioLimits {
     /// Largest scenario file, bytes (4 MiB).
@@ -45,6 +45,9 @@ pub struct ScenarioLimits {
     pub max_synthetic_cells: usize,
     /// Largest `optimizer.population` (100 000).
     pub max_population: usize,
+    /// Most term evaluations of a synthetic terrain, rows × cols × (hills + octaves + ridge +
+    /// valley) (`terrain::synthetic::MAX_TERM_EVALUATIONS`, 2²⁸).
+    pub max_synthetic_work: usize,
     /// Limits of the DEM file the scenario names (`terrain::ReadLimits`).
     pub raster: terrain::ReadLimits,
 }
@@ -59,6 +62,7 @@ impl Default for ScenarioLimits {
             max_wind_regions: 10_000,
             max_synthetic_cells: 4096 * 4096,
             max_population: 100_000,
+            max_synthetic_work: terrain::synthetic::MAX_TERM_EVALUATIONS,
             raster: terrain::ReadLimits::default(),
         }
     }
@@ -964,9 +968,11 @@ impl Validator<'_> {
                 ));
             }
         }
-        terrain::synthetic::generate(s).map_err(|source| ScenarioError::Dem {
-            file: self.label.to_string(),
-            error: source,
-        })
+        terrain::synthetic::generate_with_limit(s, self.limits.max_synthetic_work).map_err(
+            |source| ScenarioError::Dem {
+                file: self.label.to_string(),
+                error: source,
+            },
+        )
     }
 }

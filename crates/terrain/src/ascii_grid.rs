@@ -16,6 +16,20 @@ use crate::limits::ReadLimits;
 use crate::open::open_regular_file;
 use crate::write::atomic_write;
 
+/// The header keys of the format (lower case; the file's case does not matter).
+const HEADER_KEYS: [&str; 10] = [
+    "ncols",
+    "nrows",
+    "xllcorner",
+    "xllcenter",
+    "yllcorner",
+    "yllcenter",
+    "cellsize",
+    "dx",
+    "dy",
+    "nodata_value",
+];
+
 /// Reads an Esri ASCII grid.
 pub fn read_ascii_grid(path: &Path, limits: &ReadLimits) -> Result<Dem, DemError> {
     let file = open_regular_file(path)?;
@@ -63,6 +77,19 @@ pub fn read_ascii_grid_from<R: BufRead>(
         if k.starts_with(|c: char| c.is_ascii_digit() || c == '-' || c == '+' || c == '.') {
             break Some(t.to_string());
         }
+        // The key first: a text file that is not a grid at all says so ("unknown header key
+        // \"hello,\"") rather than complaining about the number of words on its first line.
+        let key = k.to_ascii_lowercase();
+        let unknown = || {
+            DemError::format(
+                path,
+                format!("line {line_no}: unknown header key {k:?}"),
+                "ncols, nrows, xllcorner/xllcenter, yllcorner/yllcenter, cellsize (or dx, dy), NODATA_value",
+            )
+        };
+        if !HEADER_KEYS.contains(&key.as_str()) {
+            return Err(unknown());
+        }
         let v = it.next().ok_or_else(|| {
             DemError::format(
                 path,
@@ -99,7 +126,7 @@ pub fn read_ascii_grid_from<R: BufRead>(
                 )
             })
         };
-        match k.to_ascii_lowercase().as_str() {
+        match key.as_str() {
             "ncols" => h.ncols = Some(count("ncols")?),
             "nrows" => h.nrows = Some(count("nrows")?),
             "xllcorner" => h.x = Some((num("xllcorner")?, false)),
@@ -110,13 +137,7 @@ pub fn read_ascii_grid_from<R: BufRead>(
             "dx" => h.dx = Some(num("dx")?),
             "dy" => h.dy = Some(num("dy")?),
             "nodata_value" => h.nodata = Some(num("NODATA_value")?),
-            other => {
-                return Err(DemError::format(
-                    path,
-                    format!("line {line_no}: unknown header key {other:?}"),
-                    "ncols, nrows, xllcorner/xllcenter, yllcorner/yllcenter, cellsize (or dx, dy), NODATA_value",
-                ))
-            }
+            _ => return Err(unknown()),
         }
     };
     let missing = |k: &str| {

@@ -63,10 +63,28 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e:#}");
+            eprintln!("error: {}", one_line(&e));
             ExitCode::from(2)
         }
     }
+}
+
+/// The error and its causes on one line, `outer: inner: …`, leaving out a cause whose text the
+/// line already holds (a library error that prints its source would otherwise appear twice:
+/// "UAV `uav1`: mopso: population size 1 …: mopso: population size 1 …").
+fn one_line(e: &anyhow::Error) -> String {
+    let mut line = String::new();
+    for cause in e.chain() {
+        let text = cause.to_string();
+        if line.contains(&text) {
+            continue;
+        }
+        if !line.is_empty() {
+            line.push_str(": ");
+        }
+        line.push_str(&text);
+    }
+    line
 }
 
 /// The values of every `--limit V` and `--limit=V` in `args`, in order, up to a `--`.
@@ -87,7 +105,44 @@ fn limit_specs(args: impl IntoIterator<Item = std::ffi::OsString>) -> Vec<String
 
 #[cfg(test)]
 mod tests {
-    use super::limit_specs;
+    use super::{limit_specs, one_line};
+
+    #[derive(Debug)]
+    struct Inner;
+    impl std::fmt::Display for Inner {
+        fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+            f.write_str("population size 1 is too small")
+        }
+    }
+    impl std::error::Error for Inner {}
+
+    /// Prints its source in its own message, as some library errors do.
+    #[derive(Debug)]
+    struct Outer(Inner);
+    impl std::fmt::Display for Outer {
+        fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+            write!(f, "mopso: {}", self.0)
+        }
+    }
+    impl std::error::Error for Outer {
+        fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+            Some(&self.0)
+        }
+    }
+
+    #[test]
+    fn a_cause_already_in_the_line_is_not_repeated() {
+        let e = anyhow::Error::new(Outer(Inner)).context("UAV `uav1`");
+        assert_eq!(
+            one_line(&e),
+            "UAV `uav1`: mopso: population size 1 is too small"
+        );
+        let plain = anyhow::Error::new(Inner).context("reading x.csv");
+        assert_eq!(
+            one_line(&plain),
+            "reading x.csv: population size 1 is too small"
+        );
+    }
 
     #[test]
     fn every_limit_occurrence_counts_in_order() {

@@ -243,6 +243,24 @@ impl<'a> Campaign<'a> {
                 "at least one algorithm",
             ));
         }
+        // Two equal names would be two runs writing the same files at once.
+        for (field, names) in [
+            ("--problems", &spec.problems),
+            ("--algorithms", &spec.algorithms),
+        ] {
+            for (i, a) in names.iter().enumerate() {
+                if let Some(b) = names[..i]
+                    .iter()
+                    .find(|b| b.trim().eq_ignore_ascii_case(a.trim()))
+                {
+                    return Err(invalid(
+                        field,
+                        format!("{b} and {a}"),
+                        "each name once (names are case-insensitive)",
+                    ));
+                }
+            }
+        }
         if spec.runs == 0 {
             return Err(invalid("--runs", "0".into(), "at least 1 run"));
         }

@@ -214,3 +214,31 @@ fn oversized_campaigns_are_refused_before_the_run_list_is_built() {
     let c = Campaign::with_limits(wide, dir.path(), 2, Shard::ALL, &factory, raised).unwrap();
     assert_eq!(c.keys().len(), 80_000);
 }
+
+#[test]
+fn a_name_given_twice_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let twice = CampaignSpec {
+        problems: vec!["ZDT1".into(), "UF8".into(), "zdt1".into()],
+        ..spec()
+    };
+    let e = Campaign::new(twice, dir.path(), 2, Shard::ALL, &factory)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("--problems") && e.contains("ZDT1 and zdt1"),
+        "{e}"
+    );
+    assert!(e.contains("each name once"), "{e}");
+    let twice = CampaignSpec {
+        algorithms: vec!["random-a".into(), "random-a".into()],
+        ..spec()
+    };
+    let e = Campaign::new(twice, dir.path(), 2, Shard::ALL, &factory)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("--algorithms") && e.contains("random-a and random-a"),
+        "{e}"
+    );
+}

@@ -27,7 +27,12 @@ cd "$here"
 export RUSTC_BOOTSTRAP=1
 targets=("$@")
 if [[ ${#targets[@]} -eq 0 ]]; then
-    mapfile -t targets < <(cargo fuzz list)
+    # The targets are the files in fuzz_targets/ (`cargo fuzz list` also names the fuzz-seeds
+    # helper binary).
+    targets=()
+    for f in fuzz_targets/*.rs; do
+        targets+=("$(basename "$f" .rs)")
+    done
 fi
 
 # Seeds: copy (never link or move) the project's own test inputs.
@@ -67,8 +72,9 @@ for t in "${targets[@]}"; do
         -timeout=10 -print_final_stats=1 "${dict[@]}" >"$log" 2>&1
     rc=$?
     set -e
-    execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)
-    secs=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)
+    # (|| true: a crash before any statistics must still reach the summary under pipefail.)
+    execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1 || true)
+    secs=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1 || true)
     crashes=$(grep -E '^(==[0-9]+== ?ERROR|SUMMARY: libFuzzer|artifact_prefix|Test unit written to)' "$log" || true)
     if [[ $rc -ne 0 ]]; then
         status=1

@@ -87,7 +87,9 @@ fn dem_paths_that_are_not_regular_files_are_errors() {
         let msg = load_within(with_dem(&p), dir.path().to_path_buf(), 10)
             .expect_err("a non-regular DEM path was accepted");
         assert!(
-            msg.contains("<scenario text>") && msg.contains(&p.display().to_string()),
+            msg.contains("<scenario text>: terrain: ")
+                && msg.contains(&p.display().to_string())
+                && msg.contains("supported: regular files"),
             "{}: {msg}",
             p.display()
         );

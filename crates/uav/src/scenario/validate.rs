@@ -920,7 +920,9 @@ impl Validator<'_> {
     }
 
     fn open_dem(&self, named: &Path, path: &Path, from_env: bool) -> Result<Dem, ScenarioError> {
-        if !path.is_file() {
+        // Only a missing path is "not found": a folder, device or FIFO exists, and the reader
+        // refuses it as not a regular file (without opening it, so a FIFO cannot block).
+        if !path.exists() {
             let file_name = named.file_name().map_or_else(
                 || named.display().to_string(),
                 |n| n.to_string_lossy().into_owned(),

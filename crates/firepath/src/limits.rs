@@ -56,101 +56,110 @@ struct Entry {
     set: fn(&mut Limits, u64),
 }
 
-fn to_usize(v: u64) -> usize {
-    usize::try_from(v).unwrap_or(usize::MAX)
+/// An [`Entry`] for the field `$($field).+` of [`Limits`], stored as `$ty` (`u64` or `usize`;
+/// a `usize` limit above `usize::MAX` saturates).
+macro_rules! limit {
+    ($name:literal, $ty:ident, $($field:ident).+, $what:literal) => {
+        Entry {
+            name: $name,
+            what: $what,
+            get: |l| l.$($field).+ as u64,
+            set: |l, v| l.$($field).+ = $ty::try_from(v).unwrap_or($ty::MAX),
+        }
+    };
 }
 
 const ENTRIES: &[Entry] = &[
-    Entry {
-        name: "raster_cells",
-        what: "cells of a DEM file (rows x columns)",
-        get: |l| l.raster.max_cells,
-        set: |l, v| l.raster.max_cells = v,
-    },
-    Entry {
-        name: "raster_side",
-        what: "rows or columns of a DEM file",
-        get: |l| l.raster.max_side,
-        set: |l, v| l.raster.max_side = v,
-    },
-    Entry {
-        name: "scenario_bytes",
-        what: "size of a scenario file, bytes",
-        get: |l| l.scenario.max_file_bytes,
-        set: |l, v| l.scenario.max_file_bytes = v,
-    },
-    Entry {
-        name: "uavs",
-        what: "[[uav]] entries of a scenario",
-        get: |l| l.scenario.max_uavs as u64,
-        set: |l, v| l.scenario.max_uavs = to_usize(v),
-    },
-    Entry {
-        name: "nodes_per_uav",
-        what: "free path nodes of one UAV",
-        get: |l| l.scenario.max_nodes_per_uav as u64,
-        set: |l, v| l.scenario.max_nodes_per_uav = to_usize(v),
-    },
-    Entry {
-        name: "threats",
-        what: "[[threat]] entries of a scenario",
-        get: |l| l.scenario.max_threats as u64,
-        set: |l, v| l.scenario.max_threats = to_usize(v),
-    },
-    Entry {
-        name: "wind_regions",
-        what: "wind regions of a scenario (rows x columns)",
-        get: |l| l.scenario.max_wind_regions as u64,
-        set: |l, v| l.scenario.max_wind_regions = to_usize(v),
-    },
-    Entry {
-        name: "synthetic_cells",
-        what: "cells of a synthetic terrain (rows x cols)",
-        get: |l| l.scenario.max_synthetic_cells as u64,
-        set: |l, v| l.scenario.max_synthetic_cells = to_usize(v),
-    },
-    Entry {
-        name: "synthetic_work",
-        what: "synthetic terrain work, rows x cols x (hills + octaves + ridge + valley)",
-        get: |l| l.scenario.max_synthetic_work as u64,
-        set: |l, v| l.scenario.max_synthetic_work = to_usize(v),
-    },
-    Entry {
-        name: "population",
-        what: "optimizer population (scenario or --population)",
-        get: |l| l.scenario.max_population as u64,
-        set: |l, v| l.scenario.max_population = to_usize(v),
-    },
-    Entry {
-        name: "csv_bytes",
-        what: "size of a CSV input of evaluate or metrics, bytes",
-        get: |l| l.csv.max_bytes,
-        set: |l, v| l.csv.max_bytes = v,
-    },
-    Entry {
-        name: "variables",
-        what: "decision variables of a benchmark problem (--n-var)",
-        get: |l| l.problems.max_n_var as u64,
-        set: |l, v| l.problems.max_n_var = to_usize(v),
-    },
-    Entry {
-        name: "objectives",
-        what: "objectives of a benchmark problem (DTLZ2:M)",
-        get: |l| l.problems.max_n_obj as u64,
-        set: |l, v| l.problems.max_n_obj = to_usize(v),
-    },
-    Entry {
-        name: "runs",
-        what: "runs per algorithm and problem (bench --runs, plan --runs)",
-        get: |l| l.max_runs as u64,
-        set: |l, v| l.max_runs = to_usize(v),
-    },
-    Entry {
-        name: "threads",
-        what: "threads of plan --threads and bench --jobs",
-        get: |l| l.max_threads as u64,
-        set: |l, v| l.max_threads = to_usize(v),
-    },
+    limit!(
+        "raster_cells",
+        u64,
+        raster.max_cells,
+        "cells of a DEM file (rows x columns)"
+    ),
+    limit!(
+        "raster_side",
+        u64,
+        raster.max_side,
+        "rows or columns of a DEM file"
+    ),
+    limit!(
+        "scenario_bytes",
+        u64,
+        scenario.max_file_bytes,
+        "size of a scenario file, bytes"
+    ),
+    limit!(
+        "uavs",
+        usize,
+        scenario.max_uavs,
+        "[[uav]] entries of a scenario"
+    ),
+    limit!(
+        "nodes_per_uav",
+        usize,
+        scenario.max_nodes_per_uav,
+        "free path nodes of one UAV"
+    ),
+    limit!(
+        "threats",
+        usize,
+        scenario.max_threats,
+        "[[threat]] entries of a scenario"
+    ),
+    limit!(
+        "wind_regions",
+        usize,
+        scenario.max_wind_regions,
+        "wind regions of a scenario (rows x columns)"
+    ),
+    limit!(
+        "synthetic_cells",
+        usize,
+        scenario.max_synthetic_cells,
+        "cells of a synthetic terrain (rows x cols)"
+    ),
+    limit!(
+        "synthetic_work",
+        usize,
+        scenario.max_synthetic_work,
+        "synthetic terrain work, rows x cols x (hills + octaves + ridge + valley)"
+    ),
+    limit!(
+        "population",
+        usize,
+        scenario.max_population,
+        "optimizer population (scenario or --population)"
+    ),
+    limit!(
+        "csv_bytes",
+        u64,
+        csv.max_bytes,
+        "size of a CSV input of evaluate or metrics, bytes"
+    ),
+    limit!(
+        "variables",
+        usize,
+        problems.max_n_var,
+        "decision variables of a benchmark problem (--n-var)"
+    ),
+    limit!(
+        "objectives",
+        usize,
+        problems.max_n_obj,
+        "objectives of a benchmark problem (DTLZ2:M)"
+    ),
+    limit!(
+        "runs",
+        usize,
+        max_runs,
+        "runs per algorithm and problem (bench --runs, plan --runs)"
+    ),
+    limit!(
+        "threads",
+        usize,
+        max_threads,
+        "threads of plan --threads and bench --jobs"
+    ),
 ];
 
 /// Parses a limit value: a positive integer, with optional `_` separators or in exponent form

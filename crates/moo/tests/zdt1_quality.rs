@@ -45,26 +45,12 @@
 use moo::algorithms::mojs::{Mojs, MojsParams};
 use moo::algorithms::pvde_mojs::{BoundaryMode, PvdeMojs, PvdeMojsParams, SelectionCrowding};
 use moo::algorithms::random_search::RandomSearch;
-use moo::{Algorithm, Executor, Problem, Termination};
+
+mod common;
+use common::igd_of;
 
 const BUDGET: usize = 20_000;
 const SEEDS: [u64; 3] = [1, 2, 3];
-
-fn igd_of<A: Algorithm>(problem: &dyn Problem, algorithm: A, seed: u64, budget: usize) -> f64 {
-    let r = Executor::new(problem, algorithm)
-        .seed(seed)
-        .termination(Termination::MaxEvaluations(budget))
-        .run()
-        .unwrap();
-    assert!(r.evaluations <= budget);
-    let reference = problem.reference_front(1000).unwrap();
-    let front: Vec<&[f64]> = r
-        .pareto_set
-        .iter()
-        .map(|s| s.objectives.as_slice())
-        .collect();
-    pareto::indicators::igd(&front, &reference)
-}
 
 #[test]
 fn mojs_untuned_and_tuned_converge_on_zdt1() {

@@ -16,26 +16,12 @@
 
 use moo::algorithms::mopso::{Mopso, MopsoParams};
 use moo::algorithms::nsga2::{Nsga2, Nsga2Params};
-use moo::{Algorithm, Executor, Problem, Termination};
+
+mod common;
+use common::igd_of;
 
 const BUDGET: usize = 20_000;
 const SEEDS: [u64; 3] = [1, 2, 3];
-
-fn igd_of<A: Algorithm>(problem: &dyn Problem, algorithm: A, seed: u64, budget: usize) -> f64 {
-    let r = Executor::new(problem, algorithm)
-        .seed(seed)
-        .termination(Termination::MaxEvaluations(budget))
-        .run()
-        .unwrap();
-    assert!(r.evaluations <= budget);
-    let reference = problem.reference_front(1000).unwrap();
-    let front: Vec<&[f64]> = r
-        .pareto_set
-        .iter()
-        .map(|s| s.objectives.as_slice())
-        .collect();
-    pareto::indicators::igd(&front, &reference)
-}
 
 #[test]
 fn mopso_converges_on_zdt1() {

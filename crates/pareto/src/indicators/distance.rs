@@ -16,6 +16,50 @@
 //! Objective counts 1–6 are compiled with a constant dimension so the inner
 //! loop unrolls.
 
+use crate::error::{IndicatorError, PointSetRole};
+use crate::points::{check_set, flatten};
+
+/// Over which set an indicator averages the nearest distances.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Over {
+    /// Each reference point's distance to the front (IGD, IGD+): an empty reference set is an
+    /// error, an empty front is infinitely far (`+∞` for every point).
+    Reference,
+    /// Each front point's distance to the reference set (GD, GD+): an empty front is an error
+    /// (the mean is undefined), an empty reference set is infinitely far.
+    Front,
+}
+
+/// Validates `front` and `reference` for the indicator `name` (same objective count, finite
+/// values, the averaged set non-empty) and returns the squared nearest distance of each point
+/// of the set `over` to the other set, in that set's order.
+pub(crate) fn checked_nearest_squared<A: AsRef<[f64]>, Z: AsRef<[f64]>>(
+    name: &'static str,
+    front: &[A],
+    reference: &[Z],
+    over: Over,
+    metric: Metric,
+) -> Result<Vec<f64>, IndicatorError> {
+    let mut dim = None;
+    check_set(name, PointSetRole::Front, front, &mut dim)?;
+    check_set(name, PointSetRole::ReferenceSet, reference, &mut dim)?;
+    let (empty, role) = match over {
+        Over::Reference => (reference.is_empty(), PointSetRole::ReferenceSet),
+        Over::Front => (front.is_empty(), PointSetRole::Front),
+    };
+    if empty {
+        return Err(IndicatorError::EmptySet {
+            indicator: name,
+            role,
+        });
+    }
+    let m = dim.unwrap_or_default();
+    Ok(match over {
+        Over::Reference => nearest_squared(reference, &flatten(front, m), m, metric),
+        Over::Front => nearest_squared(front, &flatten(reference, m), m, metric),
+    })
+}
+
 /// Which distance the kernel minimises.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Metric {

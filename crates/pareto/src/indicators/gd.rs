@@ -10,9 +10,8 @@
 //! Both sum sequentially in the order of A. Time `O(|A| · |Z| · M)`, memory
 //! `O(|Z| · M)`.
 
-use crate::error::{IndicatorError, PointSetRole};
-use crate::indicators::distance::{nearest_squared, sum_sqrt, Metric};
-use crate::points::{check_set, flatten};
+use crate::error::IndicatorError;
+use crate::indicators::distance::{checked_nearest_squared, sum_sqrt, Metric, Over};
 
 /// Nearest squared distances of the front rows to the reference set, after
 /// validation; `EmptySet` for an empty front (the mean over A is undefined).
@@ -21,22 +20,7 @@ fn nearest_of_front<A: AsRef<[f64]>, Z: AsRef<[f64]>>(
     front: &[A],
     reference: &[Z],
 ) -> Result<Vec<f64>, IndicatorError> {
-    let mut dim = None;
-    check_set(name, PointSetRole::Front, front, &mut dim)?;
-    check_set(name, PointSetRole::ReferenceSet, reference, &mut dim)?;
-    if front.is_empty() {
-        return Err(IndicatorError::EmptySet {
-            indicator: name,
-            role: PointSetRole::Front,
-        });
-    }
-    let m = dim.unwrap_or_default();
-    Ok(nearest_squared(
-        front,
-        &flatten(reference, m),
-        m,
-        Metric::Euclidean,
-    ))
+    checked_nearest_squared(name, front, reference, Over::Front, Metric::Euclidean)
 }
 
 /// GD (plain mean of nearest distances), or `NaN` when [`try_gd`] fails.

@@ -5,9 +5,8 @@
 //! `d⁺(z, a) = sqrt(Σ_k max(a_k − z_k, 0)²)` (pymoo `GDPlus`). Time
 //! `O(|A| · |Z| · M)`, memory `O(|Z| · M)`.
 
-use crate::error::{IndicatorError, PointSetRole};
-use crate::indicators::distance::{nearest_squared, sum_sqrt, Metric};
-use crate::points::{check_set, flatten};
+use crate::error::IndicatorError;
+use crate::indicators::distance::{checked_nearest_squared, sum_sqrt, Metric, Over};
 
 const NAME: &str = "GD+";
 
@@ -32,16 +31,12 @@ pub fn try_gd_plus<A: AsRef<[f64]>, Z: AsRef<[f64]>>(
     front: &[A],
     reference: &[Z],
 ) -> Result<f64, IndicatorError> {
-    let mut dim = None;
-    check_set(NAME, PointSetRole::Front, front, &mut dim)?;
-    check_set(NAME, PointSetRole::ReferenceSet, reference, &mut dim)?;
-    if front.is_empty() {
-        return Err(IndicatorError::EmptySet {
-            indicator: NAME,
-            role: PointSetRole::Front,
-        });
-    }
-    let m = dim.unwrap_or_default();
-    let d2 = nearest_squared(front, &flatten(reference, m), m, Metric::PlusOuterOverInner);
+    let d2 = checked_nearest_squared(
+        NAME,
+        front,
+        reference,
+        Over::Front,
+        Metric::PlusOuterOverInner,
+    )?;
     Ok(sum_sqrt(&d2) / front.len() as f64)
 }

@@ -6,9 +6,8 @@
 //! Weakly Pareto-compliant, unlike IGD. Time `O(|Z| · |A| · M)`, memory
 //! `O(|A| · M)`.
 
-use crate::error::{IndicatorError, PointSetRole};
-use crate::indicators::distance::{nearest_squared, sum_sqrt, Metric};
-use crate::points::{check_set, flatten};
+use crate::error::IndicatorError;
+use crate::indicators::distance::{checked_nearest_squared, sum_sqrt, Metric, Over};
 
 const NAME: &str = "IGD+";
 
@@ -31,19 +30,12 @@ pub fn try_igd_plus<A: AsRef<[f64]>, Z: AsRef<[f64]>>(
     front: &[A],
     reference: &[Z],
 ) -> Result<f64, IndicatorError> {
-    let mut dim = None;
-    check_set(NAME, PointSetRole::Front, front, &mut dim)?;
-    check_set(NAME, PointSetRole::ReferenceSet, reference, &mut dim)?;
-    if reference.is_empty() {
-        return Err(IndicatorError::EmptySet {
-            indicator: NAME,
-            role: PointSetRole::ReferenceSet,
-        });
-    }
-    if front.is_empty() {
-        return Ok(f64::INFINITY);
-    }
-    let m = dim.unwrap_or_default();
-    let d2 = nearest_squared(reference, &flatten(front, m), m, Metric::PlusInnerOverOuter);
+    let d2 = checked_nearest_squared(
+        NAME,
+        front,
+        reference,
+        Over::Reference,
+        Metric::PlusInnerOverOuter,
+    )?;
     Ok(sum_sqrt(&d2) / reference.len() as f64)
 }

@@ -1,7 +1,7 @@
 //! Regression inputs found with the `scenario` fuzz target (`fuzz/run.sh`) and by hostile DEM
 //! paths: every file in `tests/data/fuzz/` must be refused quickly with a clean error whose
-//! message contains each line of its `.expect` sibling; a DEM path that is a device, a folder
-//! or a FIFO must give an error, never a hang or an unbounded read.
+//! message contains each line of its `.expect` sibling; a scenario or DEM path that is a
+//! device, a folder or a FIFO must give an error, never a hang or an unbounded read.
 
 use std::path::{Path, PathBuf};
 use std::sync::mpsc;
@@ -90,6 +90,38 @@ fn dem_paths_that_are_not_regular_files_are_errors() {
             msg.contains("<scenario text>: terrain: ")
                 && msg.contains(&p.display().to_string())
                 && msg.contains("supported: regular files"),
+            "{}: {msg}",
+            p.display()
+        );
+    }
+}
+
+#[test]
+fn scenario_paths_that_are_not_regular_files_are_errors() {
+    let dir = tempfile::tempdir().unwrap();
+    let fifo = dir.path().join("pipe.toml");
+    let mut paths = vec![PathBuf::from("/dev/zero"), dir.path().to_path_buf()];
+    if std::process::Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .is_ok_and(|s| s.success())
+    {
+        paths.push(fifo);
+    }
+    for p in paths {
+        // /dev/zero was read until memory ran out; opening a FIFO blocked.
+        let (tx, rx) = mpsc::channel();
+        let q = p.clone();
+        std::thread::spawn(move || {
+            let r = Scenario::load_with(&q, &LoadOptions::default()).map(|_| ());
+            let _ = tx.send(r.map_err(|e| e.to_string()));
+        });
+        let msg = match rx.recv_timeout(Duration::from_secs(10)) {
+            Ok(r) => r.expect_err("a non-regular scenario path was accepted"),
+            Err(e) => panic!("{}: loading did not finish: {e:?}", p.display()),
+        };
+        assert!(
+            msg.contains(&p.display().to_string()) && msg.contains("not a regular file"),
             "{}: {msg}",
             p.display()
         );

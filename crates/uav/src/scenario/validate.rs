@@ -105,16 +105,36 @@ pub(crate) fn load_file(path: &Path, options: &LoadOptions) -> Result<Scenario, 
     };
     let meta = std::fs::metadata(path).map_err(io)?;
     let label = path.display().to_string();
-    if meta.len() > options.limits.max_file_bytes {
-        return Err(ScenarioError::Limit {
-            file: label,
-            field: "file size".into(),
-            value: format!("{} bytes", meta.len()),
-            limit: format!("{} bytes", options.limits.max_file_bytes),
-            limit_name: "scenario_bytes",
-        });
+    // A device reports length 0 and never ends (/dev/zero), a FIFO blocks in open: only regular
+    // files are read, and never more than the limit even if the file grows meanwhile.
+    if !meta.is_file() {
+        return Err(io(std::io::Error::new(
+            std::io::ErrorKind::InvalidInput,
+            "not a regular file (a folder, device or FIFO); expected a scenario TOML file",
+        )));
     }
-    let text = std::fs::read_to_string(path).map_err(io)?;
+    let too_large = |len: u64| ScenarioError::Limit {
+        file: label.clone(),
+        field: "file size".into(),
+        value: format!("{len} bytes"),
+        limit: format!("{} bytes", options.limits.max_file_bytes),
+        limit_name: "scenario_bytes",
+    };
+    if meta.len() > options.limits.max_file_bytes {
+        return Err(too_large(meta.len()));
+    }
+    let mut text = String::new();
+    {
+        use std::io::Read as _;
+        std::fs::File::open(path)
+            .map_err(io)?
+            .take(options.limits.max_file_bytes.saturating_add(1))
+            .read_to_string(&mut text)
+            .map_err(io)?;
+    }
+    if text.len() as u64 > options.limits.max_file_bytes {
+        return Err(too_large(text.len() as u64));
+    }
     let base = path
         .parent()
         .map(Path::to_path_buf)

@@ -129,7 +129,9 @@ pub fn read_matrix(path: &Path, width: Option<&Width>) -> Result<Matrix, CsvErro
 
 /// [`read_matrix`] under explicit limits. The size is checked before reading
 /// and again while reading, so a file that grows, or a device such as
-/// `/dev/zero` that reports no size, cannot make it read without bound.
+/// `/dev/zero` that reports no size, cannot make it read without bound. Pipes
+/// are read on purpose (`--input /dev/stdin`): opening a FIFO waits for its
+/// writer, as any Unix reader does.
 pub fn read_matrix_with(
     path: &Path,
     width: Option<&Width>,
@@ -361,6 +363,36 @@ mod tests {
             .to_string();
         assert!(
             e.contains("/dev/zero: file is larger than the limit"),
+            "{e}"
+        );
+    }
+
+    /// Pipes are accepted on purpose (`--input /dev/stdin`), and read under the same limit.
+    #[cfg(unix)]
+    #[test]
+    fn a_pipe_is_read_and_bounded_like_a_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let fifo = dir.path().join("pipe");
+        let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+        assert!(made.is_ok_and(|s| s.success()), "mkfifo failed");
+        let writer = |text: String| {
+            let fifo = fifo.clone();
+            // The write fails with a broken pipe once the reader stops at its limit.
+            std::thread::spawn(move || {
+                let _ = std::fs::write(fifo, text);
+            })
+        };
+        let w = writer("1,2\n3,4\n".into());
+        let m = read_matrix_with(&fifo, None, &CsvLimits::default()).unwrap();
+        w.join().unwrap();
+        assert_eq!(m.rows, vec![vec![1.0, 2.0], vec![3.0, 4.0]]);
+        let w = writer("1,2\n".repeat(100_000));
+        let e = read_matrix_with(&fifo, None, &CsvLimits { max_bytes: 1000 })
+            .unwrap_err()
+            .to_string();
+        w.join().unwrap();
+        assert!(
+            e.contains("pipe: file is larger than the limit of 1000 bytes"),
             "{e}"
         );
     }

@@ -17,6 +17,11 @@
 //! Cells covered only by the union of several disks stay unblocked, which is what makes the
 //! check conservative. The disk radius is the threat's `R` alone (without the vehicle's
 //! diameter), which keeps it valid for both cost models.
+//!
+//! Most maps need no grid at all: disks that neither overlap one another nor reach the map's
+//! edge cannot separate anything (the rectangle minus disjoint interior disks is connected), so
+//! [`ThreatMap::new`] checks that first (a sweep over the disks sorted by x). The blocked grid,
+//! when needed, is built once per scenario and flooded once per UAV.
 
 use std::collections::VecDeque;
 
@@ -49,7 +54,8 @@ pub enum Reachability {
     NotChecked,
 }
 
-/// Whether the disks separate `start` from `goal` inside the rectangle `[min, max]`.
+/// Whether the disks separate `start` from `goal` inside the rectangle `[min, max]`: one
+/// [`ThreatMap`] query.
 ///
 /// ```
 /// use terrain::LocalPoint;
@@ -71,82 +77,177 @@ pub fn separating_threats(
     goal: LocalPoint,
     disks: &[Disk],
 ) -> Reachability {
-    let (w, h) = (max.x_m - min.x_m, max.y_m - min.y_m);
-    if disks.is_empty() || !(w > 0.0 && h > 0.0) || !(w.is_finite() && h.is_finite()) {
-        return Reachability::NoBarrierFound;
-    }
-    let cell = w.max(h) / MAX_SIDE as f64;
-    let nx = ((w / cell).ceil() as usize).clamp(1, MAX_SIDE);
-    let ny = ((h / cell).ceil() as usize).clamp(1, MAX_SIDE);
-    let (cw, ch) = (w / nx as f64, h / ny as f64);
-    let col_of = |x: f64| (((x - min.x_m) / cw).floor().max(0.0) as usize).min(nx - 1);
-    let row_of = |y: f64| (((y - min.y_m) / ch).floor().max(0.0) as usize).min(ny - 1);
+    ThreatMap::new(min, max, disks).separating(start, goal)
+}
 
-    let boxes: Vec<(usize, usize, usize, usize)> = disks
-        .iter()
-        .map(|d| {
-            let r = d.radius_m.max(0.0);
-            (
-                col_of(d.centre.x_m - r),
-                col_of(d.centre.x_m + r),
-                row_of(d.centre.y_m - r),
-                row_of(d.centre.y_m + r),
-            )
-        })
-        .collect();
-    let work: usize = boxes
-        .iter()
-        .map(|&(c0, c1, r0, r1)| (c1 - c0 + 1).saturating_mul(r1 - r0 + 1))
-        .fold(0usize, usize::saturating_add);
-    if work > MAX_WORK_CELLS {
-        return Reachability::NotChecked;
-    }
+/// The threat disks of one map, prepared for many start/goal queries.
+#[derive(Debug, Clone)]
+pub struct ThreatMap {
+    kind: MapKind,
+}
 
-    // blocked_by[cell] = 1 + index of a disk containing the whole cell, 0 if none.
-    let mut blocked_by = vec![0u32; nx * ny];
-    for (k, (d, &(c0, c1, r0, r1))) in disks.iter().zip(&boxes).enumerate() {
-        let r2 = d.radius_m * d.radius_m;
-        let inside = |x: f64, y: f64| {
-            let (dx, dy) = (x - d.centre.x_m, y - d.centre.y_m);
-            dx * dx + dy * dy < r2
-        };
-        for row in r0..=r1 {
-            let (y0, y1) = (min.y_m + row as f64 * ch, min.y_m + (row + 1) as f64 * ch);
-            for col in c0..=c1 {
-                let (x0, x1) = (min.x_m + col as f64 * cw, min.x_m + (col + 1) as f64 * cw);
-                let cell_index = row * nx + col;
-                if blocked_by[cell_index] == 0
-                    && inside(x0, y0)
-                    && inside(x1, y0)
-                    && inside(x0, y1)
-                    && inside(x1, y1)
-                {
-                    blocked_by[cell_index] = k as u32 + 1;
-                }
+#[derive(Debug, Clone)]
+enum MapKind {
+    /// Provably no barrier anywhere.
+    Open,
+    /// Too much work to build the grid.
+    Unchecked,
+    /// The blocked-cell grid.
+    Grid(Grid),
+}
+
+#[derive(Debug, Clone)]
+struct Grid {
+    min: LocalPoint,
+    nx: usize,
+    ny: usize,
+    cw: f64,
+    ch: f64,
+    /// `1 + index` of a disk containing the whole cell, 0 if none.
+    blocked_by: Vec<u32>,
+}
+
+impl Grid {
+    fn cell_of(&self, p: LocalPoint) -> usize {
+        let col = (((p.x_m - self.min.x_m) / self.cw).floor().max(0.0) as usize).min(self.nx - 1);
+        let row = (((p.y_m - self.min.y_m) / self.ch).floor().max(0.0) as usize).min(self.ny - 1);
+        row * self.nx + col
+    }
+}
+
+/// True when some disk overlaps another or reaches the rectangle's edge: only then can the
+/// disks separate two points of the rectangle.
+fn may_separate(min: LocalPoint, max: LocalPoint, disks: &[Disk]) -> bool {
+    let touches_edge = |d: &Disk| {
+        d.centre.x_m - d.radius_m <= min.x_m
+            || d.centre.x_m + d.radius_m >= max.x_m
+            || d.centre.y_m - d.radius_m <= min.y_m
+            || d.centre.y_m + d.radius_m >= max.y_m
+    };
+    if disks.iter().any(touches_edge) {
+        return true;
+    }
+    let mut by_x: Vec<&Disk> = disks.iter().collect();
+    by_x.sort_by(|a, b| a.centre.x_m.total_cmp(&b.centre.x_m));
+    let r_max = disks.iter().map(|d| d.radius_m).fold(0.0, f64::max);
+    for (i, a) in by_x.iter().enumerate() {
+        for b in &by_x[i + 1..] {
+            if b.centre.x_m - a.centre.x_m > a.radius_m + r_max {
+                break;
+            }
+            let (dx, dy) = (b.centre.x_m - a.centre.x_m, b.centre.y_m - a.centre.y_m);
+            let r = a.radius_m + b.radius_m;
+            if dx * dx + dy * dy <= r * r {
+                return true;
             }
         }
     }
+    false
+}
 
-    let start_cell = row_of(start.y_m) * nx + col_of(start.x_m);
-    let goal_cell = row_of(goal.y_m) * nx + col_of(goal.x_m);
-    if blocked_by[start_cell] != 0 || blocked_by[goal_cell] != 0 {
-        // Only possible for a point on a disk's boundary; the loader refuses points inside.
-        return Reachability::NoBarrierFound;
+impl ThreatMap {
+    /// Prepares the disks inside the rectangle `[min, max]`.
+    pub fn new(min: LocalPoint, max: LocalPoint, disks: &[Disk]) -> Self {
+        let (w, h) = (max.x_m - min.x_m, max.y_m - min.y_m);
+        let degenerate = !(w > 0.0 && h > 0.0 && w.is_finite() && h.is_finite());
+        if disks.is_empty() || degenerate || !may_separate(min, max, disks) {
+            return Self {
+                kind: MapKind::Open,
+            };
+        }
+        let cell = w.max(h) / MAX_SIDE as f64;
+        let nx = ((w / cell).ceil() as usize).clamp(1, MAX_SIDE);
+        let ny = ((h / cell).ceil() as usize).clamp(1, MAX_SIDE);
+        let mut grid = Grid {
+            min,
+            nx,
+            ny,
+            cw: w / nx as f64,
+            ch: h / ny as f64,
+            blocked_by: Vec::new(),
+        };
+        let col_of = |x: f64| (((x - min.x_m) / grid.cw).floor().max(0.0) as usize).min(nx - 1);
+        let row_of = |y: f64| (((y - min.y_m) / grid.ch).floor().max(0.0) as usize).min(ny - 1);
+        let boxes: Vec<(usize, usize, usize, usize)> = disks
+            .iter()
+            .map(|d| {
+                let r = d.radius_m.max(0.0);
+                (
+                    col_of(d.centre.x_m - r),
+                    col_of(d.centre.x_m + r),
+                    row_of(d.centre.y_m - r),
+                    row_of(d.centre.y_m + r),
+                )
+            })
+            .collect();
+        let work: usize = boxes
+            .iter()
+            .map(|&(c0, c1, r0, r1)| (c1 - c0 + 1).saturating_mul(r1 - r0 + 1))
+            .fold(0usize, usize::saturating_add);
+        if work > MAX_WORK_CELLS {
+            return Self {
+                kind: MapKind::Unchecked,
+            };
+        }
+        let (cw, ch) = (grid.cw, grid.ch);
+        let mut blocked_by = vec![0u32; nx * ny];
+        for (k, (d, &(c0, c1, r0, r1))) in disks.iter().zip(&boxes).enumerate() {
+            let r2 = d.radius_m * d.radius_m;
+            let inside = |x: f64, y: f64| {
+                let (dx, dy) = (x - d.centre.x_m, y - d.centre.y_m);
+                dx * dx + dy * dy < r2
+            };
+            for row in r0..=r1 {
+                let (y0, y1) = (min.y_m + row as f64 * ch, min.y_m + (row + 1) as f64 * ch);
+                for col in c0..=c1 {
+                    let (x0, x1) = (min.x_m + col as f64 * cw, min.x_m + (col + 1) as f64 * cw);
+                    let cell_index = row * nx + col;
+                    if blocked_by[cell_index] == 0
+                        && inside(x0, y0)
+                        && inside(x1, y0)
+                        && inside(x0, y1)
+                        && inside(x1, y1)
+                    {
+                        blocked_by[cell_index] = k as u32 + 1;
+                    }
+                }
+            }
+        }
+        grid.blocked_by = blocked_by;
+        Self {
+            kind: MapKind::Grid(grid),
+        }
     }
-    let Some(from_start) = region_border(&blocked_by, nx, ny, start_cell, goal_cell) else {
-        return Reachability::NoBarrierFound;
-    };
-    // Name the threats around the smaller side: the ring around a walled-in goal, not every
-    // threat the start's side touches.
-    let from_goal = region_border(&blocked_by, nx, ny, goal_cell, start_cell).unwrap_or_default();
-    let mut around = if !from_goal.is_empty() && from_goal.len() < from_start.len() {
-        from_goal
-    } else {
-        from_start
-    };
-    around.sort_unstable();
-    around.dedup();
-    Reachability::Separated(around)
+
+    /// Whether the disks separate `start` from `goal`.
+    pub fn separating(&self, start: LocalPoint, goal: LocalPoint) -> Reachability {
+        let g = match &self.kind {
+            MapKind::Open => return Reachability::NoBarrierFound,
+            MapKind::Unchecked => return Reachability::NotChecked,
+            MapKind::Grid(g) => g,
+        };
+        let (start_cell, goal_cell) = (g.cell_of(start), g.cell_of(goal));
+        if g.blocked_by[start_cell] != 0 || g.blocked_by[goal_cell] != 0 {
+            // Only possible for a point on a disk's boundary; the loader refuses points inside.
+            return Reachability::NoBarrierFound;
+        }
+        let Some(from_start) = region_border(&g.blocked_by, g.nx, g.ny, start_cell, goal_cell)
+        else {
+            return Reachability::NoBarrierFound;
+        };
+        // Name the threats around the smaller side: the ring around a walled-in goal, not
+        // every threat the start's side touches.
+        let from_goal =
+            region_border(&g.blocked_by, g.nx, g.ny, goal_cell, start_cell).unwrap_or_default();
+        let mut around = if !from_goal.is_empty() && from_goal.len() < from_start.len() {
+            from_goal
+        } else {
+            from_start
+        };
+        around.sort_unstable();
+        around.dedup();
+        Reachability::Separated(around)
+    }
 }
 
 /// Flood fill over unblocked 4-neighbours from `from`: `None` when it reaches `to`, else the
@@ -266,6 +367,36 @@ mod tests {
         );
         assert_eq!(
             separating_threats(MIN, MIN, MIN, MIN, &[disk(0.0, 0.0, 1.0)]),
+            Reachability::NoBarrierFound
+        );
+    }
+
+    #[test]
+    fn disjoint_interior_disks_need_no_grid_and_one_map_serves_every_uav() {
+        let apart = [disk(300.0, 300.0, 100.0), disk(700.0, 700.0, 100.0)];
+        assert!(!may_separate(MIN, MAX, &apart));
+        let map = ThreatMap::new(MIN, MAX, &apart);
+        assert!(matches!(map.kind, MapKind::Open));
+        assert_eq!(
+            map.separating(p(1.0, 1.0), p(999.0, 999.0)),
+            Reachability::NoBarrierFound
+        );
+        // Overlapping, or touching the edge, needs the grid.
+        assert!(may_separate(
+            MIN,
+            MAX,
+            &[disk(300.0, 300.0, 100.0), disk(450.0, 300.0, 60.0)]
+        ));
+        assert!(may_separate(MIN, MAX, &[disk(50.0, 500.0, 60.0)]));
+        // A corner cut off by one disk touching two edges.
+        let corner = [disk(100.0, 100.0, 130.0)];
+        let map = ThreatMap::new(MIN, MAX, &corner);
+        assert_eq!(
+            map.separating(p(2.0, 2.0), p(900.0, 900.0)),
+            Reachability::Separated(vec![0])
+        );
+        assert_eq!(
+            map.separating(p(300.0, 300.0), p(900.0, 900.0)),
             Reachability::NoBarrierFound
         );
     }

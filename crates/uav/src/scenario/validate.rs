@@ -23,6 +23,7 @@ use super::{
     ScenarioThreat, TerrainSource, UavSpec, DEM_ENV_VAR, KNOWN_ALGORITHMS,
 };
 use crate::config::{AltitudeBand, CostModel, ObjectiveWeights, UavParams, WindField, WindVector};
+use crate::reachability::{Disk, Reachability, ThreatMap};
 
 /// Documented size limits, checked before any large allocation. Raise them explicitly (in code,
 /// or with the CLI's `--limit NAME=N`) for unusually large missions. An exceeded limit is a
@@ -208,9 +209,10 @@ pub(crate) fn from_text(
         .map(|(i, t)| v.threat(i, t, &dem))
         .collect::<Result<Vec<_>, _>>()?;
     let wind = v.wind(&file)?;
+    let threat_map = threat_map(&dem, &threats);
     let mut uavs = Vec::with_capacity(file.uavs.len());
     for (i, u) in file.uavs.iter().enumerate() {
-        uavs.push(v.uav(i, u, &dem, &threats, &vehicle, &band)?);
+        uavs.push(v.uav(i, u, &dem, &threats, &threat_map, &vehicle)?);
     }
     let name = file.name.clone().unwrap_or_else(|| match &origin {
         ScenarioOrigin::Bundled(n) => (*n).to_string(),
@@ -269,6 +271,25 @@ struct Validator<'a> {
     label: &'a str,
     raster: bool,
     limits: &'a ScenarioLimits,
+}
+
+/// The scenario's threats as disks on the map's pixel-centre extent (where path nodes are
+/// clamped, spec §2), prepared once for every UAV's reachability check.
+fn threat_map(dem: &Dem, threats: &[ScenarioThreat]) -> ThreatMap {
+    let (cw, ch) = (dem.cell_width_m(), dem.cell_height_m());
+    let min = LocalPoint::new(0.5 * cw, 0.5 * ch);
+    let max = LocalPoint::new(
+        (dem.cols() as f64 - 0.5) * cw,
+        (dem.rows() as f64 - 0.5) * ch,
+    );
+    let disks: Vec<Disk> = threats
+        .iter()
+        .map(|t| Disk {
+            centre: t.centre,
+            radius_m: t.radius_m,
+        })
+        .collect();
+    ThreatMap::new(min, max, &disks)
 }
 
 /// A value as the messages show it: plain decimals for everyday magnitudes, exponent form
@@ -780,24 +801,10 @@ impl Validator<'_> {
         start: &ScenarioPoint,
         goal: &ScenarioPoint,
         goal_in_file: (f64, f64),
-        dem: &Dem,
+        map: &ThreatMap,
         threats: &[ScenarioThreat],
     ) -> Result<(), ScenarioError> {
-        use crate::reachability::{separating_threats, Disk, Reachability};
-        let (cw, ch) = (dem.cell_width_m(), dem.cell_height_m());
-        let min = LocalPoint::new(0.5 * cw, 0.5 * ch);
-        let max = LocalPoint::new(
-            (dem.cols() as f64 - 0.5) * cw,
-            (dem.rows() as f64 - 0.5) * ch,
-        );
-        let disks: Vec<Disk> = threats
-            .iter()
-            .map(|t| Disk {
-                centre: t.centre,
-                radius_m: t.radius_m,
-            })
-            .collect();
-        match separating_threats(min, max, start.local, goal.local, &disks) {
+        match map.separating(start.local, goal.local) {
             Reachability::Separated(around) => {
                 let names: Vec<&str> = around.iter().map(|&k| threats[k].name.as_str()).collect();
                 Err(self.err(
@@ -824,8 +831,8 @@ impl Validator<'_> {
         u: &UavEntry,
         dem: &Dem,
         threats: &[ScenarioThreat],
+        threat_map: &ThreatMap,
         vehicle: &UavParams,
-        _band: &AltitudeBand,
     ) -> Result<UavSpec, ScenarioError> {
         let f = format!("uav[{}]", i + 1);
         let n_nodes = u.nodes.unwrap_or(12);
@@ -860,7 +867,7 @@ impl Validator<'_> {
                 "a goal different from the start",
             ));
         }
-        self.reachable(&f, &start, &goal, (u.goal.x, u.goal.y), dem, threats)?;
+        self.reachable(&f, &start, &goal, (u.goal.x, u.goal.y), threat_map, threats)?;
         Ok(UavSpec {
             id: u.id.clone(),
             start,

@@ -8,7 +8,7 @@ use std::path::Path;
 use serde_json::Value;
 
 mod common;
-use common::{firepath, p, write_rows, Run};
+use common::{assert_error, firepath, p, write_rows};
 
 fn parse_rows(text: &str) -> Vec<Vec<f64>> {
     text.lines()
@@ -30,20 +30,6 @@ fn matrix(v: &Value) -> Vec<Vec<f64>> {
 
 fn read_json(path: &Path) -> Value {
     serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
-}
-
-/// Asserts one clean error: exit code 2, a single `error: …` line holding
-/// every fragment, and no panic.
-fn assert_error(run: &Run, fragments: &[&str]) {
-    assert_eq!(run.code, 2, "stderr: {}", run.stderr);
-    assert!(run.stdout.is_empty(), "stdout: {}", run.stdout);
-    assert!(!run.stderr.contains("panicked"), "{}", run.stderr);
-    let lines: Vec<&str> = run.stderr.lines().collect();
-    assert_eq!(lines.len(), 1, "one error line expected: {}", run.stderr);
-    assert!(lines[0].starts_with("error: "), "{}", lines[0]);
-    for f in fragments {
-        assert!(lines[0].contains(f), "`{f}` missing from: {}", lines[0]);
-    }
 }
 
 #[test]

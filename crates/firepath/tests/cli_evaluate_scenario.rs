@@ -6,19 +6,7 @@
 use serde_json::Value;
 
 mod common;
-use common::{firepath_with_env, p, write_rows, Run};
-
-fn assert_error(run: &Run, fragments: &[&str]) {
-    assert_eq!(run.code, 2, "stderr: {}", run.stderr);
-    assert!(run.stdout.is_empty(), "stdout: {}", run.stdout);
-    assert!(!run.stderr.contains("panicked"), "{}", run.stderr);
-    let lines: Vec<&str> = run.stderr.lines().collect();
-    assert_eq!(lines.len(), 1, "one error line expected: {}", run.stderr);
-    assert!(lines[0].starts_with("error: "), "{}", lines[0]);
-    for f in fragments {
-        assert!(lines[0].contains(f), "`{f}` missing from: {}", lines[0]);
-    }
-}
+use common::{assert_error, firepath_with_env, p, write_rows};
 
 fn num(v: &Value) -> f64 {
     match v {

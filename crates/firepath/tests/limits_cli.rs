@@ -7,19 +7,7 @@ mod common;
 
 use std::path::Path;
 
-use common::{firepath_in, ok, Run};
-
-/// Asserts exit code 2, nothing on stdout, and one `error:` line holding every fragment.
-fn refused(run: Run, fragments: &[&str]) {
-    assert_eq!(run.code, 2, "stderr: {}", run.stderr);
-    assert!(run.stdout.is_empty(), "stdout: {}", run.stdout);
-    let lines: Vec<&str> = run.stderr.lines().collect();
-    assert_eq!(lines.len(), 1, "one line expected: {}", run.stderr);
-    assert!(lines[0].starts_with("error: "), "{}", lines[0]);
-    for f in fragments {
-        assert!(lines[0].contains(f), "`{f}` missing from {}", lines[0]);
-    }
-}
+use common::{assert_error, firepath_in, ok};
 
 fn write(dir: &Path, name: &str, text: &str) -> String {
     std::fs::write(dir.join(name), text).unwrap();
@@ -161,7 +149,7 @@ fn oversized_flags_are_refused_at_once_naming_flag_and_limit() {
     ];
     for (args, fragments) in cases {
         let run = firepath_in(d, &args);
-        refused(run, &fragments);
+        assert_error(&run, &fragments);
         assert!(
             !d.join("camp").exists() && !d.join("plan").exists(),
             "{args:?}"
@@ -176,7 +164,7 @@ fn a_raised_limit_accepts_what_the_default_refuses_and_a_lowered_one_refuses() {
     // DTLZ2 with 150 objectives has 159 variables.
     let x = write(d, "x.csv", &format!("{}\n", vec!["0.5"; 159].join(",")));
     let args = ["evaluate", "--problem", "DTLZ2:150", "--input", &x];
-    refused(firepath_in(d, &args), &["n_obj = 150", "limit of 100"]);
+    assert_error(&firepath_in(d, &args), &["n_obj = 150", "limit of 100"]);
     // Before or after the subcommand, and repeated: the last value wins.
     let mut raised = vec!["--limit", "objectives=120", "--limit", "objectives=2e2"];
     raised.extend(args);
@@ -186,16 +174,16 @@ fn a_raised_limit_accepts_what_the_default_refuses_and_a_lowered_one_refuses() {
     // A lowered CSV limit refuses the input file, naming it.
     let mut lowered = raised.clone();
     lowered.extend(["--limit", "csv_bytes=100"]);
-    refused(
-        firepath_in(d, &lowered),
+    assert_error(
+        &firepath_in(d, &lowered),
         &[
             "x.csv: file is larger than the limit of 100 bytes",
             "`--limit csv_bytes=N`",
         ],
     );
     // A lowered scenario limit reaches the bundled scenario's loader (it has two UAVs).
-    refused(
-        firepath_in(d, &["--limit", "uavs=1", "plan", "--out", "p"]),
+    assert_error(
+        &firepath_in(d, &["--limit", "uavs=1", "plan", "--out", "p"]),
         &[
             "bundled scenario \"default\"",
             "limit of 1",
@@ -204,8 +192,8 @@ fn a_raised_limit_accepts_what_the_default_refuses_and_a_lowered_one_refuses() {
     );
     assert!(!d.join("p").exists());
     // The synthetic terrain's work bound is a limit too (the default map needs 480,000).
-    refused(
-        firepath_in(d, &["--limit", "synthetic_work=1000", "plan", "--out", "p"]),
+    assert_error(
+        &firepath_in(d, &["--limit", "synthetic_work=1000", "plan", "--out", "p"]),
         &[
             "synthetic terrain work",
             "200 x 200 x (5 + 5 + 1 + 1) = 480000",
@@ -225,12 +213,12 @@ fn dem_info_reads_under_the_raster_limits() {
     }
     let dem = write(d, "g.asc", &grid);
     ok(firepath_in(d, &["dem", "info", &dem]));
-    refused(
-        firepath_in(d, &["dem", "info", &dem, "--limit", "raster_cells=11"]),
+    assert_error(
+        &firepath_in(d, &["dem", "info", &dem, "--limit", "raster_cells=11"]),
         &["g.asc", "4 columns x 3 rows", "`--limit raster_cells=N`"],
     );
-    refused(
-        firepath_in(d, &["--limit", "raster_side=3", "dem", "info", &dem]),
+    assert_error(
+        &firepath_in(d, &["--limit", "raster_side=3", "dem", "info", &dem]),
         &["g.asc", "at most 3 per side"],
     );
 }

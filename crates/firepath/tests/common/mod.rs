@@ -65,6 +65,20 @@ pub fn ok(run: Run) -> Run {
     run
 }
 
+/// Asserts one clean error: exit code 2, nothing on stdout, no panic, and a single
+/// `error: …` line holding every fragment.
+pub fn assert_error(run: &Run, fragments: &[&str]) {
+    assert_eq!(run.code, 2, "stderr: {}", run.stderr);
+    assert!(run.stdout.is_empty(), "stdout: {}", run.stdout);
+    assert!(!run.stderr.contains("panicked"), "{}", run.stderr);
+    let lines: Vec<&str> = run.stderr.lines().collect();
+    assert_eq!(lines.len(), 1, "one error line expected: {}", run.stderr);
+    assert!(lines[0].starts_with("error: "), "{}", lines[0]);
+    for f in fragments {
+        assert!(lines[0].contains(f), "`{f}` missing from: {}", lines[0]);
+    }
+}
+
 /// A path as `&str` for an argument list.
 pub fn p(path: &Path) -> &str {
     path.to_str().unwrap()

@@ -207,9 +207,10 @@ impl<'a, A: Algorithm> Executor<'a, A> {
             evaluations += evaluated.len();
             self.algorithm.tell(&ctx, evaluated);
         }
-        history.push(self.record(0, evaluations, start.elapsed()));
         {
+            // One copy of the Pareto set per iteration serves the history and the observers.
             let pareto = self.algorithm.pareto_set();
+            history.push(self.record(0, evaluations, start.elapsed(), &pareto));
             let progress = Progress {
                 algorithm: self.algorithm.name(),
                 problem: problem.name(),
@@ -245,8 +246,8 @@ impl<'a, A: Algorithm> Executor<'a, A> {
             evaluations += evaluated.len();
             self.algorithm.tell(&ctx, evaluated);
             let after = self.algorithm.iteration();
-            history.push(self.record(after, evaluations, start.elapsed()));
             let pareto = self.algorithm.pareto_set();
+            history.push(self.record(after, evaluations, start.elapsed(), &pareto));
             let elapsed = start.elapsed();
             let budget = Budget {
                 iteration: after,
@@ -288,13 +289,18 @@ impl<'a, A: Algorithm> Executor<'a, A> {
         Ok(result)
     }
 
-    fn record(&self, iteration: usize, evaluations: usize, elapsed: Duration) -> IterationRecord {
-        let pareto = self.algorithm.pareto_set();
+    fn record(
+        &self,
+        iteration: usize,
+        evaluations: usize,
+        elapsed: Duration,
+        pareto: &[Solution],
+    ) -> IterationRecord {
         IterationRecord {
             iteration,
             evaluations,
             pareto_set_size: pareto.len(),
-            ideal_point: ideal_point(&pareto, self.problem.n_obj()),
+            ideal_point: ideal_point(pareto, self.problem.n_obj()),
             elapsed_s: elapsed.as_secs_f64(),
         }
     }

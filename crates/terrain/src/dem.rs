@@ -23,6 +23,9 @@ pub struct Dem {
     heights: Vec<f32>,
     nodata: Option<f32>,
     georef: Option<GeoReference>,
+    /// Row-major index of the first NoData cell, found once here: every path problem on the
+    /// DEM asks for it, and on a 1 M-cell raster the scan was 3 % of a fleet plan.
+    first_nodata: Option<usize>,
 }
 
 /// The rectangle covered by the DEM in the model frame (`min` is always the origin).
@@ -115,6 +118,9 @@ impl Dem {
                 "finite sizes",
             ));
         }
+        let first_nodata = heights
+            .iter()
+            .position(|&v| !v.is_finite() || nodata == Some(v));
         Ok(Self {
             rows,
             cols,
@@ -123,6 +129,7 @@ impl Dem {
             heights,
             nodata,
             georef: None,
+            first_nodata,
         })
     }
 
@@ -196,6 +203,12 @@ impl Dem {
             (cell.col as f64 + 0.5) * self.cell_width_m,
             (self.rows as f64 - cell.row as f64 - 0.5) * self.cell_height_m,
         )
+    }
+
+    /// The first NoData cell in row-major order (row 0 north), if any.
+    pub fn first_nodata_cell(&self) -> Option<RasterCell> {
+        self.first_nodata
+            .map(|i| RasterCell::new(i / self.cols, i % self.cols))
     }
 
     /// True when the stored value is NoData (the declared value, or non-finite).
@@ -463,6 +476,19 @@ mod tests {
         let s = dem.stats();
         assert_eq!((s.nodata_count, s.valid_count), (1, 8));
         assert_eq!((s.min_m, s.max_m, s.mean_m), (1.0, 1.0, 1.0));
+        assert_eq!(dem.first_nodata_cell(), Some(RasterCell::new(1, 1)));
+    }
+
+    #[test]
+    fn the_first_nodata_cell_counts_declared_and_non_finite_values() {
+        let h = vec![1.0, 2.0, -9999.0, f32::NAN, 5.0, 6.0];
+        let declared = Dem::new(2, 3, 1.0, 1.0, h.clone(), Some(-9999.0)).unwrap();
+        assert_eq!(declared.first_nodata_cell(), Some(RasterCell::new(0, 2)));
+        // Without a declared value only the NaN (row 1, column 0) is NoData.
+        let undeclared = Dem::new(2, 3, 1.0, 1.0, h, None).unwrap();
+        assert_eq!(undeclared.first_nodata_cell(), Some(RasterCell::new(1, 0)));
+        let full = Dem::new(1, 2, 1.0, 1.0, vec![1.0, 2.0], Some(0.0)).unwrap();
+        assert_eq!(full.first_nodata_cell(), None);
     }
 
     #[test]

@@ -476,8 +476,7 @@ impl PathConfig {
             }
         }
         // The path may need the ground height anywhere on the map: no voids allowed.
-        if let Some(i) = dem.heights().iter().position(|&v| dem.is_nodata_value(v)) {
-            let cell = terrain::RasterCell::new(i / dem.cols(), i % dem.cols());
+        if let Some(cell) = dem.first_nodata_cell() {
             let c = dem.cell_centre(cell);
             return Err(E::TerrainNoData {
                 row: cell.row,

@@ -163,7 +163,7 @@ pub fn sample_bilinear_fast(dem: &Dem, p: LocalPoint) -> Result<f64, DemError> {
 /// without a libm call on baseline x86-64. `tests::clean_bilinear_matches_dem` compares it
 /// with the DEM's own sampler.
 #[inline]
-fn bilinear_clean(dem: &Dem, x_m: f64, y_m: f64) -> Option<f64> {
+pub(crate) fn bilinear_clean(dem: &Dem, x_m: f64, y_m: f64) -> Option<f64> {
     if !(x_m.is_finite() && y_m.is_finite()) {
         return None;
     }
@@ -278,6 +278,22 @@ impl MaxPyramid {
         Self { rows, cols, levels }
     }
 
+    /// An error unless the pyramid was built for a DEM of `dem`'s size.
+    pub(crate) fn check_dem(&self, dem: &Dem) -> Result<(), DemError> {
+        if (dem.rows(), dem.cols()) == (self.rows, self.cols) {
+            return Ok(());
+        }
+        Err(DemError::invalid(
+            "max-height pyramid",
+            format!("built for {} x {} cells", self.cols, self.rows),
+            format!(
+                "a pyramid of this DEM ({} x {} cells)",
+                dem.cols(),
+                dem.rows()
+            ),
+        ))
+    }
+
     /// Number of levels (block sides 4, 8, …, up to one block covering the DEM).
     pub fn levels(&self) -> usize {
         self.levels.len()
@@ -319,17 +335,7 @@ impl MaxPyramid {
         b: Point3,
         required_m: f64,
     ) -> Result<SegmentClearance, DemError> {
-        if (dem.rows(), dem.cols()) != (self.rows, self.cols) {
-            return Err(DemError::invalid(
-                "max-height pyramid",
-                format!("built for {} x {} cells", self.cols, self.rows),
-                format!(
-                    "a pyramid of this DEM ({} x {} cells)",
-                    dem.cols(),
-                    dem.rows()
-                ),
-            ));
-        }
+        self.check_dem(dem)?;
         check_inputs(a, b, required_m)?;
         let n = intervals(dem, a, b);
         let mut st = Walk {

@@ -8,13 +8,15 @@
 //! - georeferencing ([`GeoReference`], [`Dem::to_wgs84`]) with our own transverse Mercator
 //!   ([`tm`]);
 //! - seeded synthetic terrain ([`synthetic`]);
-//! - terrain clearance along 3-D segments, naive and with a max-height pyramid ([`clearance`]);
+//! - terrain clearance along 3-D segments, naive and with a max-height pyramid ([`clearance`]),
+//!   and the exact lowest clearance of a segment over the bilinear surface ([`exact_clearance`]);
 //! - [`DemError`]: every failure, naming the file, what was wrong and what was expected.
 //!
 //! Frames are types: [`RasterCell`] (row 0 = north edge) and [`LocalPoint`] (model frame).
 
 pub mod ascii_grid;
 pub mod clearance;
+pub mod exact_clearance;
 mod dem;
 mod error;
 mod frames;

@@ -5,7 +5,7 @@
 //! # Frames
 //! The horizontal coordinates of [`PlanPoint`], [`Threat`] and [`TimedPoint`] are in the
 //! **problem frame** chosen by [`PathConfig::cost_model`]:
-//! - [`CostModel::Firepath`]: the **model frame** (`uav-model.md` §1) — metres, x east, y north,
+//! - [`CostModel::Firepath`] and [`CostModel::Paper`]: the **model frame** (`uav-model.md` §1) — metres, x east, y north,
 //!   origin at the DEM's south-west corner (the frame of [`terrain::LocalPoint`]). A scenario
 //!   written with `coordinates = "raster"` is converted on load:
 //!   `x_m = (col − 0.5)·cell_w`, `y_m = (rows − row + 0.5)·cell_h` (see [`PlanPoint::from_raster`]),
@@ -24,20 +24,54 @@ use terrain::Dem;
 /// Which cost model a problem evaluates (spec `uav-model.md`, introduction).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum CostModel {
-    /// The paper's five objectives F1–F5 with hard constraint groups, in real metres (§3–§4).
+    /// Revision 2 (§3a): five objectives and hard constraint groups **of the flown path**, in
+    /// real metres, invariant to how the path's nodes are spaced along it.
     #[default]
     Firepath,
+    /// The paper's five objectives as literally written, summed over nodes and segments (§3–§4;
+    /// revision 1 of the firepath model), kept frozen to reproduce the paper's runs.
+    Paper,
     /// SPSO's `MyCost.m` reproduced bit for bit (§5): raster frame, nearest sampling, J1–J4.
     SpsoParity,
 }
 
 impl CostModel {
-    /// The scenario-file spelling: `"firepath"` or `"spso-parity"`.
+    /// Every model, in the order error messages list them.
+    pub const ALL: [CostModel; 3] = [CostModel::Firepath, CostModel::Paper, CostModel::SpsoParity];
+
+    /// The scenario-file spelling: `"firepath"`, `"paper"` or `"spso-parity"`.
     pub fn as_str(self) -> &'static str {
         match self {
             CostModel::Firepath => "firepath",
+            CostModel::Paper => "paper",
             CostModel::SpsoParity => "spso-parity",
         }
+    }
+
+    /// The model's revision: 2 for `firepath` (§3a), 1 for the frozen `paper` and
+    /// `spso-parity` models.
+    pub fn revision(self) -> u32 {
+        match self {
+            CostModel::Firepath => 2,
+            CostModel::Paper | CostModel::SpsoParity => 1,
+        }
+    }
+
+    /// `"firepath revision 2"` and the like, for reports.
+    pub fn label(self) -> String {
+        format!("{} revision {}", self.as_str(), self.revision())
+    }
+
+    /// The model of a scenario-file spelling (case-insensitive).
+    pub fn parse(name: &str) -> Option<Self> {
+        Self::ALL
+            .into_iter()
+            .find(|m| m.as_str().eq_ignore_ascii_case(name.trim()))
+    }
+
+    /// True for SPSO's raster frame (one unit per cell); the other models use metres.
+    pub fn is_raster_frame(self) -> bool {
+        self == CostModel::SpsoParity
     }
 }
 

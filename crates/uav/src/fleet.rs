@@ -116,7 +116,7 @@ pub fn algorithm_for(scenario: &Scenario) -> Result<Box<dyn Algorithm>, MooError
         "pvde-mojs" => Box::new(pvde_mojs::PvdeMojs::new(pvde_mojs::PvdeMojsParams {
             population_size: n,
             weights: match scenario.cost_model {
-                CostModel::Firepath => Some(scenario.weights.b.to_vec()),
+                CostModel::Firepath | CostModel::Paper => Some(scenario.weights.b.to_vec()),
                 CostModel::SpsoParity => Some(crate::spso_parity::WEIGHTS.to_vec()),
             },
             ..pvde_mojs::PvdeMojsParams::default()
@@ -402,7 +402,7 @@ pub fn choose_by_rule(
             .map(|&i| set[i].objectives.as_slice())
             .collect();
         let weights: Vec<f64> = match problem.cost_model() {
-            CostModel::Firepath => problem.config().weights.b.to_vec(),
+            CostModel::Firepath | CostModel::Paper => problem.config().weights.b.to_vec(),
             CostModel::SpsoParity => crate::spso_parity::WEIGHTS.to_vec(),
         };
         rule.choose(&points, &weights).map(|k| feasible[k])

@@ -4,7 +4,9 @@
 //! - [`config`]: [`PathConfig`] and its parts — what a scenario is converted into (§1–§7);
 //! - [`encoding`]: the spherical-vector encoding, its bounds, decoding with repair (§2);
 //! - [`threat`], [`wind`]: threat cylinders (§3 F2) and wind regions (§3 F5);
-//! - [`objectives`]: F1–F5 of the firepath model and raw constraint amounts (§3–§4);
+//! - [`flown_path`]: F1–F5 and the constraint amounts of the firepath model revision 2, of the
+//!   flown path (§3a);
+//! - [`objectives`]: F1–F5 and raw constraint amounts of the paper model (§3–§4, revision 1);
 //! - [`constraints`]: the named constraint groups and their breakdown (§4);
 //! - [`separation`]: exact closest approach of timed polylines (§6);
 //! - [`spso_parity`]: SPSO's `MyCost.m` reproduced bit for bit (§5);
@@ -31,6 +33,7 @@ pub mod constraints;
 pub mod encoding;
 mod error;
 pub mod fleet;
+pub mod flown_path;
 pub mod objectives;
 pub mod problem;
 pub mod reachability;

@@ -1,5 +1,5 @@
-//! The firepath model's objectives F1–F5 and the raw amounts of its constraint groups
-//! (spec `uav-model.md` §3–§4; paper §2.1–§2.3: F1 length Eq. (1), F2 threat Eq. (2), F3
+//! The **paper model**'s objectives F1–F5 and the raw amounts of its constraint groups
+//! (`cost_model = "paper"`, revision 1 of the firepath model, frozen: spec `uav-model.md` §3–§4; paper §2.1–§2.3: F1 length Eq. (1), F2 threat Eq. (2), F3
 //! altitude and F4 smoothness of §2.2 (the paper's text cites them as Eqs. (8) and (4)), F5 wind
 //! heading deviation Eq. (9); the constraints are the `s.t.` part of the paper's §2.4).
 //!

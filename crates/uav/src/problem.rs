@@ -12,6 +12,7 @@ use crate::constraints::{
     firepath_groups, normalize, parity_groups, ConstraintBreakdown, GroupAmount,
 };
 use crate::encoding::{AzimuthCentre, ClampBox, SphericalEncoding};
+use crate::flown_path::{FlownModel, FlownScratch};
 use crate::objectives::{ClearanceMethod, FirepathModel, FirepathScratch, SegmentData};
 use crate::separation::closest_approach;
 use crate::spso_parity::{ParityModel, ParityScratch, SpsoTerms};
@@ -46,6 +47,7 @@ const MAX_GROUPS: usize = 6;
 #[derive(Debug, Default)]
 struct Scratch {
     nodes: Vec<PlanPoint>,
+    flown: FlownScratch,
     fire: FirepathScratch,
     parity: ParityScratch,
     timed: Vec<TimedPoint>,
@@ -230,13 +232,26 @@ impl PathProblem {
         );
         let dz = config.goal.agl_m - config.start.agl_m;
         let unit = |v: f64| if v > 0.0 { v } else { 1.0 };
-        let scales = [
-            unit((dx * dx + dy * dy + dz * dz).sqrt()),
-            unit(config.uav.safety_distance_m * (n + 1.0)),
-            unit(n * (config.band.h_max_m - config.band.h_min_m) / 2.0),
-            PI * n,
-            PI * (n + 1.0),
-        ];
+        let direct = unit((dx * dx + dy * dy + dz * dz).sqrt());
+        let half_band = (config.band.h_max_m - config.band.h_min_m) / 2.0;
+        let scales = match config.cost_model {
+            // Spec §3a "Scales": per path, not per node.
+            CostModel::Firepath => [
+                direct,
+                unit(config.uav.safety_distance_m * config.threats.len().max(1) as f64),
+                unit(half_band),
+                PI,
+                PI,
+            ],
+            // Spec §7 (revision 1).
+            CostModel::Paper | CostModel::SpsoParity => [
+                direct,
+                unit(config.uav.safety_distance_m * (n + 1.0)),
+                unit(n * half_band),
+                PI * n,
+                PI * (n + 1.0),
+            ],
+        };
         let (pyramid, dem_max_m) = terrain_aux(&terrain, !parity);
         Ok(Self {
             config,
@@ -279,7 +294,7 @@ impl PathProblem {
     /// Objective names (units in the names), one per objective.
     pub fn objective_names(&self) -> &'static [&'static str] {
         match self.config.cost_model {
-            CostModel::Firepath => &FIREPATH_OBJECTIVES,
+            CostModel::Firepath | CostModel::Paper => &FIREPATH_OBJECTIVES,
             CostModel::SpsoParity => &PARITY_OBJECTIVES,
         }
     }
@@ -299,7 +314,7 @@ impl PathProblem {
     /// `5·J1 + J2_fin + 10·J3 + J4` for parity).
     pub fn scalar_cost(&self, objectives: &[f64]) -> f64 {
         match self.config.cost_model {
-            CostModel::Firepath => objectives
+            CostModel::Firepath | CostModel::Paper => objectives
                 .iter()
                 .zip(self.scales)
                 .zip(self.config.weights.b)
@@ -333,13 +348,46 @@ impl PathProblem {
         clearance: ClearanceMethod,
         want_timed: bool,
     ) -> Core {
-        let n = self.config.n_nodes;
-        s.nodes.resize(n, self.config.start);
-        self.encoding.decode_into(x, &mut s.nodes);
+        let mut nodes = std::mem::take(&mut s.nodes);
+        nodes.resize(self.config.n_nodes, self.config.start);
+        self.encoding.decode_into(x, &mut nodes);
+        let c = self.core_nodes(&nodes, s, clearance, want_timed);
+        s.nodes = nodes;
+        c
+    }
+
+    /// The evaluation core on given free nodes (any number of them): the cost model's
+    /// objectives and amounts, the own timed polyline (for separation and reports).
+    fn core_nodes(
+        &self,
+        nodes: &[PlanPoint],
+        s: &mut Scratch,
+        clearance: ClearanceMethod,
+        want_timed: bool,
+    ) -> Core {
         let (start, goal) = (self.config.start, self.config.goal);
         let mut c = Core::default();
         let pts: &[[f64; 3]] = match self.config.cost_model {
             CostModel::Firepath => {
+                let model = FlownModel {
+                    dem: &self.dem,
+                    pyramid: self.pyramid.as_deref(),
+                    clearance,
+                    threats: &self.threats,
+                    wind: &self.wind,
+                    uav: &self.config.uav,
+                    band_mid_m: self.config.band.mid_m(),
+                    turn_a1: self.config.weights.turn_a1,
+                    climb_a2: self.config.weights.climb_a2,
+                };
+                let t = model.evaluate(start, nodes, goal, self.dem_max_m, &mut s.flown);
+                c.objectives = t.f;
+                c.raw[..5].copy_from_slice(&t.raw);
+                c.amounts[..5].copy_from_slice(&t.amounts);
+                c.scalar_cost = self.scalar_cost(&t.f);
+                &s.flown.flown
+            }
+            CostModel::Paper => {
                 let model = FirepathModel {
                     dem: &self.dem,
                     pyramid: self.pyramid.as_deref(),
@@ -351,7 +399,7 @@ impl PathProblem {
                     turn_a1: self.config.weights.turn_a1,
                     climb_a2: self.config.weights.climb_a2,
                 };
-                let t = model.evaluate(start, &s.nodes, goal, self.dem_max_m, &mut s.fire);
+                let t = model.evaluate(start, nodes, goal, self.dem_max_m, &mut s.fire);
                 let u = &self.config.uav;
                 c.objectives = t.f;
                 c.raw[..5].copy_from_slice(&[
@@ -378,7 +426,7 @@ impl PathProblem {
                     threats: &self.threats,
                     band_mid_m: self.config.band.mid_m(),
                 };
-                let t = model.evaluate(start, &s.nodes, goal, &mut s.parity);
+                let t = model.evaluate(start, nodes, goal, &mut s.parity);
                 c.objectives[..4].copy_from_slice(&[t.j1, t.j2_fin, t.j3, t.j4]);
                 c.raw[0] = t.violation;
                 c.amounts[0] = t.violation;
@@ -387,24 +435,12 @@ impl PathProblem {
                 &s.parity.pts
             }
         };
-        // Own timed polyline: for separation, `timed_path` and reports only.
+        // Own timed polyline (the flown path under revision 2): for separation,
+        // `timed_path` and reports only.
         s.timed.clear();
         let with_sep = !self.config.earlier_paths.is_empty();
         if with_sep || want_timed {
-            let mut t_s = 0.0;
-            for (k, p) in pts.iter().enumerate() {
-                if k > 0 {
-                    let q = pts[k - 1];
-                    let (dx, dy, dz) = (p[0] - q[0], p[1] - q[1], p[2] - q[2]);
-                    t_s += (dx * dx + dy * dy + dz * dz).sqrt() / self.config.uav.airspeed_mps;
-                }
-                s.timed.push(TimedPoint {
-                    x: p[0],
-                    y: p[1],
-                    z_abs_m: p[2],
-                    t_s,
-                });
-            }
+            timed_points(pts, self.config.uav.airspeed_mps, &mut s.timed);
         }
         if with_sep {
             let sep = self.config.separation_m;
@@ -417,7 +453,7 @@ impl PathProblem {
             let g = self.constraint_names.len() - 1;
             c.raw[g] = deficit;
             c.amounts[g] = match self.config.cost_model {
-                CostModel::Firepath => normalize(deficit, sep),
+                CostModel::Firepath | CostModel::Paper => normalize(deficit, sep),
                 CostModel::SpsoParity => deficit,
             };
         }
@@ -425,10 +461,41 @@ impl PathProblem {
     }
 
     /// Everything about one decision vector, for reports and the CLI (allocates; not for the
-    /// optimizer's hot loop). Uses the exact naive clearance so `min_clearance_m` is exact.
+    /// optimizer's hot loop). Uses the exact clearance (no pyramid) so `min_clearance_m` is the
+    /// exact minimum.
     pub fn evaluate_detailed(&self, x: &[f64]) -> PathEvaluation {
+        self.detailed(&self.decode(x))
+    }
+
+    /// Everything about a waypoint path given as its free nodes (any number of them, problem
+    /// frame, AGL) between the problem's start and goal, **without** decoding or repair: the
+    /// polyline is evaluated as given (spec §3a: the waypoint-path interface). Errors name the
+    /// node whose coordinates are not finite or lie off the map.
+    pub fn evaluate_polyline(&self, free_nodes: &[PlanPoint]) -> Result<PathEvaluation, ModelError> {
+        let b = self.encoding.clamp_box();
+        for (i, p) in free_nodes.iter().enumerate() {
+            for (what, v) in [("x", p.x), ("y", p.y), ("agl_m", p.agl_m)] {
+                if !v.is_finite() {
+                    return Err(ModelError::field(format!("node[{}].{what}", i + 1), v, "a finite number"));
+                }
+            }
+            if !(b.x_min..=b.x_max).contains(&p.x) || !(b.y_min..=b.y_max).contains(&p.y) {
+                return Err(ModelError::field(
+                    format!("node[{}]", i + 1),
+                    format!("({}, {})", p.x, p.y),
+                    format!(
+                        "inside the map's pixel-centre extent x [{}, {}], y [{}, {}]",
+                        b.x_min, b.x_max, b.y_min, b.y_max
+                    ),
+                ));
+            }
+        }
+        Ok(self.detailed(free_nodes))
+    }
+
+    fn detailed(&self, nodes: &[PlanPoint]) -> PathEvaluation {
         let mut s = Scratch::default();
-        let c = self.core(x, &mut s, ClearanceMethod::Naive, true);
+        let c = self.core_nodes(nodes, &mut s, ClearanceMethod::Naive, true);
         let n_obj = self.n_obj();
         let k = self.constraint_names.len();
         let breakdown = ConstraintBreakdown {
@@ -440,8 +507,14 @@ impl PathProblem {
                 })
                 .collect(),
         };
-        let ground: Vec<f64> = match self.config.cost_model {
-            CostModel::Firepath => s.fire.ground.clone(),
+        let all = || {
+            std::iter::once(&self.config.start)
+                .chain(nodes)
+                .chain(std::iter::once(&self.config.goal))
+        };
+        let (ground, abs): (Vec<f64>, Vec<[f64; 3]>) = match self.config.cost_model {
+            CostModel::Firepath => (s.flown.ground.clone(), s.flown.pts.clone()),
+            CostModel::Paper => (s.fire.ground.clone(), s.fire.pts.clone()),
             CostModel::SpsoParity => {
                 let m = ParityModel {
                     heights: self.dem.heights(),
@@ -449,17 +522,17 @@ impl PathProblem {
                     threats: &self.threats,
                     band_mid_m: 0.0,
                 };
-                std::iter::once(&self.config.start)
-                    .chain(&s.nodes)
-                    .chain(std::iter::once(&self.config.goal))
-                    .map(|p| f64::from(m.height(p.x, p.y)))
-                    .collect()
+                (
+                    all().map(|p| f64::from(m.height(p.x, p.y))).collect(),
+                    s.parity.pts.clone(),
+                )
             }
         };
-        let points: Vec<PathNode> = std::iter::once(&self.config.start)
-            .chain(&s.nodes)
-            .chain(std::iter::once(&self.config.goal))
-            .zip(&s.timed)
+        // Arrival times of every decoded point along the path (duplicates share a time).
+        let mut every = Vec::new();
+        timed_points(&abs, self.config.uav.airspeed_mps, &mut every);
+        let points: Vec<PathNode> = all()
+            .zip(&every)
             .zip(&ground)
             .map(|((p, t), &g)| PathNode {
                 x: p.x,
@@ -470,8 +543,13 @@ impl PathProblem {
                 t_s: t.t_s,
             })
             .collect();
+        let flown: Vec<PathNode> = match self.config.cost_model {
+            CostModel::Firepath => s.flown.kept.iter().map(|&i| points[i]).collect(),
+            CostModel::Paper | CostModel::SpsoParity => points.clone(),
+        };
         let segments: Vec<SegmentData> = match self.config.cost_model {
-            CostModel::Firepath => s.fire.seg.clone(),
+            CostModel::Firepath => s.flown.seg.clone(),
+            CostModel::Paper => s.fire.seg.clone(),
             CostModel::SpsoParity => points
                 .windows(2)
                 .map(|w| {
@@ -513,12 +591,14 @@ impl PathProblem {
             violation: breakdown.violation(),
             breakdown,
             turn_angles_rad: match self.config.cost_model {
-                CostModel::Firepath => s.fire.turn.clone(),
+                CostModel::Firepath => s.flown.turn.clone(),
+                CostModel::Paper => s.fire.turn.clone(),
                 CostModel::SpsoParity => Vec::new(),
             },
             last_segment_length: segments.last().map_or(0.0, |sg| sg.length_m),
             min_clearance_m,
             points,
+            flown,
             segments,
             separations,
             spso: c.spso,
@@ -540,13 +620,32 @@ impl PathProblem {
     }
 }
 
+/// Timed points of a polyline with absolute altitudes flown from t = 0 at `airspeed_mps`.
+fn timed_points(pts: &[[f64; 3]], airspeed_mps: f64, out: &mut Vec<TimedPoint>) {
+    out.clear();
+    let mut t_s = 0.0;
+    for (k, p) in pts.iter().enumerate() {
+        if k > 0 {
+            let q = pts[k - 1];
+            let (dx, dy, dz) = (p[0] - q[0], p[1] - q[1], p[2] - q[2]);
+            t_s += (dx * dx + dy * dy + dz * dz).sqrt() / airspeed_mps;
+        }
+        out.push(TimedPoint {
+            x: p[0],
+            y: p[1],
+            z_abs_m: p[2],
+            t_s,
+        });
+    }
+}
+
 impl Problem for PathProblem {
     fn name(&self) -> &str {
         &self.config.name
     }
     fn n_obj(&self) -> usize {
         match self.config.cost_model {
-            CostModel::Firepath => 5,
+            CostModel::Firepath | CostModel::Paper => 5,
             CostModel::SpsoParity => 4,
         }
     }
@@ -604,16 +703,22 @@ pub struct PathEvaluation {
     pub breakdown: ConstraintBreakdown,
     /// Total violation L (0 = feasible).
     pub violation: f64,
-    /// Start, the n free nodes and the goal.
+    /// Start, the n free nodes and the goal, as decoded (n + 2 points).
     pub points: Vec<PathNode>,
-    /// The n + 1 segments (firepath: full data; parity: geometry only).
+    /// The flown path: `points` with consecutive points closer than 1 mm merged (spec §3a;
+    /// what mission files list). The paper and parity models keep every point.
+    pub flown: Vec<PathNode>,
+    /// The segments between consecutive `flown` points (firepath and paper: full data;
+    /// parity: geometry only).
     pub segments: Vec<SegmentData>,
-    /// Turning angle θ at each free node (rad; firepath only).
+    /// Turning angle θ at each counted joint (rad): revision 2's joints of the flown path
+    /// (vertical runs skipped), the paper model's n free nodes; empty for parity.
     pub turn_angles_rad: Vec<f64>,
-    /// Length of the free last segment node n → goal (m; frame units in parity).
+    /// Length of the last segment, into the goal (m; frame units in parity).
     pub last_segment_length: f64,
-    /// Lowest AGL along the whole path (m): sampled terrain clearance in firepath, the nodes'
-    /// AGL in parity (SPSO checks only the nodes).
+    /// Lowest AGL along the whole path (m): the exact minimum over the bilinear ground in
+    /// revision 2, the sampled terrain clearance in the paper model, the nodes' AGL in parity
+    /// (SPSO checks only the nodes).
     pub min_clearance_m: f64,
     /// Closest approach to each earlier UAV.
     pub separations: Vec<SeparationReport>,

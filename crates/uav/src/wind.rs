@@ -54,6 +54,77 @@ impl WindMap {
     }
 }
 
+impl WindMap {
+    /// The region holding a point under revision 2's rule (spec §3a F5): a point on a grid line
+    /// belongs to the region east or north of it; off the map, the nearest region.
+    #[inline]
+    fn region_east_north(&self, x_m: f64, y_m: f64) -> WindVector {
+        let (rows, cols) = (self.field.rows, self.field.cols);
+        let col = ((x_m / self.width_m * cols as f64).max(0.0) as usize).min(cols - 1);
+        // Rows count from the north: ⌈v⌉ − 1 puts a point on a line into the northern region.
+        let v = (self.height_m - y_m) / self.height_m * rows as f64;
+        let row = if v <= 0.0 {
+            0
+        } else {
+            (v.ceil() as usize).saturating_sub(1).min(rows - 1)
+        };
+        self.field.vectors[row * cols + col]
+    }
+
+    /// Splits the horizontal segment `(ax, ay) → (bx, by)` at the region boundaries and calls
+    /// `piece(horizontal_length_m, wind)` for each piece in order (spec §3a F5: each piece
+    /// uses the wind of the region it lies in). A zero-length segment gives no piece.
+    pub fn for_each_piece(
+        &self,
+        a: [f64; 2],
+        b: [f64; 2],
+        cuts: &mut Vec<f64>,
+        mut piece: impl FnMut(f64, WindVector),
+    ) {
+        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+        let len = (dx * dx + dy * dy).sqrt();
+        if len == 0.0 {
+            return;
+        }
+        let (rows, cols) = (self.field.rows, self.field.cols);
+        cuts.clear();
+        cuts.push(0.0);
+        if dx != 0.0 {
+            let cw = self.width_m / cols as f64;
+            for k in 1..cols {
+                let t = (k as f64 * cw - a[0]) / dx;
+                if t > 0.0 && t < 1.0 {
+                    cuts.push(t);
+                }
+            }
+        }
+        if dy != 0.0 {
+            let ch = self.height_m / rows as f64;
+            for r in 1..rows {
+                let t = (self.height_m - r as f64 * ch - a[1]) / dy;
+                if t > 0.0 && t < 1.0 {
+                    cuts.push(t);
+                }
+            }
+        }
+        if cuts.len() > 2 {
+            cuts.sort_unstable_by(f64::total_cmp);
+        }
+        cuts.push(1.0);
+        for w in cuts.windows(2) {
+            let (t0, t1) = (w[0], w[1]);
+            if t1 <= t0 {
+                continue;
+            }
+            let tm = 0.5 * (t0 + t1);
+            piece(
+                len * (t1 - t0),
+                self.region_east_north(a[0] + dx * tm, a[1] + dy * tm),
+            );
+        }
+    }
+}
+
 /// Wraps an angle into `(−π, π]`.
 #[inline]
 pub fn wrap_pi(a: f64) -> f64 {
@@ -133,6 +204,46 @@ mod tests {
         assert_eq!(m.at(-0.4, 49.9).east_mps, 1.0); // just west of the map, north row
         assert_eq!(m.at(50.0, 25.0).east_mps, 4.0); // region edges belong to the east/south
         assert_eq!(m.at(f64::NAN, f64::NAN).east_mps, 1.0); // as ⌊NaN⌋.max(0) did
+    }
+
+    #[test]
+    fn pieces_split_at_region_lines() {
+        let v = |e: f64| WindVector {
+            east_mps: e,
+            north_mps: 0.0,
+        };
+        let field = WindField {
+            rows: 2,
+            cols: 2,
+            vectors: vec![v(1.0), v(2.0), v(3.0), v(4.0)],
+        };
+        let m = WindMap::new(field, 100.0, 50.0);
+        let mut cuts = Vec::new();
+        let mut got = Vec::new();
+        // South-west to north-east through the centre: two pieces, SW then NE.
+        m.for_each_piece([0.0, 0.0], [100.0, 50.0], &mut cuts, |l, w| {
+            got.push((l, w.east_mps))
+        });
+        let half = (50f64 * 50.0 + 25.0 * 25.0).sqrt();
+        assert_eq!(got.len(), 2);
+        assert!((got[0].0 - half).abs() < 1e-9 && got[0].1 == 3.0);
+        assert!((got[1].0 - half).abs() < 1e-9 && got[1].1 == 2.0);
+        // Along the horizontal grid line y = 25: the northern regions; along x = 50: the east.
+        got.clear();
+        m.for_each_piece([10.0, 25.0], [90.0, 25.0], &mut cuts, |l, w| {
+            got.push((l, w.east_mps))
+        });
+        assert_eq!(got, vec![(40.0, 1.0), (40.0, 2.0)]);
+        got.clear();
+        m.for_each_piece([50.0, 5.0], [50.0, 45.0], &mut cuts, |l, w| {
+            got.push((l, w.east_mps))
+        });
+        assert_eq!(got, vec![(20.0, 4.0), (20.0, 2.0)]);
+        got.clear();
+        m.for_each_piece([5.0, 5.0], [5.0, 5.0], &mut cuts, |l, w| {
+            got.push((l, w.east_mps))
+        });
+        assert!(got.is_empty());
     }
 
     #[test]

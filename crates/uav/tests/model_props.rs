@@ -426,10 +426,17 @@ fn out_of_bounds_and_non_finite_decision_values_are_repaired() {
     }
 }
 
-/// The scalar wrapper's objective is spec §7's `Σ b_k F̂_k` with the fixed scales, and it keeps
-/// the inner problem's constraint groups.
+/// The scalar wrapper's objective is `Σ b_k F̂_k` with the fixed scales — spec §7's for the
+/// paper model, §3a's (per path, not per node) for revision 2 — and it keeps the inner
+/// problem's constraint groups.
 #[test]
 fn scalar_cost_uses_the_fixed_scales_of_spec_section_7() {
+    for model in [uav::CostModel::Paper, uav::CostModel::Firepath] {
+        scalar_cost_scales(model);
+    }
+}
+
+fn scalar_cost_scales(model: uav::CostModel) {
     let dem = rough(80, 80, 10.0);
     let (start, goal) = (
         PlanPoint::new(40.0, 60.0, 120.0),
@@ -437,6 +444,7 @@ fn scalar_cost_uses_the_fixed_scales_of_spec_section_7() {
     );
     let n = 6;
     let cfg = PathConfig {
+        cost_model: model,
         n_nodes: n,
         threats: vec![Threat {
             x: 400.0,
@@ -463,11 +471,18 @@ fn scalar_cost_uses_the_fixed_scales_of_spec_section_7() {
         let f = &e.objectives;
         let d3 = (660.0f64 * 660.0 + 590.0 * 590.0 + 60.0 * 60.0).sqrt();
         let nf = n as f64;
-        let want = 0.25 * f[0] / d3
-            + 0.25 * f[1] / (10.0 * (nf + 1.0))
-            + 0.15 * f[2] / (nf * 50.0)
-            + 0.15 * f[3] / (std::f64::consts::PI * nf)
-            + 0.20 * f[4] / (std::f64::consts::PI * (nf + 1.0));
+        let pi = std::f64::consts::PI;
+        let want = if model == uav::CostModel::Paper {
+            0.25 * f[0] / d3
+                + 0.25 * f[1] / (10.0 * (nf + 1.0))
+                + 0.15 * f[2] / (nf * 50.0)
+                + 0.15 * f[3] / (pi * nf)
+                + 0.20 * f[4] / (pi * (nf + 1.0))
+        } else {
+            // One threat: S · 1; half band 50 m; π for F4 and F5.
+            0.25 * f[0] / d3 + 0.25 * f[1] / 10.0 + 0.15 * f[2] / 50.0 + 0.15 * f[3] / pi
+                + 0.20 * f[4] / pi
+        };
         let mut se = Evaluation::for_problem(&s);
         s.evaluate(&x, &mut se);
         assert!(
@@ -479,8 +494,14 @@ fn scalar_cost_uses_the_fixed_scales_of_spec_section_7() {
         let d = p.evaluate_detailed(&x);
         assert!(rel_close(d.scalar_cost, want, 1e-12));
         assert_eq!(d.points.len(), n + 2);
-        assert_eq!(d.segments.len(), n + 1);
-        assert_eq!(d.last_segment_length, d.segments[n].length_m);
+        assert_eq!(d.segments.len(), d.flown.len() - 1);
+        if model == uav::CostModel::Paper {
+            assert_eq!(d.flown.len(), n + 2);
+        }
+        assert_eq!(
+            d.last_segment_length,
+            d.segments[d.segments.len() - 1].length_m
+        );
         // Absolute altitude = AGL + ground, and the time runs at airspeed along the 3-D length.
         for w in d.points.windows(2) {
             assert!((w[1].z_abs_m - w[1].agl_m - w[1].ground_m).abs() < 1e-9);

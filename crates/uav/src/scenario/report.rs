@@ -102,8 +102,10 @@ pub struct RowReport {
     pub row: usize,
     /// The UAV evaluated.
     pub uav: String,
-    /// `firepath` or `spso-parity`.
+    /// `firepath`, `paper` or `spso-parity`.
     pub cost_model: &'static str,
+    /// The cost model's revision (2 for `firepath`, spec §3a).
+    pub cost_model_revision: u32,
     /// Frame of `nodes`: `"model"` (metres, x east, y north) or `"raster"` (SPSO's 1-based
     /// column/row).
     pub frame: &'static str,
@@ -123,8 +125,10 @@ pub struct RowReport {
     pub last_segment_length: f64,
     /// Lowest height above ground along the path, metres.
     pub min_clearance_m: f64,
-    /// Start, the n free nodes, the goal.
+    /// Start, the n free nodes, the goal: every decoded node (n + 2).
     pub nodes: Vec<NodeReport>,
+    /// The flown path (spec §3a): `nodes` with consecutive nodes closer than 1 mm merged.
+    pub flown_nodes: Vec<NodeReport>,
     /// SPSO's own values (parity only).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub spso: Option<SpsoReport>,
@@ -168,16 +172,38 @@ pub fn evaluate_rows_at(
     let problem = problem_for(scenario, uav)?;
     let mut out = Vec::with_capacity(rows.len());
     for (i, row) in rows.iter().enumerate() {
+        let line = lines.get(i).copied().unwrap_or(i + 1);
+        let bad_waypoints = |e: crate::ModelError| ScenarioError::Input {
+            source_name: source_name.to_string(),
+            line,
+            what: format!("waypoint path: {e}"),
+            expected: "free nodes inside the map and the altitude band".to_string(),
+        };
         let x = match kind {
             RowKind::DecisionVector => row.clone(),
+            // The metric models evaluate the polyline as given (spec §3a: invariance is a
+            // property of the flown polyline); parity keeps SPSO's encode → decode round trip.
+            RowKind::Waypoints if scenario.cost_model != CostModel::SpsoParity => {
+                let nodes = waypoints_to_problem_frame(scenario, row);
+                let band = problem.config().band;
+                if let Some((j, p)) = nodes
+                    .iter()
+                    .enumerate()
+                    .find(|(_, p)| !(band.h_min_m..=band.h_max_m).contains(&p.agl_m))
+                {
+                    return Err(bad_waypoints(crate::ModelError::field(
+                        format!("node[{}].agl_m", j + 1),
+                        p.agl_m,
+                        format!("inside the altitude band [{}, {}] m AGL", band.h_min_m, band.h_max_m),
+                    )));
+                }
+                let e = problem.evaluate_polyline(&nodes).map_err(bad_waypoints)?;
+                out.push(row_report(scenario, uav, i + 1, &e));
+                continue;
+            }
             RowKind::Waypoints => {
                 let nodes = waypoints_to_problem_frame(scenario, row);
-                problem.encode(&nodes).map_err(|e| ScenarioError::Input {
-                    source_name: source_name.to_string(),
-                    line: lines.get(i).copied().unwrap_or(i + 1),
-                    what: format!("waypoint path: {e}"),
-                    expected: "free nodes inside the map and the altitude band".to_string(),
-                })?
+                problem.encode(&nodes).map_err(bad_waypoints)?
             }
         };
         if x.len() != problem_n_var(&problem) {
@@ -223,10 +249,7 @@ fn waypoints_to_problem_frame(scenario: &Scenario, row: &[f64]) -> Vec<PlanPoint
 
 fn row_report(scenario: &Scenario, uav: &UavSpec, row: usize, e: &PathEvaluation) -> RowReport {
     let parity = e.cost_model == CostModel::SpsoParity;
-    let nodes = e
-        .points
-        .iter()
-        .map(|p| {
+    let node_report = |p: &crate::problem::PathNode| {
             let local = if parity {
                 RasterPos { col: p.x, row: p.y }.to_local(&scenario.dem)
             } else {
@@ -243,12 +266,14 @@ fn row_report(scenario: &Scenario, uav: &UavSpec, row: usize, e: &PathEvaluation
                 lat_deg: geo.map(|g| g.lat_deg),
                 lon_deg: geo.map(|g| g.lon_deg),
             }
-        })
-        .collect();
+    };
+    let nodes = e.points.iter().map(node_report).collect();
+    let flown_nodes = e.flown.iter().map(node_report).collect();
     RowReport {
         row,
         uav: uav.id.clone(),
         cost_model: e.cost_model.as_str(),
+        cost_model_revision: e.cost_model.revision(),
         frame: if parity { "raster" } else { "model" },
         objective_names: e.objective_names.clone(),
         objectives: e.objectives.clone(),
@@ -268,6 +293,7 @@ fn row_report(scenario: &Scenario, uav: &UavSpec, row: usize, e: &PathEvaluation
         last_segment_length: e.last_segment_length,
         min_clearance_m: e.min_clearance_m,
         nodes,
+        flown_nodes,
         spso: e.spso.map(|t| SpsoReport {
             cost: t.cost.into(),
             j1: t.j1,

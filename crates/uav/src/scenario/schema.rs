@@ -37,7 +37,7 @@ pub struct ScenarioFile {
     pub name: Option<String>,
     /// Free text.
     pub description: Option<String>,
-    /// `"firepath"` (default) or `"spso-parity"` (spec §5).
+    /// `"firepath"` (default, revision 2, spec §3a), `"paper"` (§3–§4) or `"spso-parity"` (§5).
     #[serde(default)]
     pub cost_model: CostModelName,
     /// Frame of every horizontal coordinate in the file: `"metres"` (default) or `"raster"`.
@@ -70,13 +70,15 @@ pub struct ScenarioFile {
     pub optimizer: OptimizerSpec,
 }
 
-/// `cost_model = "firepath" | "spso-parity"`.
+/// `cost_model = "firepath" | "paper" | "spso-parity"`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum CostModelName {
-    /// The paper's five objectives in real metres.
+    /// Revision 2: objectives of the flown path, in real metres (spec §3a).
     #[default]
     Firepath,
+    /// The paper's node-summed objectives (spec §3–§4, revision 1).
+    Paper,
     /// SPSO's `MyCost.m`, bit for bit.
     SpsoParity,
 }

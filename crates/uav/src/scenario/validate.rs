@@ -224,6 +224,7 @@ pub(crate) fn from_text(
         label,
         cost_model: match file.cost_model {
             CostModelName::Firepath => CostModel::Firepath,
+            CostModelName::Paper => CostModel::Paper,
             CostModelName::SpsoParity => CostModel::SpsoParity,
         },
         coordinates: file.coordinates,

@@ -247,10 +247,26 @@ fn no_argument_plan_writes_every_file_consistent_with_the_libraries() {
             );
         }
 
+        // An infeasible chosen path gets no flight plan (a ground station would fly it as
+        // given); until seeding lands the default budget may end infeasible (issue #11).
+        let chosen_feasible = json(&dir.join("chosen.json"))["feasible"]
+            .as_bool()
+            .unwrap();
+        if !chosen_feasible {
+            assert!(!dir.join(format!("{}.plan", uav.id)).exists());
+            assert!(!dir.join(format!("{}.waypoints", uav.id)).exists());
+            continue;
+        }
         let plan_text = read(&dir.join(format!("{}.plan", uav.id)));
         let plan = mission::qgc_plan::parse_qgc_plan(&plan_text, "test.plan").unwrap();
         assert_eq!(plan.geo_fence.circles.len(), scenario.threats.len());
-        assert!(plan.mission.items.len() >= uav.n_nodes + 2);
+        // One mission item per flown node (chosen.json's nodes), plus the take-off items.
+        let flown = json(&dir.join("chosen.json"))["nodes"]
+            .as_array()
+            .unwrap()
+            .len();
+        assert!((2..=uav.n_nodes + 2).contains(&flown));
+        assert!(plan.mission.items.len() >= flown);
         let wpl_text = read(&dir.join(format!("{}.waypoints", uav.id)));
         let wpl = mission::wpl::parse_wpl(&wpl_text, "test.waypoints").unwrap();
         assert_eq!(wpl.version, 110);

@@ -292,14 +292,8 @@ impl PyramidWalk<'_> {
                 ((v.min(max) as usize) + 1).min(max as usize)
             }
         };
-        let (c0, c1) = (
-            lo(fc_a.min(fc_b), f.col_max),
-            hi(fc_a.max(fc_b), f.col_max),
-        );
-        let (r0, r1) = (
-            lo(fr_a.min(fr_b), f.row_max),
-            hi(fr_a.max(fr_b), f.row_max),
-        );
+        let (c0, c1) = (lo(fc_a.min(fc_b), f.col_max), hi(fc_a.max(fc_b), f.col_max));
+        let (r0, r1) = (lo(fr_a.min(fr_b), f.row_max), hi(fr_a.max(fr_b), f.row_max));
         let bound = f64::from(self.pyramid.max_in(r0, r1, c0, c1));
         let (za, zb) = (
             self.a.z_m + (self.b.z_m - self.a.z_m) * t0,
@@ -312,15 +306,7 @@ impl PyramidWalk<'_> {
         }
         let span = (fc_b - fc_a).abs().max((fr_b - fr_a).abs());
         if span <= LEAF_CELLS || depth >= 60 {
-            let m = walk_exact(
-                self.dem,
-                self.a,
-                self.b,
-                &self.f,
-                t0,
-                t1,
-                &mut self.cuts,
-            )?;
+            let m = walk_exact(self.dem, self.a, self.b, &self.f, t0, t1, &mut self.cuts)?;
             self.min_exact = self.min_exact.min(m);
             return Ok(());
         }
@@ -437,14 +423,30 @@ mod tests {
     fn off_map_and_degenerate_inputs() {
         let dem = Dem::new(3, 4, 2.0, 2.0, (0..12).map(|v| v as f32).collect(), None).unwrap();
         // Beyond the pixel-centre extent the surface is clamped (constant outwards).
-        let m = segment_min_agl_exact(&dem, Point3::new(-5.0, 3.0, 30.0), Point3::new(20.0, 3.0, 30.0))
-            .unwrap();
-        assert!(m.min_agl_m <= dense_min(&dem, Point3::new(-5.0, 3.0, 30.0), Point3::new(20.0, 3.0, 30.0), 5000) + 1e-12);
+        let m = segment_min_agl_exact(
+            &dem,
+            Point3::new(-5.0, 3.0, 30.0),
+            Point3::new(20.0, 3.0, 30.0),
+        )
+        .unwrap();
+        assert!(
+            m.min_agl_m
+                <= dense_min(
+                    &dem,
+                    Point3::new(-5.0, 3.0, 30.0),
+                    Point3::new(20.0, 3.0, 30.0),
+                    5000
+                ) + 1e-12
+        );
         let z = Point3::new(3.0, 3.0, 20.0);
         assert!(segment_min_agl_exact(&dem, z, z).unwrap().exact);
         assert!(segment_min_agl_exact(&dem, Point3::new(f64::NAN, 0.0, 0.0), z).is_err());
         let one = Dem::new(1, 1, 1.0, 1.0, vec![7.0], None).unwrap();
-        let r = segment_min_agl_exact(&one, Point3::new(0.0, 0.0, 10.0), Point3::new(1.0, 1.0, 10.0));
+        let r = segment_min_agl_exact(
+            &one,
+            Point3::new(0.0, 0.0, 10.0),
+            Point3::new(1.0, 1.0, 10.0),
+        );
         assert_eq!(r.unwrap().min_agl_m, 3.0);
     }
 }

@@ -16,9 +16,9 @@
 
 pub mod ascii_grid;
 pub mod clearance;
-pub mod exact_clearance;
 mod dem;
 mod error;
+pub mod exact_clearance;
 mod frames;
 pub mod georef;
 pub mod geotiff;

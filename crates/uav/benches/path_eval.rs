@@ -1,6 +1,7 @@
-//! Evaluation speed of one path (spec `uav-model.md` §3–§5): the firepath model (12 nodes,
-//! 5 threats, bilinear DEM, 2 × 2 wind grid, clearance sampled along segments) with the
-//! max-height pyramid vs naive per-cell clearance sampling, and the SPSO parity cost vs a
+//! Evaluation speed of one path (spec `uav-model.md` §3–§5, §3a): the firepath model revision 2
+//! (12 nodes, 5 threats, bilinear DEM, 2 × 2 wind grid, exact clearance) with and without the
+//! max-height pyramid against the paper model (revision 1, clearance sampled along segments) on
+//! the same vectors; the exact cell walk against sampling on one long segment; and the SPSO parity cost vs a
 //! straightforward allocating port of `MyCost.m` written here as the baseline. A last group
 //! times a fleet budget: 2 UAVs × N = 100 × 50 iterations = 10,000 evaluations, the second UAV
 //! with the separation constraint against the first.
@@ -19,6 +20,8 @@ use moo::{Evaluation, Problem};
 use rand::Rng;
 use std::sync::Arc;
 use std::time::Duration;
+use terrain::clearance::{segment_clearance_naive, Point3};
+use terrain::exact_clearance::segment_min_agl_exact;
 use terrain::Dem;
 use uav::{
     ClearanceMethod, CostModel, PathConfig, PathProblem, PlanPoint, Threat, WindField, WindVector,
@@ -250,33 +253,58 @@ fn bench_paths<M: Measurement>(c: &mut Criterion<M>, suffix: &str) {
     )
     .unwrap();
     let fire_naive = fire.clone().with_clearance_method(ClearanceMethod::Naive);
+    // Revision 1 (the paper model) on the same problem: the baseline of the 1.5× goal.
+    let paper = PathProblem::new(
+        PathConfig {
+            cost_model: CostModel::Paper,
+            ..firepath_config(&dem5, (150.0, 200.0), (800.0, 800.0))
+        },
+        Arc::clone(&dem5),
+    )
+    .unwrap();
+    let paper_naive = paper.clone().with_clearance_method(ClearanceMethod::Naive);
     let xs = vectors(&fire, 256, 7);
     // Same amounts from both clearance methods (the pyramid only skips certain-clear blocks).
-    for x in &xs {
-        let (mut a, mut b) = (
-            Evaluation::for_problem(&fire),
-            Evaluation::for_problem(&fire),
-        );
-        fire.evaluate(x, &mut a);
-        fire_naive.evaluate(x, &mut b);
-        assert_eq!(a, b, "pyramid and naive clearance disagree");
+    for (p, q) in [(&fire, &fire_naive), (&paper, &paper_naive)] {
+        for x in &xs {
+            let (mut a, mut b) = (Evaluation::for_problem(p), Evaluation::for_problem(p));
+            p.evaluate(x, &mut a);
+            q.evaluate(x, &mut b);
+            assert_eq!(a, b, "pyramid and naive clearance disagree");
+        }
     }
     let mut g = c.benchmark_group(format!("firepath_eval{suffix}"));
     let mut out = Evaluation::for_problem(&fire);
     let mut i = 0usize;
-    g.bench_function("pyramid", |b| {
-        b.iter(|| {
-            i = (i + 1) % xs.len();
-            fire.evaluate(black_box(&xs[i]), &mut out);
-            black_box(out.objectives[0])
-        })
+    for (name, p) in [
+        ("revision2_pyramid", &fire),
+        ("revision2_exact_no_pyramid", &fire_naive),
+        ("paper_revision1_pyramid", &paper),
+        ("paper_revision1_naive_clearance_baseline", &paper_naive),
+    ] {
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                i = (i + 1) % xs.len();
+                p.evaluate(black_box(&xs[i]), &mut out);
+                black_box(out.objectives[0])
+            })
+        });
+    }
+    g.finish();
+
+    // One long segment (about 4.5 km over the 5 m DEM): the exact cell walk against sampling
+    // one cell apart (both without the pyramid).
+    let e = dem5.extent_m();
+    let (a, b) = (
+        Point3::new(10.0, 10.0, 320.0),
+        Point3::new(e.max.x_m - 10.0, e.max.y_m - 10.0, 330.0),
+    );
+    let mut g = c.benchmark_group(format!("long_segment_clearance{suffix}"));
+    g.bench_function("exact_cell_walk", |bch| {
+        bch.iter(|| segment_min_agl_exact(&dem5, black_box(a), black_box(b)).unwrap())
     });
-    g.bench_function("naive_clearance_baseline", |b| {
-        b.iter(|| {
-            i = (i + 1) % xs.len();
-            fire_naive.evaluate(black_box(&xs[i]), &mut out);
-            black_box(out.objectives[0])
-        })
+    g.bench_function("sampled_one_cell_apart", |bch| {
+        bch.iter(|| segment_clearance_naive(&dem5, black_box(a), black_box(b), 10.0).unwrap())
     });
     g.finish();
 

@@ -202,7 +202,8 @@ impl FlownModel<'_> {
                 climb_change += (seg.climb_rad - s.seg[k - 1].climb_rad).abs();
             }
             if length > 0.0 {
-                climb_over += seg.length_m / length * (seg.climb_rad.abs() - u.max_climb_rad).max(0.0);
+                climb_over +=
+                    seg.length_m / length * (seg.climb_rad.abs() - u.max_climb_rad).max(0.0);
             }
             if seg.horizontal_m == 0.0 {
                 continue; // vertical: no heading; the turn is taken across the run
@@ -301,7 +302,10 @@ mod tests {
     fn simplify_merges_runs_and_keeps_the_ends() {
         let p = |x: f64| [x, 0.0, 0.0];
         let mut kept = Vec::new();
-        simplify(&[p(0.0), p(0.0), p(0.0004), p(5.0), p(5.0), p(10.0)], &mut kept);
+        simplify(
+            &[p(0.0), p(0.0), p(0.0004), p(5.0), p(5.0), p(10.0)],
+            &mut kept,
+        );
         assert_eq!(kept, vec![0, 3, 5]);
         // A node on top of the goal: the goal replaces it.
         simplify(&[p(0.0), p(5.0), p(9.9999), p(10.0)], &mut kept);

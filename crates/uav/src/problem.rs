@@ -471,12 +471,19 @@ impl PathProblem {
     /// frame, AGL) between the problem's start and goal, **without** decoding or repair: the
     /// polyline is evaluated as given (spec §3a: the waypoint-path interface). Errors name the
     /// node whose coordinates are not finite or lie off the map.
-    pub fn evaluate_polyline(&self, free_nodes: &[PlanPoint]) -> Result<PathEvaluation, ModelError> {
+    pub fn evaluate_polyline(
+        &self,
+        free_nodes: &[PlanPoint],
+    ) -> Result<PathEvaluation, ModelError> {
         let b = self.encoding.clamp_box();
         for (i, p) in free_nodes.iter().enumerate() {
             for (what, v) in [("x", p.x), ("y", p.y), ("agl_m", p.agl_m)] {
                 if !v.is_finite() {
-                    return Err(ModelError::field(format!("node[{}].{what}", i + 1), v, "a finite number"));
+                    return Err(ModelError::field(
+                        format!("node[{}].{what}", i + 1),
+                        v,
+                        "a finite number",
+                    ));
                 }
             }
             if !(b.x_min..=b.x_max).contains(&p.x) || !(b.y_min..=b.y_max).contains(&p.y) {

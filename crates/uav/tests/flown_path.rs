@@ -16,8 +16,8 @@ use std::sync::Arc;
 use terrain::{Dem, LocalPoint};
 use uav::wind::heading_deviation_rad;
 use uav::{
-    AltitudeBand, CostModel, PathConfig, PathEvaluation, PathProblem, PlanPoint, Threat,
-    TimedPath, TimedPoint, WindField, WindVector,
+    AltitudeBand, CostModel, PathConfig, PathEvaluation, PathProblem, PlanPoint, Threat, TimedPath,
+    TimedPoint, WindField, WindVector,
 };
 
 /// Rough deterministic terrain (sums of sines), 10 m cells.
@@ -113,15 +113,19 @@ fn problem(model: CostModel) -> PathProblem {
             h_min_m: 100.0,
             h_max_m: 200.0,
         },
-        threats: [(300.0, 400.0, 60.0), (520.0, 500.0, 80.0), (200.0, 700.0, 40.0)]
-            .iter()
-            .map(|&(x, y, r)| Threat {
-                x,
-                y,
-                radius_m: r,
-                height_m: None,
-            })
-            .collect(),
+        threats: [
+            (300.0, 400.0, 60.0),
+            (520.0, 500.0, 80.0),
+            (200.0, 700.0, 40.0),
+        ]
+        .iter()
+        .map(|&(x, y, r)| Threat {
+            x,
+            y,
+            radius_m: r,
+            height_m: None,
+        })
+        .collect(),
         wind: WindField {
             rows: 3,
             cols: 3,
@@ -283,7 +287,10 @@ fn length_threat_and_turn_of_a_hand_built_path() {
     // (the paper model counts it per segment: twice).
     let cfg = simple(start, goal, &[(300.0, 150.0, 45.0), (480.0, 120.0, 10.0)]);
     let p = PathProblem::new(cfg.clone(), dem.clone()).unwrap();
-    let nodes = [PlanPoint::new(300.0, 100.0, 150.0), PlanPoint::new(500.0, 100.0, 150.0)];
+    let nodes = [
+        PlanPoint::new(300.0, 100.0, 150.0),
+        PlanPoint::new(500.0, 100.0, 150.0),
+    ];
     let e = p.evaluate_polyline(&nodes).unwrap();
     assert!(close(e.objectives[0], 800.0), "{:?}", e.objectives);
     assert!(close(e.objectives[1], 7.0), "{:?}", e.objectives);
@@ -345,22 +352,42 @@ fn altitude_wind_and_climb_of_a_path_over_a_plane() {
     let mut sum = 0.0;
     for i in 0..128 {
         let s = (i as f64 + 0.5) * total / 128.0;
-        let (k, f) = if s <= l0 { (0, s / l0) } else { (1, (s - l0) / l1) };
+        let (k, f) = if s <= l0 {
+            (0, s / l0)
+        } else {
+            (1, (s - l0) / l1)
+        };
         let (a, b) = (pts[k], pts[k + 1]);
         let q: Vec<f64> = (0..3).map(|d| a[d] + (b[d] - a[d]) * f).collect();
         sum += (q[2] - h(q[0], q[1]) - 150.0).abs();
     }
-    assert!(close(e.objectives[2], sum / 128.0), "{} vs {}", e.objectives[2], sum / 128.0);
+    assert!(
+        close(e.objectives[2], sum / 128.0),
+        "{} vs {}",
+        e.objectives[2],
+        sum / 128.0
+    );
     // A node-based F3 (|110 − 150| = 40) is far from it.
     assert!((e.objectives[2] - 40.0).abs() > 1.0);
     // F5: one region, so each segment has one deviation; weights = horizontal lengths.
-    let hl = |k: usize| ((pts[k + 1][0] - pts[k][0]).powi(2) + (pts[k + 1][1] - pts[k][1]).powi(2)).sqrt();
+    let hl = |k: usize| {
+        ((pts[k + 1][0] - pts[k][0]).powi(2) + (pts[k + 1][1] - pts[k][1]).powi(2)).sqrt()
+    };
     let dev = |k: usize| {
-        heading_deviation_rad(pts[k + 1][0] - pts[k][0], pts[k + 1][1] - pts[k][1], wind, 15.0)
-            .abs()
+        heading_deviation_rad(
+            pts[k + 1][0] - pts[k][0],
+            pts[k + 1][1] - pts[k][1],
+            wind,
+            15.0,
+        )
+        .abs()
     };
     let want = (hl(0) * dev(0) + hl(1) * dev(1)) / (hl(0) + hl(1));
-    assert!(close(e.objectives[4], want), "{} vs {want}", e.objectives[4]);
+    assert!(
+        close(e.objectives[4], want),
+        "{} vs {want}",
+        e.objectives[4]
+    );
     // F4: turn between the legs' headings + |γ1 − γ0|.
     let head = |k: usize| (pts[k + 1][1] - pts[k][1]).atan2(pts[k + 1][0] - pts[k][0]);
     let gamma = |k: usize| (pts[k + 1][2] - pts[k][2]).atan2(hl(k));
@@ -388,7 +415,10 @@ fn vertical_segments() {
     };
     let p = PathProblem::new(cfg, dem).unwrap();
     // East 200 m, straight up 40 m, then north 200 m.
-    let nodes = [PlanPoint::new(300.0, 100.0, 150.0), PlanPoint::new(300.0, 100.0, 190.0)];
+    let nodes = [
+        PlanPoint::new(300.0, 100.0, 150.0),
+        PlanPoint::new(300.0, 100.0, 190.0),
+    ];
     let e = p.evaluate_polyline(&nodes).unwrap();
     assert_eq!(e.turn_angles_rad.len(), 1);
     assert!(close(e.turn_angles_rad[0], FRAC_PI_2));

@@ -480,7 +480,10 @@ fn scalar_cost_scales(model: uav::CostModel) {
                 + 0.20 * f[4] / (pi * (nf + 1.0))
         } else {
             // One threat: S · 1; half band 50 m; π for F4 and F5.
-            0.25 * f[0] / d3 + 0.25 * f[1] / 10.0 + 0.15 * f[2] / 50.0 + 0.15 * f[3] / pi
+            0.25 * f[0] / d3
+                + 0.25 * f[1] / 10.0
+                + 0.15 * f[2] / 50.0
+                + 0.15 * f[3] / pi
                 + 0.20 * f[4] / pi
         };
         let mut se = Evaluation::for_problem(&s);

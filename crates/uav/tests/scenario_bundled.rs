@@ -31,7 +31,7 @@ fn default_runs_with_no_file_and_is_on_earth() {
     let s = Scenario::bundled_with("default", &LoadOptions::default()).unwrap();
     assert_eq!(s.cost_model, CostModel::Firepath);
     assert_eq!(s.uavs.len(), 2);
-    assert_eq!(s.threats.len(), 5);
+    assert_eq!(s.threats.len(), 7, "the fire front of revision 2");
     assert_eq!((s.wind.rows, s.wind.cols), (2, 2));
     let e = s.dem.extent_m();
     assert_eq!((e.width_m(), e.height_m()), (1000.0, 1000.0));
@@ -113,10 +113,11 @@ fn dem_scenarios_validate_on_the_shared_dem() {
         assert!((a.start.raster.col - b.start.raster.col).abs() < 1e-9);
         assert!((a.goal.raster.row - b.goal.raster.row).abs() < 1e-9);
     }
-    for (a, b) in c.threats.iter().zip(&p.threats) {
-        assert!((a.radius_m - 5.0 * b.radius_m).abs() < 1e-9);
-        assert!((a.centre_raster.col - b.centre_raster.col).abs() < 1e-9);
-    }
+    // Its threats are revision 2's fire front (tests/scenario_obstacles.rs), not the paper's.
+    assert_eq!(c.cost_model, CostModel::Firepath);
+    assert_eq!(c.threats.len(), 7);
+    assert_eq!(p.cost_model, CostModel::Paper);
+    assert_eq!(p.threats.len(), 5);
     // …on Christmas Island (about 10.47–10.51°S, 105.61–105.66°E).
     for u in &c.uavs {
         for q in [u.start.local, u.goal.local] {

@@ -275,7 +275,9 @@ fn every_scenario_algorithm_plans_the_default_fleet() {
         for u in &p.uavs {
             assert_eq!(u.run.algorithm, engine_name);
             assert_eq!(u.run.iterations, 2, "{name}");
-            assert_eq!(u.path.points.len(), 14);
+            // The flown path (revision 2 merges coincident nodes): at most n + 2 points.
+            assert_eq!(u.path.points.len(), u.evaluation.flown.len(), "{name}");
+            assert!((2..=14).contains(&u.path.points.len()), "{name}");
         }
         let pair = &p.pairs[0];
         let seen = &p.uavs[1].evaluation.separations[0];

@@ -194,7 +194,10 @@ pub fn evaluate_rows_at(
                     return Err(bad_waypoints(crate::ModelError::field(
                         format!("node[{}].agl_m", j + 1),
                         p.agl_m,
-                        format!("inside the altitude band [{}, {}] m AGL", band.h_min_m, band.h_max_m),
+                        format!(
+                            "inside the altitude band [{}, {}] m AGL",
+                            band.h_min_m, band.h_max_m
+                        ),
                     )));
                 }
                 let e = problem.evaluate_polyline(&nodes).map_err(bad_waypoints)?;
@@ -250,22 +253,22 @@ fn waypoints_to_problem_frame(scenario: &Scenario, row: &[f64]) -> Vec<PlanPoint
 fn row_report(scenario: &Scenario, uav: &UavSpec, row: usize, e: &PathEvaluation) -> RowReport {
     let parity = e.cost_model == CostModel::SpsoParity;
     let node_report = |p: &crate::problem::PathNode| {
-            let local = if parity {
-                RasterPos { col: p.x, row: p.y }.to_local(&scenario.dem)
-            } else {
-                terrain::LocalPoint::new(p.x, p.y)
-            };
-            let geo = scenario.dem.to_wgs84(local);
-            NodeReport {
-                x: p.x,
-                y: p.y,
-                agl_m: p.agl_m,
-                ground_m: p.ground_m,
-                z_abs_m: p.z_abs_m,
-                t_s: p.t_s,
-                lat_deg: geo.map(|g| g.lat_deg),
-                lon_deg: geo.map(|g| g.lon_deg),
-            }
+        let local = if parity {
+            RasterPos { col: p.x, row: p.y }.to_local(&scenario.dem)
+        } else {
+            terrain::LocalPoint::new(p.x, p.y)
+        };
+        let geo = scenario.dem.to_wgs84(local);
+        NodeReport {
+            x: p.x,
+            y: p.y,
+            agl_m: p.agl_m,
+            ground_m: p.ground_m,
+            z_abs_m: p.z_abs_m,
+            t_s: p.t_s,
+            lat_deg: geo.map(|g| g.lat_deg),
+            lon_deg: geo.map(|g| g.lon_deg),
+        }
     };
     let nodes = e.points.iter().map(node_report).collect();
     let flown_nodes = e.flown.iter().map(node_report).collect();

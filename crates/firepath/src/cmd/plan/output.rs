@@ -191,13 +191,13 @@ pub struct GeoNode {
 /// The model-frame point of a problem-frame position (parity: SPSO's raster frame).
 pub fn local_of(scenario: &Scenario, cost_model: CostModel, x: f64, y: f64) -> LocalPoint {
     match cost_model {
-        CostModel::Firepath => LocalPoint::new(x, y),
+        CostModel::Firepath | CostModel::Paper => LocalPoint::new(x, y),
         CostModel::SpsoParity => RasterPos { col: x, row: y }.to_local(&scenario.dem),
     }
 }
 
 fn nodes_of(scenario: &Scenario, e: &PathEvaluation) -> Vec<GeoNode> {
-    e.points
+    e.flown
         .iter()
         .map(|p| {
             let local = local_of(scenario, e.cost_model, p.x, p.y);
@@ -259,7 +259,8 @@ pub fn front_csv(names: &[&str], members: &[PathEvaluation], chosen: usize) -> S
     s
 }
 
-/// `paths.csv`: every member's start, free nodes and goal.
+/// `paths.csv`: every member's flown path (start, free nodes, goal; coincident nodes merged,
+/// spec §3a).
 pub fn paths_csv(scenario: &Scenario, members: &[PathEvaluation], geographic: bool) -> String {
     let mut s = String::from("member,node,x_m,y_m,agl_m,ground_m,z_amsl_m,t_s");
     if geographic {
@@ -267,7 +268,7 @@ pub fn paths_csv(scenario: &Scenario, members: &[PathEvaluation], geographic: bo
     }
     s += "\n";
     for (i, e) in members.iter().enumerate() {
-        for (k, (p, g)) in e.points.iter().zip(nodes_of(scenario, e)).enumerate() {
+        for (k, (p, g)) in e.flown.iter().zip(nodes_of(scenario, e)).enumerate() {
             let _ = write!(
                 s,
                 "{i},{k},{},{},{},{},{},{}",
@@ -338,6 +339,7 @@ fn chosen_json(
         "seed": plan.seed,
         "select": settings.select,
         "cost_model": e.cost_model.as_str(),
+        "cost_model_revision": e.cost_model.revision(),
         "pareto_set_size": plan.run.pareto_set.len(),
         "chosen_index": plan.chosen_index,
         "feasible": e.is_feasible(),
@@ -387,6 +389,7 @@ fn scenario_json(scenario: &Scenario) -> Value {
         "label": scenario.label,
         "origin": format!("{:?}", scenario.origin),
         "cost_model": scenario.cost_model.as_str(),
+        "cost_model_revision": scenario.cost_model.revision(),
         "terrain": {
             "source": match &scenario.terrain_source {
                 TerrainSource::File(p) => json!({"file": p.display().to_string()}),
@@ -518,10 +521,10 @@ fn flight_plan(
             altitude_amsl_m: alt,
         })
     };
-    let home = wp(&nodes[0], e.points[0].ground_m)?;
+    let home = wp(&nodes[0], e.flown[0].ground_m)?;
     let path = nodes
         .iter()
-        .zip(&e.points)
+        .zip(&e.flown)
         .map(|(g, p)| wp(g, p.z_abs_m))
         .collect::<Option<Vec<_>>>()?;
     let no_fly = scenario
@@ -567,7 +570,12 @@ fn scene<'a>(scenario: &'a Scenario, fleet: &PlannedFleet) -> viz::Scene<'a> {
         .iter()
         .all(|w| w.east_mps == 0.0 && w.north_mps == 0.0);
     viz::Scene {
-        title: format!("{} — {}", scenario.name, scenario.optimizer.algorithm),
+        title: format!(
+            "{} — {} — {} model",
+            scenario.name,
+            scenario.optimizer.algorithm,
+            scenario.cost_model.label()
+        ),
         terrain: &scenario.dem,
         threats: scenario
             .threats
@@ -607,7 +615,7 @@ fn scene<'a>(scenario: &'a Scenario, fleet: &PlannedFleet) -> viz::Scene<'a> {
 }
 
 fn points_3d(scenario: &Scenario, e: &PathEvaluation) -> Vec<[f64; 3]> {
-    e.points
+    e.flown
         .iter()
         .map(|p| {
             let l = local_of(scenario, e.cost_model, p.x, p.y);
@@ -642,7 +650,12 @@ fn figure_files(
     for (p, u) in fleet.plan.uavs.iter().zip(&fleet.uavs) {
         names = super::objective_labels(&u.problem);
         let front = viz::ParetoFront {
-            title: format!("{} — {}", p.uav_id, scenario.optimizer.algorithm),
+            title: format!(
+                "{} — {} — {} model",
+                p.uav_id,
+                scenario.optimizer.algorithm,
+                scenario.cost_model.label()
+            ),
             objective_names: names.clone(),
             points: u.members.iter().map(|e| e.objectives.clone()).collect(),
             feasible: u.members.iter().map(PathEvaluation::is_feasible).collect(),
@@ -885,7 +898,7 @@ pub fn print_summary(
     println!(
         "scenario \"{}\" ({} model), {}, N = {}, {}, seed {}, {} thread(s)",
         scenario.name,
-        scenario.cost_model.as_str(),
+        scenario.cost_model.label(),
         settings.algorithm,
         settings.population,
         match (settings.iterations, settings.evaluations) {

@@ -6,6 +6,7 @@
 //!   deletion).
 //! - [`mopso`]: MOPSO (Coello, Pulido, Lechuga 2004; `algorithms.md` §4).
 //! - [`nsga2`]: NSGA-II (Deb et al. 2002; `algorithms.md` §5).
+//! - [`nsga3`]: NSGA-III (Deb & Jain 2014; Jain & Deb 2014 for constraints).
 //! - [`jellyfish`]: single-objective Jellyfish Search (`algorithms.md` §1).
 //! - [`mojs`]: MOJS (Chou & Truong 2020) and the tuned baseline (§2, §2.1).
 //! - [`pvde_mojs`]: PVDE-MOJS (Zeng, Luo, Liu 2025), §3.3–3.5 reconstruction.
@@ -17,6 +18,7 @@ pub mod jellyfish;
 pub mod mojs;
 pub mod mopso;
 pub mod nsga2;
+pub mod nsga3;
 pub mod operators;
 pub mod pvde_mojs;
 pub mod random_search;

@@ -12,6 +12,7 @@
 //! | `mopso` | MOPSO with the paper's tuned W = 0.6, c1 = c2 = 1.2 (§4) |
 //! | `mopso-coello` | MOPSO with Coello 2004's W = 0.4, c1 = c2 = 1 |
 //! | `nsga2` | NSGA-II (Deb et al. 2002) |
+//! | `nsga3` | NSGA-III (Deb & Jain 2014; constrained version Jain & Deb 2014) |
 //! | `js` | single-objective Jellyfish Search (§1); the problem must have one objective |
 //! | `random-search` | uniform sampling (a floor) |
 
@@ -20,6 +21,7 @@ use crate::algorithms::jellyfish::{JellyfishParams, JellyfishSearch};
 use crate::algorithms::mojs::{Mojs, MojsParams};
 use crate::algorithms::mopso::{Mopso, MopsoParams};
 use crate::algorithms::nsga2::{Nsga2, Nsga2Params};
+use crate::algorithms::nsga3::{Nsga3, Nsga3Params};
 use crate::algorithms::pvde_mojs::{
     BoundaryMode, DeMode, Leader, PvdeMojs, PvdeMojsParams, SelectionCrowding,
 };
@@ -27,7 +29,7 @@ use crate::algorithms::random_search::RandomSearch;
 use crate::error::MooError;
 
 /// Every name [`by_name`] knows.
-pub const NAMES: [&str; 12] = [
+pub const NAMES: [&str; 13] = [
     "pvde-mojs",
     "pvde-mojs-grid",
     "pvde-mojs-off",
@@ -38,6 +40,7 @@ pub const NAMES: [&str; 12] = [
     "mopso",
     "mopso-coello",
     "nsga2",
+    "nsga3",
     "js",
     "random-search",
 ];
@@ -141,6 +144,10 @@ pub fn by_name(name: &str, options: &AlgorithmOptions) -> Result<Box<dyn Algorit
             population_size: n,
             ..Nsga2Params::default()
         }))),
+        "nsga3" => Ok(Box::new(Nsga3::new(Nsga3Params {
+            population_size: n,
+            ..Nsga3Params::default()
+        }))),
         "js" => Ok(Box::new(JellyfishSearch::new(JellyfishParams {
             population_size: n,
             ..JellyfishParams::default()
@@ -165,8 +172,8 @@ mod tests {
             let a = by_name(name, &AlgorithmOptions::default()).unwrap();
             assert_eq!(a.population_size(), 100, "{name}");
         }
-        let Err(e) = by_name("nsga3", &AlgorithmOptions::default()) else {
-            panic!("nsga3 is not a known algorithm")
+        let Err(e) = by_name("simplex", &AlgorithmOptions::default()) else {
+            panic!("simplex is not a known algorithm")
         };
         assert!(e.to_string().contains("pvde-mojs"));
         let small = AlgorithmOptions {

@@ -64,7 +64,10 @@ pub trait Algorithm: Send {
     /// the algorithm has nothing more to do.
     fn ask(&mut self, ctx: &Context<'_>) -> Vec<Vec<f64>>;
 
-    /// The evaluated batch, in the order it was asked.
+    /// The evaluated batch, in the order it was asked. Under an evaluation
+    /// budget the batch that would overshoot is cut (budgets are exact), so
+    /// the last `tell` of a run — initial batches included — may hold only a
+    /// prefix of what `ask` returned; algorithms accept that.
     fn tell(&mut self, ctx: &Context<'_>, evaluated: Vec<Solution>);
 
     /// True once the initial population has been evaluated and accepted;

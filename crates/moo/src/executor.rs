@@ -192,9 +192,17 @@ impl<'a, A: Algorithm> Executor<'a, A> {
         let mut history = Vec::new();
         // Initialisation: one or more batches (PVDE-MOJS replaces eliminated
         // individuals) until the algorithm says its first population is ready.
-        // Those evaluations count against the budget but never cut it short.
+        // Those evaluations count against the budget like any other: a batch
+        // is cut to what the budget has left (algorithms treat a short batch
+        // as the end of their budget).
         while !self.algorithm.is_initialized() {
-            let batch = self.algorithm.ask(&ctx);
+            if self.termination.remaining_evaluations(evaluations) == Some(0) {
+                break;
+            }
+            let mut batch = self.algorithm.ask(&ctx);
+            if let Some(left) = self.termination.remaining_evaluations(evaluations) {
+                batch.truncate(left);
+            }
             if batch.is_empty() {
                 return Err(MooError::InvalidParameter {
                     algorithm: self.algorithm.name().to_string(),
@@ -209,7 +217,7 @@ impl<'a, A: Algorithm> Executor<'a, A> {
         }
         {
             // One copy of the Pareto set per iteration serves the history and the observers.
-            let pareto = self.algorithm.pareto_set();
+            let pareto = self.pareto_set();
             history.push(self.record(0, evaluations, start.elapsed(), &pareto));
             let progress = Progress {
                 algorithm: self.algorithm.name(),
@@ -232,21 +240,23 @@ impl<'a, A: Algorithm> Executor<'a, A> {
                 evaluations,
                 elapsed: start.elapsed(),
             };
-            if let Some(reason) =
-                self.termination
-                    .should_stop(&budget, per_iteration, max_iterations)
-            {
+            if let Some(reason) = self.termination.should_stop(&budget, max_iterations) {
                 break reason;
             }
-            let batch = self.algorithm.ask(&ctx);
+            let mut batch = self.algorithm.ask(&ctx);
             if batch.is_empty() {
                 break StopReason::MaxIterations;
+            }
+            // Exact budgets: the iteration that would overshoot evaluates
+            // (and is told) only the first points it asked for.
+            if let Some(left) = self.termination.remaining_evaluations(evaluations) {
+                batch.truncate(left);
             }
             let evaluated = evaluate(batch)?;
             evaluations += evaluated.len();
             self.algorithm.tell(&ctx, evaluated);
             let after = self.algorithm.iteration();
-            let pareto = self.algorithm.pareto_set();
+            let pareto = self.pareto_set();
             history.push(self.record(after, evaluations, start.elapsed(), &pareto));
             let elapsed = start.elapsed();
             let budget = Budget {
@@ -274,7 +284,7 @@ impl<'a, A: Algorithm> Executor<'a, A> {
             seed: self.seed,
             threads,
             population: self.algorithm.population().to_vec(),
-            pareto_set: self.algorithm.pareto_set(),
+            pareto_set: self.pareto_set(),
             evaluations,
             iterations: self.algorithm.iteration(),
             max_iterations,
@@ -287,6 +297,12 @@ impl<'a, A: Algorithm> Executor<'a, A> {
             o.on_finish(&result);
         }
         Ok(result)
+    }
+
+    /// The algorithm's Pareto set without repeated objective vectors: what
+    /// every history row, observer and result sees.
+    fn pareto_set(&self) -> Vec<Solution> {
+        distinct_objectives(self.algorithm.pareto_set())
     }
 
     fn record(
@@ -304,6 +320,54 @@ impl<'a, A: Algorithm> Executor<'a, A> {
             elapsed_s: elapsed.as_secs_f64(),
         }
     }
+}
+
+/// `set` without members whose objective vector equals an earlier
+/// member's (`-0.0` and `0.0` are equal); the first copy stays and the order
+/// is kept. Algorithms without an archive (NSGA-II, NSGA-III) keep identical
+/// copies in their population; a Pareto set handed to a user must not count
+/// them twice (issue 13, item 4). `O(n log n)`.
+///
+/// ```
+/// use moo::executor::distinct_objectives;
+/// use moo::{Evaluation, Solution};
+/// let sol = |x: f64, f: [f64; 2]| {
+///     Solution::new(vec![x], Evaluation { objectives: f.to_vec(), constraints: vec![] })
+/// };
+/// let set = vec![sol(1.0, [0.0, 1.0]), sol(2.0, [1.0, 0.0]), sol(3.0, [-0.0, 1.0])];
+/// let kept: Vec<f64> = distinct_objectives(set).iter().map(|s| s.x[0]).collect();
+/// assert_eq!(kept, vec![1.0, 2.0]);
+/// ```
+pub fn distinct_objectives(set: Vec<Solution>) -> Vec<Solution> {
+    if set.len() < 2 {
+        return set;
+    }
+    let key = |s: &Solution| -> Vec<f64> { s.objectives.iter().map(|v| v + 0.0).collect() };
+    let keys: Vec<Vec<f64>> = set.iter().map(key).collect();
+    let mut order: Vec<usize> = (0..set.len()).collect();
+    // lexicographic by objectives, ties by index: the first copy leads its run
+    order.sort_by(|&a, &b| {
+        keys[a]
+            .iter()
+            .zip(&keys[b])
+            .map(|(x, y)| x.total_cmp(y))
+            .find(|o| o.is_ne())
+            .unwrap_or(std::cmp::Ordering::Equal)
+            .then(a.cmp(&b))
+    });
+    let mut keep = vec![true; set.len()];
+    for w in order.windows(2) {
+        if keys[w[0]] == keys[w[1]] {
+            keep[w[1]] = false;
+        }
+    }
+    if keep.iter().all(|&k| k) {
+        return set;
+    }
+    set.into_iter()
+        .zip(keep)
+        .filter_map(|(s, k)| k.then_some(s))
+        .collect()
 }
 
 /// Component-wise minimum of the objectives (empty set → empty vector).

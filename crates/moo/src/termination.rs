@@ -3,8 +3,19 @@
 //! The iteration count T that every schedule needs (`c(t)`, `F_t`, the
 //! opposition probability, MOPSO's mutation probability) is fixed **before**
 //! the run from the budget (`algorithms.md` §0.1): an iteration budget gives T
-//! directly; an evaluation budget E gives `T = ⌊(E − N)/N⌋`. A wall-time limit
+//! directly; an evaluation budget E gives `T = ⌈(E − N)/n_it⌉` (`n_it`: the
+//! evaluations of one iteration, N for most algorithms). A wall-time limit
 //! only cuts a run short and marks it non-reproducible; it never changes T.
+//!
+//! **Evaluation budgets are exact** (issue 13, item 4): a run under
+//! `MaxEvaluations(E)` performs exactly E evaluations. The executor hands the
+//! algorithm only the first [`Termination::remaining_evaluations`] points of
+//! a batch that would overshoot, so the last iteration is cut short — the
+//! same way for every algorithm, including the initial constraint-driven
+//! replacements of PVDE-MOJS, which count against E. T is rounded up so that
+//! a budget that is not `N + k·n_it` still gets its partial last iteration
+//! (for `E = N + k·n_it`, the usual budgets 5,100 and 300,000 with N = 100,
+//! the ceiling and the floor of `algorithms.md` §0.1 agree).
 
 use std::time::Duration;
 
@@ -15,8 +26,8 @@ use crate::error::MooError;
 pub enum Termination {
     /// After this many main-loop iterations.
     MaxIterations(usize),
-    /// Before a batch would exceed this many evaluations (initial
-    /// evaluations included).
+    /// After exactly this many evaluations (initial evaluations included;
+    /// the last batch is cut to what is left).
     MaxEvaluations(usize),
     /// After this much wall time (cuts the run short; not reproducible).
     WallTime(Duration),
@@ -32,7 +43,7 @@ pub enum Termination {
 pub enum StopReason {
     /// The iteration budget T was reached.
     MaxIterations,
-    /// The next batch would have exceeded the evaluation budget.
+    /// The evaluation budget was spent.
     MaxEvaluations,
     /// The wall-time limit was reached (result not reproducible).
     WallTime,
@@ -59,7 +70,7 @@ impl Termination {
             Termination::MaxIterations(t) => Some(*t),
             Termination::MaxEvaluations(e) => {
                 let per = per_iteration.max(1);
-                Some(e.saturating_sub(initial) / per)
+                Some(e.saturating_sub(initial).div_ceil(per))
             }
             Termination::WallTime(_) => None,
             Termination::Any(list) => list
@@ -133,30 +144,55 @@ impl Termination {
         frac.clamp(0.0, 1.0)
     }
 
-    /// Whether the run must stop before starting a batch of `next_batch`
-    /// evaluations; `t_max` is the fixed T.
-    pub fn should_stop(
-        &self,
-        budget: &Budget,
-        next_batch: usize,
-        t_max: usize,
-    ) -> Option<StopReason> {
+    /// How many more evaluations the budget allows after `evaluations`
+    /// (`None`: no evaluation cap). `any` takes the smallest cap of its
+    /// parts; `all` caps only when every part does (the largest), since it
+    /// runs until every criterion is met.
+    ///
+    /// ```
+    /// use moo::Termination;
+    /// assert_eq!(Termination::MaxEvaluations(5150).remaining_evaluations(5100), Some(50));
+    /// assert_eq!(Termination::MaxIterations(5).remaining_evaluations(5100), None);
+    /// ```
+    pub fn remaining_evaluations(&self, evaluations: usize) -> Option<usize> {
+        match self {
+            Termination::MaxIterations(_) | Termination::WallTime(_) => None,
+            Termination::MaxEvaluations(e) => Some(e.saturating_sub(evaluations)),
+            Termination::Any(list) => list
+                .iter()
+                .filter_map(|c| c.remaining_evaluations(evaluations))
+                .min(),
+            Termination::All(list) => {
+                let caps: Vec<Option<usize>> = list
+                    .iter()
+                    .map(|c| c.remaining_evaluations(evaluations))
+                    .collect();
+                if caps.iter().any(Option::is_none) {
+                    None
+                } else {
+                    caps.into_iter().flatten().max()
+                }
+            }
+        }
+    }
+
+    /// Whether the run must stop before starting the next batch; `t_max` is
+    /// the fixed T. An evaluation budget stops once it is spent (a batch
+    /// that would overshoot is cut by the executor instead, see
+    /// [`Termination::remaining_evaluations`]).
+    pub fn should_stop(&self, budget: &Budget, t_max: usize) -> Option<StopReason> {
         match self {
             Termination::MaxIterations(_) => {
                 (budget.iteration >= t_max).then_some(StopReason::MaxIterations)
             }
-            Termination::MaxEvaluations(e) => (budget.evaluations + next_batch > *e
+            Termination::MaxEvaluations(e) => (budget.evaluations >= *e
                 || budget.iteration >= t_max)
                 .then_some(StopReason::MaxEvaluations),
             Termination::WallTime(d) => (budget.elapsed >= *d).then_some(StopReason::WallTime),
-            Termination::Any(list) => list
-                .iter()
-                .find_map(|c| c.should_stop(budget, next_batch, t_max)),
+            Termination::Any(list) => list.iter().find_map(|c| c.should_stop(budget, t_max)),
             Termination::All(list) => {
-                let reasons: Vec<Option<StopReason>> = list
-                    .iter()
-                    .map(|c| c.should_stop(budget, next_batch, t_max))
-                    .collect();
+                let reasons: Vec<Option<StopReason>> =
+                    list.iter().map(|c| c.should_stop(budget, t_max)).collect();
                 if reasons.iter().all(Option::is_some) {
                     reasons.into_iter().flatten().next()
                 } else {
@@ -184,8 +220,31 @@ mod tests {
             Termination::MaxEvaluations(5100).max_iterations(100, 100),
             Some(50)
         );
+        // a budget that is not N + k·N gets a partial last iteration
         assert_eq!(
             Termination::MaxEvaluations(150).max_iterations(100, 100),
+            Some(1)
+        );
+        assert_eq!(
+            Termination::MaxEvaluations(5_150).max_iterations(100, 100),
+            Some(51)
+        );
+        assert_eq!(
+            Termination::MaxEvaluations(60).max_iterations(100, 100),
+            Some(0)
+        );
+        let any = Termination::Any(vec![
+            Termination::MaxEvaluations(500),
+            Termination::MaxEvaluations(300),
+        ]);
+        assert_eq!(any.remaining_evaluations(100), Some(200));
+        let all = Termination::All(vec![
+            Termination::MaxEvaluations(500),
+            Termination::MaxIterations(3),
+        ]);
+        assert_eq!(all.remaining_evaluations(100), None);
+        assert_eq!(
+            Termination::MaxEvaluations(50).remaining_evaluations(80),
             Some(0)
         );
     }
@@ -207,11 +266,8 @@ mod tests {
             evaluations: 1100,
             elapsed: Duration::ZERO,
         };
-        assert_eq!(
-            any.should_stop(&b, 100, 10),
-            Some(StopReason::MaxIterations)
-        );
-        assert_eq!(all.should_stop(&b, 100, 50), None);
+        assert_eq!(any.should_stop(&b, 10), Some(StopReason::MaxIterations));
+        assert_eq!(all.should_stop(&b, 50), None);
         assert!((any.progress(&b, 10) - 1.0).abs() < 1e-12);
         assert!((all.progress(&b, 50) - 1100.0 / 5100.0).abs() < 1e-12);
     }

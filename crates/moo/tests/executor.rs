@@ -62,12 +62,23 @@ fn evaluation_budget_fixes_iterations() {
             assert!(b <= a);
         }
     }
-    // a budget that is not a multiple of N stops before exceeding it
+    // a budget that is not N + k·N is spent exactly: T = ⌈950/100⌉ = 10,
+    // the last iteration evaluates the 50 points left
     let r = Executor::new(&problem, RandomSearch::new(100))
         .termination(Termination::MaxEvaluations(1050))
         .run()
         .unwrap();
-    assert_eq!(r.evaluations, 1000);
+    assert_eq!(r.evaluations, 1050);
+    assert_eq!(r.max_iterations, 10);
+    assert_eq!(r.iterations, 10);
+    assert_eq!(r.history[9].evaluations, 1000);
+    assert_eq!(r.history[10].evaluations, 1050);
+    // a budget smaller than N evaluates only what it allows
+    let r = Executor::new(&problem, RandomSearch::new(100))
+        .termination(Termination::MaxEvaluations(60))
+        .run()
+        .unwrap();
+    assert_eq!((r.evaluations, r.iterations), (60, 0));
 }
 
 #[derive(Default)]

@@ -1015,12 +1015,14 @@ fn both_mode_never_overruns_an_evaluation_budget() {
         .termination(Termination::MaxEvaluations(1000))
         .run()
         .unwrap();
-    // T = ⌊(1000 − 20)/40⌋ = 24 iterations of 20..40 evaluations
-    assert_eq!(r.max_iterations, 24);
-    assert_eq!(r.iterations, 24);
+    // T = ⌈(1000 − 20)/40⌉ = 25 iterations of 20..40 evaluations; the run
+    // ends after T iterations or when the budget is spent, whichever first
+    assert_eq!(r.max_iterations, 25);
+    assert!(r.iterations <= 25);
     assert!(r.evaluations <= 1000);
+    assert!(r.iterations == 25 || r.evaluations == 1000);
     assert!(
-        r.evaluations > 20 + 24 * 20,
+        r.evaluations > 20 + r.iterations * 20,
         "active motion never evaluated twice"
     );
 }

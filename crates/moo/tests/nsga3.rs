@@ -134,13 +134,13 @@ fn one_and_four_threads_give_identical_bits() {
         Executor::new(&*problem, nsga3(50))
             .seed(seed)
             .threads(Some(threads))
-            .termination(Termination::MaxEvaluations(2_550))
+            .termination(Termination::MaxEvaluations(2_525))
             .run()
             .unwrap()
     };
     let a = run(1, 11);
     let b = run(4, 11);
-    assert_eq!(a.evaluations, 2_550);
+    assert_eq!(a.evaluations, 2_525);
     assert_eq!(bits(&a), bits(&b));
     assert_ne!(bits(&a), bits(&run(1, 12)));
     let c = Executor::new(&BinhKorn::new(), nsga3(30))

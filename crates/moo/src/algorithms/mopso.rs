@@ -401,7 +401,11 @@ impl Algorithm for Mopso {
                 self.pbest[i] = new.clone();
             }
         }
-        self.swarm = evaluated;
+        // The last batch of an exact evaluation budget may be a prefix of the
+        // swarm: the particles not evaluated keep their last evaluated state.
+        for (i, new) in evaluated.into_iter().enumerate() {
+            self.swarm[i] = new;
+        }
         self.iteration += 1;
     }
 

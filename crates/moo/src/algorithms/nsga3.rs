@@ -80,11 +80,11 @@
 //! let params = Nsga3Params { population_size: 20, ..Nsga3Params::default() };
 //! let r = Executor::new(&Schaffer2::new(2), Nsga3::new(params))
 //!     .seed(1)
-//!     .termination(Termination::MaxEvaluations(420))
+//!     .termination(Termination::MaxEvaluations(410))
 //!     .run()
 //!     .unwrap();
 //! assert_eq!(r.population.len(), 20);
-//! assert_eq!(r.evaluations, 420);
+//! assert_eq!(r.evaluations, 410);
 //! ```
 
 use rand::Rng;

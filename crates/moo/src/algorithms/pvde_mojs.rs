@@ -67,11 +67,14 @@
 //! replacements); elimination of the e-th individual ever entered
 //! `(0, e, Elimination)`.
 //!
-//! Budget: `N(T+1)` evaluations plus the initial replacements, which the
-//! executor counts ([`PvdeMojs::initial_replacements`] reports them). With
-//! `DeMode::Both`, an iteration costs between N and 2N evaluations; the
-//! algorithm declares 2N per iteration so that an evaluation budget fixes a
-//! T that can never overrun it.
+//! Budget: under an iteration budget, `N(T+1)` evaluations plus the initial
+//! replacements ([`PvdeMojs::initial_replacements`] reports them). Under an
+//! evaluation budget E the replacements count against E and the run spends
+//! exactly E: the executor cuts the batch that would overshoot (the last
+//! iteration, or a replacement batch, after which the initialisation ends).
+//! With `DeMode::Both`, an iteration costs between N and 2N evaluations; the
+//! algorithm declares 2N per iteration so that T can never overrun E, and a
+//! run may then end after T iterations with fewer than E evaluations.
 //!
 //! Extension outside the paper: [`BoundaryMode::Clamp`] replaces the periodic
 //! wrap. The wrap is the normative rule and stays the default, but it sends
@@ -841,13 +844,24 @@ impl Algorithm for PvdeMojs {
 
     fn tell(&mut self, ctx: &Context<'_>, evaluated: Vec<Solution>) {
         if !self.initialized {
-            let entering = std::mem::take(&mut self.init.pending);
+            let mut entering = std::mem::take(&mut self.init.pending);
+            // A short batch means the evaluation budget is spent (the
+            // executor cuts the batch that would overshoot): the slots told
+            // enter, the others keep their (eliminated) individual, and the
+            // initialisation ends here.
+            let budget_spent = evaluated.len() < entering.len();
+            entering.truncate(evaluated.len());
             if self.population.is_empty() {
                 self.population = evaluated;
             } else {
                 for (&slot, s) in entering.iter().zip(evaluated) {
                     self.population[slot] = s;
                 }
+            }
+            if budget_spent {
+                self.init.entered += entering.len() as u64;
+                self.finish_init();
+                return;
             }
             self.eliminate(ctx, &entering);
             if self.init.pending.is_empty() {

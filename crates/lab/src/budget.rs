@@ -1,11 +1,19 @@
-//! Campaign budgets (issue #4; `algorithms.md` §0.1, §6.1).
+//! Campaign budgets (issue #4, issue #13 item 5; `algorithms.md` §0.1, §6.1).
 //!
-//! - `paper`: N = 100 and 50 iterations (≈ 5,100 evaluations), the 2025
-//!   paper's setting; archive 100.
-//! - `cec2009`: 300,000 evaluations (T from the budget), the final set cut to
-//!   100 points (2 objectives) or 150 (3 objectives) by crowding, as the
-//!   competition required; archives may hold that many.
-//! - `evaluations N`: N evaluations, population 100, archive 100, no cut.
+//! Every budget is an evaluation count, spent exactly whatever an algorithm
+//! does per iteration (the executor cuts the last batch; each algorithm
+//! derives its own T from the count and its per-iteration cost):
+//! - `paper`: exactly 5,100 evaluations — the 2025 paper's N = 100 and 50
+//!   iterations; archive 100.
+//! - `cec2009`: exactly 300,000 evaluations, the final set cut to 100 points
+//!   (2 objectives) or 150 (3 objectives) by crowding, as the competition
+//!   required; archives may hold that many.
+//! - `evaluations N`: exactly N evaluations, archive 100, no cut.
+//!
+//! Population: 100 for every algorithm and budget unless
+//! [`POPULATIONS`] names the algorithm — decomposition algorithms take the
+//! competition's own sizes at the CEC budget (MOEA/D-DRA: 600 for two
+//! objectives, 1000 for three; Zhang, Liu & Li, CEC 2009).
 
 use moo::Termination;
 use serde::{Deserialize, Serialize};
@@ -14,7 +22,7 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Budget {
-    /// N = 100, 50 iterations.
+    /// 5,100 evaluations (N = 100 and 50 iterations in the paper).
     Paper,
     /// 300,000 evaluations, final set ≤ 100 (M = 2) / 150 (M = 3).
     Cec2009,
@@ -22,7 +30,39 @@ pub enum Budget {
     Evaluations(usize),
 }
 
+/// Which budget a [`POPULATIONS`] row applies to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BudgetKind {
+    /// [`Budget::Paper`].
+    Paper,
+    /// [`Budget::Cec2009`].
+    Cec2009,
+    /// [`Budget::Evaluations`] of any count.
+    Evaluations,
+}
+
+/// Populations that differ from [`Budget::DEFAULT_POPULATION`]:
+/// `(algorithm, budget, objectives, N)`; names compare case-insensitively.
+/// The MOEA/D rows take effect once those algorithms are registered.
+pub const POPULATIONS: &[(&str, BudgetKind, usize, usize)] = &[
+    ("moead-dra", BudgetKind::Cec2009, 2, 600),
+    ("moead-dra", BudgetKind::Cec2009, 3, 1000),
+    ("moead", BudgetKind::Cec2009, 2, 600),
+    ("moead", BudgetKind::Cec2009, 3, 1000),
+];
+
 impl Budget {
+    /// Population of every algorithm without a [`POPULATIONS`] row.
+    pub const DEFAULT_POPULATION: usize = 100;
+
+    fn kind(&self) -> BudgetKind {
+        match self {
+            Budget::Paper => BudgetKind::Paper,
+            Budget::Cec2009 => BudgetKind::Cec2009,
+            Budget::Evaluations(_) => BudgetKind::Evaluations,
+        }
+    }
+
     /// Parses `paper`, `cec2009` or a positive evaluation count.
     pub fn parse(text: &str) -> Option<Budget> {
         match text {
@@ -36,18 +76,42 @@ impl Budget {
         }
     }
 
-    /// Population size of every algorithm.
+    /// The default population size ([`Budget::DEFAULT_POPULATION`]).
     pub fn population(&self) -> usize {
-        100
+        Self::DEFAULT_POPULATION
     }
 
-    /// The termination criterion.
-    pub fn termination(&self) -> Termination {
+    /// The population `algorithm` takes under this budget on an `n_obj`
+    /// objective problem ([`POPULATIONS`], else the default).
+    ///
+    /// ```
+    /// use lab::Budget;
+    /// assert_eq!(Budget::Cec2009.population_for("MOEAD-DRA", 3), 1000);
+    /// assert_eq!(Budget::Paper.population_for("moead-dra", 3), 100);
+    /// assert_eq!(Budget::Cec2009.population_for("nsga2", 2), 100);
+    /// ```
+    pub fn population_for(&self, algorithm: &str, n_obj: usize) -> usize {
+        let name = algorithm.trim();
+        POPULATIONS
+            .iter()
+            .find(|(a, kind, m, _)| {
+                a.eq_ignore_ascii_case(name) && *kind == self.kind() && *m == n_obj
+            })
+            .map_or(Self::DEFAULT_POPULATION, |row| row.3)
+    }
+
+    /// The evaluation count of the budget.
+    pub fn evaluations(&self) -> usize {
         match self {
-            Budget::Paper => Termination::MaxIterations(50),
-            Budget::Cec2009 => Termination::MaxEvaluations(300_000),
-            Budget::Evaluations(n) => Termination::MaxEvaluations(*n),
+            Budget::Paper => 5_100,
+            Budget::Cec2009 => 300_000,
+            Budget::Evaluations(n) => *n,
         }
+    }
+
+    /// The termination criterion: always exactly [`Budget::evaluations`].
+    pub fn termination(&self) -> Termination {
+        Termination::MaxEvaluations(self.evaluations())
     }
 
     /// Size of the final set for `n_obj` objectives (`None`: no cut).
@@ -66,7 +130,7 @@ impl Budget {
     /// A short label for manifests and tables.
     pub fn label(&self) -> String {
         match self {
-            Budget::Paper => "paper (N = 100, T = 50)".into(),
+            Budget::Paper => "paper (5,100 evaluations; N = 100, T = 50)".into(),
             Budget::Cec2009 => "cec2009 (300,000 evaluations)".into(),
             Budget::Evaluations(n) => format!("{n} evaluations"),
         }
@@ -90,5 +154,21 @@ mod tests {
             Budget::Cec2009.termination().max_iterations(100, 100),
             Some(2999)
         );
+        assert_eq!(
+            Budget::Paper.termination(),
+            Termination::MaxEvaluations(5_100)
+        );
+        assert_eq!(
+            Budget::Paper.termination().max_iterations(100, 100),
+            Some(50)
+        );
+        // a DRA-like algorithm (N = 100, 20 children per generation)
+        assert_eq!(
+            Budget::Paper.termination().max_iterations(100, 20),
+            Some(250)
+        );
+        assert_eq!(Budget::Cec2009.population_for("moead", 2), 600);
+        assert_eq!(Budget::Cec2009.population_for("moead", 5), 100);
+        assert_eq!(Budget::Evaluations(9).population_for("moead-dra", 2), 100);
     }
 }

@@ -280,12 +280,12 @@ impl<'a> Campaign<'a> {
         }
         for p in &spec.problems {
             let problem = benchmarks::lookup_with(p, None, &limits.problems)?;
-            let setup = AlgorithmSetup {
-                population: spec.budget.population(),
-                archive_capacity: spec.budget.archive_capacity(problem.n_obj()),
-                n_obj: problem.n_obj(),
-            };
             for a in &spec.algorithms {
+                let setup = AlgorithmSetup {
+                    population: spec.budget.population_for(a, problem.n_obj()),
+                    archive_capacity: spec.budget.archive_capacity(problem.n_obj()),
+                    n_obj: problem.n_obj(),
+                };
                 factory(a, &setup).map_err(|known| LabError::UnknownAlgorithm {
                     name: a.clone(),
                     known,
@@ -486,7 +486,7 @@ impl<'a> Campaign<'a> {
         let problem = benchmarks::lookup_with(&key.problem, None, &self.limits.problems)?;
         let n_obj = problem.n_obj();
         let setup = AlgorithmSetup {
-            population: self.spec.budget.population(),
+            population: self.spec.budget.population_for(&key.algorithm, n_obj),
             archive_capacity: self.spec.budget.archive_capacity(n_obj),
             n_obj,
         };

@@ -40,8 +40,9 @@ pub struct Args {
     /// Independent runs per (algorithm, problem).
     #[arg(long, default_value_t = 30)]
     pub runs: usize,
-    /// `paper` (N = 100, T = 50), `cec2009` (300,000 evaluations, final set
-    /// cut to 100/150 points) or an evaluation count.
+    /// `paper` (exactly 5,100 evaluations: N = 100, T = 50), `cec2009`
+    /// (exactly 300,000 evaluations, final set cut to 100/150 points) or an
+    /// evaluation count.
     #[arg(long, value_name = "paper|cec2009|N", conflicts_with = "evaluations")]
     pub budget: Option<String>,
     /// Evaluations per run (population 100, archive 100).

@@ -174,3 +174,39 @@ fn population_smaller_than_the_objective_count_is_a_typed_error() {
         }
     );
 }
+
+#[test]
+fn two_layer_directions_spread_nsga3_over_five_objectives() {
+    // The UAV problem's M = 5 with N = 100: 70 boundary + 15 inner
+    // directions. DTLZ2:5's front is the unit sphere's positive orthant,
+    // already normalised, so convergence is ‖f‖ → 1 and spread is the
+    // number of directions with a member. Measured (seed 2): largest ‖f‖
+    // 1.036, 85 of 85 directions occupied.
+    let problem = benchmarks::by_name("DTLZ2:5", None).unwrap();
+    let directions = reference_directions(Divisions::Auto, 5, 100);
+    assert_eq!(directions.len(), 85);
+    let r = Executor::new(&*problem, nsga3(100))
+        .seed(2)
+        .termination(Termination::MaxEvaluations(30_000))
+        .run()
+        .unwrap();
+    assert_eq!(r.evaluations, 30_000);
+    let norms: Vec<f64> = r
+        .population
+        .iter()
+        .map(|s| s.objectives.iter().map(|v| v * v).sum::<f64>().sqrt())
+        .collect();
+    let worst = norms.iter().copied().fold(0.0, f64::max);
+    let mut occupied: Vec<usize> = associate(&r.population, &directions)
+        .into_iter()
+        .map(|(j, _)| j)
+        .collect();
+    occupied.sort_unstable();
+    occupied.dedup();
+    eprintln!(
+        "DTLZ2:5 after 30000: largest ‖f‖ {worst}, {} of 85 directions occupied",
+        occupied.len()
+    );
+    assert!(worst < 1.1, "{worst}");
+    assert!(occupied.len() >= 80, "{}", occupied.len());
+}

@@ -188,6 +188,76 @@ pub(crate) fn bilinear_clean(dem: &Dem, x_m: f64, y_m: f64) -> Option<f64> {
     Some((1.0 - tr) * top + tr * bottom)
 }
 
+/// Bilinear ground heights for hot loops over a DEM **without NoData** (e.g. a path's
+/// arc-length samples): [`Dem::sample_bilinear`]'s formula with the cell sizes' reciprocals
+/// precomputed and no NoData test, so a call is a few multiplications and four loads. Values
+/// equal the DEM's sampler up to the rounding of `x · (1/cw)` against `x / cw` (a few ulps).
+///
+/// ```
+/// use terrain::{clearance::FastBilinear, Dem, LocalPoint};
+/// let dem = Dem::new(2, 2, 1.0, 1.0, vec![0.0, 1.0, 2.0, 3.0], None).unwrap();
+/// let s = FastBilinear::new(&dem).unwrap();
+/// let want = dem.sample_bilinear(LocalPoint::new(0.8, 1.1)).unwrap();
+/// assert!((s.height(0.8, 1.1) - want).abs() < 1e-12);
+/// ```
+#[derive(Debug, Clone, Copy)]
+pub struct FastBilinear<'a> {
+    h: &'a [f32],
+    cols: usize,
+    inv_cw: f64,
+    inv_ch: f64,
+    rows_f: f64,
+    col_max: f64,
+    row_max: f64,
+    c_last: usize,
+    r_last: usize,
+}
+
+impl<'a> FastBilinear<'a> {
+    /// The sampler of `dem`, or `None` when the DEM has a NoData cell (use its own sampler).
+    pub fn new(dem: &'a Dem) -> Option<Self> {
+        if dem.first_nodata_cell().is_some() {
+            return None;
+        }
+        let (rows, cols) = (dem.rows(), dem.cols());
+        Some(Self {
+            h: dem.heights(),
+            cols,
+            inv_cw: 1.0 / dem.cell_width_m(),
+            inv_ch: 1.0 / dem.cell_height_m(),
+            rows_f: rows as f64,
+            col_max: (cols - 1) as f64,
+            row_max: (rows - 1) as f64,
+            c_last: cols.saturating_sub(2),
+            r_last: rows.saturating_sub(2),
+        })
+    }
+
+    /// The bilinear height at model-frame `(x_m, y_m)` (clamped to the pixel-centre extent
+    /// like [`Dem::sample_bilinear`]); a non-finite point gives a non-finite height.
+    #[inline]
+    pub fn height(&self, x_m: f64, y_m: f64) -> f64 {
+        let fc = (x_m * self.inv_cw - 0.5).clamp(0.0, self.col_max);
+        let fr = (self.rows_f - y_m * self.inv_ch - 0.5).clamp(0.0, self.row_max);
+        if !(fc.is_finite() && fr.is_finite()) {
+            return f64::NAN;
+        }
+        let c0 = (fc as usize).min(self.c_last);
+        let r0 = (fr as usize).min(self.r_last);
+        let (tc, tr) = (fc - c0 as f64, fr - r0 as f64);
+        let cols = self.cols;
+        let c1 = (c0 + 1).min(cols - 1);
+        let r1 = r0 + usize::from(self.row_max > 0.0);
+        let top = &self.h[r0 * cols..];
+        let bottom = &self.h[r1 * cols..];
+        let (v00, v01) = (f64::from(top[c0]), f64::from(top[c1]));
+        let (v10, v11) = (f64::from(bottom[c0]), f64::from(bottom[c1]));
+        let t = (1.0 - tc) * v00 + tc * v01;
+        let b = (1.0 - tc) * v10 + tc * v11;
+        (1.0 - tr) * t + tr * b
+    }
+}
+
 /// Clearance of a→b by sampling every position (the reference the fast method must match).
 pub fn segment_clearance_naive(
     dem: &Dem,
@@ -537,6 +607,42 @@ mod tests {
                 assert_eq!(bilinear_clean(&d, x, y).unwrap().to_bits(), want.to_bits());
             }
         }
+    }
+
+    #[test]
+    fn fast_bilinear_matches_the_dem_sampler() {
+        let dem = generate(&SyntheticParams {
+            rows: 37,
+            cols: 70,
+            ..SyntheticParams::default()
+        })
+        .unwrap();
+        let s = FastBilinear::new(&dem).unwrap();
+        let e = dem.extent_m();
+        for k in 0..5_000 {
+            let (x, y) = (
+                e.max.x_m * 1.2 * ((k * 37 % 1000) as f64 / 1000.0) - 10.0,
+                e.max.y_m * 1.2 * ((k * 91 % 997) as f64 / 997.0) - 10.0,
+            );
+            let want = dem.sample_bilinear(LocalPoint::new(x, y)).unwrap();
+            assert!(
+                (s.height(x, y) - want).abs() <= 1e-9 * want.abs().max(1.0),
+                "({x}, {y})"
+            );
+        }
+        for (r, c) in [(1, 5), (5, 1), (1, 1)] {
+            let h: Vec<f32> = (0..r * c).map(|v| v as f32 * 1.5).collect();
+            let d = Dem::new(r, c, 2.0, 3.0, h, None).unwrap();
+            let s = FastBilinear::new(&d).unwrap();
+            for (x, y) in [(0.3, 0.2), (4.9, 7.7), (9.0, 14.0)] {
+                let want = d.sample_bilinear(LocalPoint::new(x, y)).unwrap();
+                assert!((s.height(x, y) - want).abs() < 1e-12);
+            }
+        }
+        let mut h = vec![0.0f32; 4];
+        h[1] = -9999.0;
+        let void = Dem::new(2, 2, 1.0, 1.0, h, Some(-9999.0)).unwrap();
+        assert!(FastBilinear::new(&void).is_none());
     }
 
     #[test]

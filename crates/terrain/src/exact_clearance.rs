@@ -23,7 +23,7 @@
 //! skipped) and otherwise a lower bound that is still above it: the clearance deficit
 //! `max(0, required − min)` is the same either way.
 
-use crate::clearance::{bilinear_clean, MaxPyramid, Point3};
+use crate::clearance::{MaxPyramid, Point3};
 use crate::dem::Dem;
 use crate::error::DemError;
 use crate::frames::LocalPoint;
@@ -94,109 +94,166 @@ fn point_at(a: Point3, b: Point3, t: f64) -> Point3 {
     )
 }
 
-/// `z − h` at `t` with the DEM's own bilinear formula (its error for NoData).
-#[inline]
-fn agl_at(dem: &Dem, a: Point3, b: Point3, t: f64) -> Result<f64, DemError> {
-    let p = point_at(a, b, t);
-    let h = match bilinear_clean(dem, p.x_m, p.y_m) {
-        Some(h) => h,
-        None => dem.sample_bilinear(LocalPoint::new(p.x_m, p.y_m))?,
-    };
-    Ok(p.z_m - h)
+/// The `t` in `(t0, t1)`, ascending, where `f0 + t·df` crosses an integer of `[0, max]`.
+#[derive(Debug, Clone, Copy)]
+struct Crossings {
+    /// The next integer to cross and the last one (in the walking direction).
+    next: f64,
+    last: f64,
+    /// +1 or −1 (0: no crossing).
+    step: f64,
+    f0: f64,
+    inv_df: f64,
 }
 
-/// Pushes the `t` in `(t0, t1)` where `f0 + t·df` crosses an integer of `[0, max]`, ascending.
-fn crossings(f0: f64, df: f64, max: f64, t0: f64, t1: f64, out: &mut Vec<f64>) {
-    if df == 0.0 {
-        return;
-    }
-    let (fa, fb) = (f0 + t0 * df, f0 + t1 * df);
-    let (lo, hi) = (fa.min(fb).max(0.0), fa.max(fb).min(max));
-    if lo > hi {
-        return;
-    }
-    let first = lo.floor() as i64;
-    let last = hi.ceil() as i64;
-    let start = out.len();
-    for k in first..=last {
-        let t = (k as f64 - f0) / df;
-        if t > t0 && t < t1 {
-            out.push(t);
+impl Crossings {
+    fn new(f0: f64, df: f64, max: f64, t0: f64, t1: f64) -> Self {
+        let none = Self {
+            next: 1.0,
+            last: 0.0,
+            step: 0.0,
+            f0,
+            inv_df: 0.0,
+        };
+        if df == 0.0 {
+            return none;
+        }
+        let (fa, fb) = (f0 + t0 * df, f0 + t1 * df);
+        // The first integer strictly beyond `fa` in the walking direction; the clamp limits
+        // 0 and `max` are crossings too (where clamping starts or ends).
+        let (next, last, step) = if df > 0.0 {
+            let n = if fa < 0.0 { 0.0 } else { fa.floor() + 1.0 };
+            (n, fb.min(max).ceil(), 1.0)
+        } else {
+            let n = if fa > max { max } else { fa.ceil() - 1.0 };
+            (n, fb.max(0.0).floor(), -1.0)
+        };
+        Self {
+            next: next.clamp(0.0, max.max(0.0)),
+            last,
+            step,
+            f0,
+            inv_df: 1.0 / df,
         }
     }
-    if df < 0.0 {
-        out[start..].reverse();
+
+    /// The next crossing after `t` and before `t1`, if any (consumed).
+    #[inline]
+    fn next_after(&mut self, t: f64, t1: f64) -> Option<f64> {
+        while self.step != 0.0 && (self.last - self.next) * self.step >= 0.0 {
+            let tc = (self.next - self.f0) * self.inv_df;
+            self.next += self.step;
+            if tc >= t1 {
+                self.step = 0.0;
+                return None;
+            }
+            if tc > t {
+                return Some(tc);
+            }
+        }
+        None
     }
 }
 
-/// The exact minimum of `agl` over `[t0, t1]` (see the module docs).
+/// The exact minimum of `agl` over `[t0, t1]` (see the module docs). Each piece between two
+/// consecutive crossings lies in one interpolation cell; its surface is evaluated from the
+/// cell's four heights in local coordinates (no new sampler call per piece).
 fn walk_exact(
     dem: &Dem,
     a: Point3,
     b: Point3,
     f: &Frac,
-    t0: f64,
-    t1: f64,
-    cuts: &mut Vec<f64>,
+    (t0, start_is_cut): (f64, bool),
+    (t1, end_is_cut): (f64, bool),
 ) -> Result<f64, DemError> {
-    cuts.clear();
-    cuts.push(t0);
-    crossings(f.fc0, f.dfc, f.col_max, t0, t1, cuts);
-    let split = cuts.len();
-    crossings(f.fr0, f.dfr, f.row_max, t0, t1, cuts);
-    // Two ascending runs → one ascending list (merge in place via sort of a nearly sorted list).
-    if split < cuts.len() {
-        cuts[1..].sort_unstable_by(f64::total_cmp);
-    }
-    cuts.push(t1);
     let (cols, rows) = (dem.cols(), dem.rows());
     let h = dem.heights();
     let dz = b.z_m - a.z_m;
-    let mut best = agl_at(dem, a, b, t0)?;
-    for w in cuts.windows(2) {
-        let (tl, th) = (w[0], w[1]);
-        best = best.min(agl_at(dem, a, b, th)?);
-        if th <= tl {
-            continue;
+    let mut cc = Crossings::new(f.fc0, f.dfc, f.col_max, t0, t1);
+    let mut rc = Crossings::new(f.fr0, f.dfr, f.row_max, t0, t1);
+    let (mut next_c, mut next_r) = (cc.next_after(t0, t1), rc.next_after(t0, t1));
+    let mut best = f64::INFINITY;
+    let mut tl = t0;
+    // Linear form of a clamped fractional position over a piece, in the segment's own
+    // parameter t (not relative to the piece, so every piece of the same cell gives the same
+    // values whatever the sub-range it was cut from): cell, value at t = 0, slope.
+    let lin = |f0: f64, df: f64, max: f64, n: usize, tm: f64| -> (usize, f64, f64) {
+        let fm = f0 + tm * df;
+        if fm <= 0.0 {
+            (0, 0.0, 0.0)
+        } else if fm >= max {
+            let c0 = n.saturating_sub(2);
+            (c0, max - c0 as f64, 0.0)
+        } else {
+            let c0 = (fm as usize).min(n.saturating_sub(2));
+            (c0, f0 - c0 as f64, df)
         }
-        // The piece's cell and the linear forms u(t) = u0 + u1 t, v(t) = v0 + v1 t.
-        let tm = 0.5 * (tl + th);
-        let lin = |f0: f64, df: f64, max: f64, n: usize| -> (usize, f64, f64) {
-            let fm = f0 + tm * df;
-            if fm <= 0.0 {
-                (0, 0.0, 0.0)
-            } else if fm >= max {
-                let c0 = n.saturating_sub(2);
-                (c0, max - c0 as f64, 0.0)
-            } else {
-                let c0 = (fm as usize).min(n.saturating_sub(2));
-                (c0, f0 - c0 as f64, df)
+    };
+    let mut first = true;
+    loop {
+        let th = match (next_c, next_r) {
+            (Some(c), Some(r)) if c <= r => {
+                next_c = cc.next_after(c, t1);
+                if r == c {
+                    next_r = rc.next_after(c, t1);
+                }
+                c
             }
+            (_, Some(r)) => {
+                next_r = rc.next_after(r, t1);
+                r
+            }
+            (Some(c), None) => {
+                next_c = cc.next_after(c, t1);
+                c
+            }
+            (None, None) => t1,
         };
-        let (c0, u0, u1) = lin(f.fc0, f.dfc, f.col_max, cols);
-        let (r0, v0, v1) = lin(f.fr0, f.dfr, f.row_max, rows);
-        let a2_coef = {
+        if th > tl || (th == t1 && tl == t0) {
+            let tm = 0.5 * (tl + th);
+            let (c0, u0, u1) = lin(f.fc0, f.dfc, f.col_max, cols, tm);
+            let (r0, v0, v1) = lin(f.fr0, f.dfr, f.row_max, rows, tm);
             let c1 = (c0 + 1).min(cols - 1);
             let r1 = (r0 + 1).min(rows - 1);
-            let v = [
+            let cell = [
                 h[r0 * cols + c0],
                 h[r0 * cols + c1],
                 h[r1 * cols + c0],
                 h[r1 * cols + c1],
-            ]
-            .map(f64::from);
-            let (av, bv, cv) = (v[1] - v[0], v[2] - v[0], v[0] - v[1] - v[2] + v[3]);
-            let a2 = -u1 * v1 * cv;
-            let a1 = dz - (u1 * av + v1 * bv + cv * (u0 * v1 + u1 * v0));
-            (a2, a1)
-        };
-        let (a2, a1) = a2_coef;
-        if a2 > 0.0 {
-            let tv = -a1 / (2.0 * a2);
-            if tv > tl && tv < th {
-                best = best.min(agl_at(dem, a, b, tv)?);
+            ];
+            if cell.iter().any(|&v| dem.is_nodata_value(v)) {
+                // The DEM's own sampler names the void cell.
+                let p = point_at(a, b, tm);
+                dem.sample_bilinear(LocalPoint::new(p.x_m, p.y_m))?;
             }
+            let [v00, v01, v10, v11] = cell.map(f64::from);
+            let (av, bv, cv) = (v01 - v00, v10 - v00, v00 - v01 - v10 + v11);
+            let agl = |t: f64| {
+                let (u, v) = (u0 + u1 * t, v0 + v1 * t);
+                a.z_m + dz * t - (v00 + u * av + v * bv + u * v * cv)
+            };
+            // Candidates: the piece's ends where they are real ends of the segment's pieces
+            // (not the pyramid's bisection points), and the vertex, counted in [tl, th).
+            if first && start_is_cut {
+                best = best.min(agl(tl));
+            }
+            if th < t1 || end_is_cut {
+                best = best.min(agl(th));
+            }
+            let a2 = -u1 * v1 * cv;
+            if a2 > 0.0 {
+                let a1 = dz - (u1 * av + v1 * bv + cv * (u0 * v1 + u1 * v0));
+                let tv = -a1 / (2.0 * a2);
+                if tv >= tl && tv < th {
+                    best = best.min(agl(tv));
+                }
+            }
+            first = false;
         }
+        if th >= t1 {
+            break;
+        }
+        tl = th;
     }
     Ok(best)
 }
@@ -213,9 +270,8 @@ fn walk_exact(
 pub fn segment_min_agl_exact(dem: &Dem, a: Point3, b: Point3) -> Result<MinAgl, DemError> {
     check_points(a, b)?;
     let f = Frac::new(dem, a, b);
-    let mut cuts = Vec::new();
     Ok(MinAgl {
-        min_agl_m: walk_exact(dem, a, b, &f, 0.0, 1.0, &mut cuts)?,
+        min_agl_m: walk_exact(dem, a, b, &f, (0.0, true), (1.0, true))?,
         exact: true,
     })
 }
@@ -248,7 +304,6 @@ pub fn segment_min_agl_pyramid(
         required_m,
         min_exact: f64::INFINITY,
         min_bound: f64::INFINITY,
-        cuts: Vec::new(),
     };
     st.run(0.0, 1.0, 0)?;
     Ok(MinAgl {
@@ -266,7 +321,6 @@ struct PyramidWalk<'a> {
     required_m: f64,
     min_exact: f64,
     min_bound: f64,
-    cuts: Vec<f64>,
 }
 
 impl PyramidWalk<'_> {
@@ -306,7 +360,14 @@ impl PyramidWalk<'_> {
         }
         let span = (fc_b - fc_a).abs().max((fr_b - fr_a).abs());
         if span <= LEAF_CELLS || depth >= 60 {
-            let m = walk_exact(self.dem, self.a, self.b, &self.f, t0, t1, &mut self.cuts)?;
+            let m = walk_exact(
+                self.dem,
+                self.a,
+                self.b,
+                &self.f,
+                (t0, t0 == 0.0),
+                (t1, t1 == 1.0),
+            )?;
             self.min_exact = self.min_exact.min(m);
             return Ok(());
         }
@@ -319,9 +380,20 @@ impl PyramidWalk<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::clearance::segment_clearance_naive;
+    use crate::clearance::{bilinear_clean, segment_clearance_naive};
     use crate::synthetic::{generate, SyntheticParams};
     use rand::{Rng, SeedableRng};
+
+    /// `z − h` at `t` with the DEM's own bilinear formula (its error for NoData).
+    #[inline]
+    fn agl_at(dem: &Dem, a: Point3, b: Point3, t: f64) -> Result<f64, DemError> {
+        let p = point_at(a, b, t);
+        let h = match bilinear_clean(dem, p.x_m, p.y_m) {
+            Some(h) => h,
+            None => dem.sample_bilinear(LocalPoint::new(p.x_m, p.y_m))?,
+        };
+        Ok(p.z_m - h)
+    }
 
     fn dense_min(dem: &Dem, a: Point3, b: Point3, n: usize) -> f64 {
         (0..=n)

@@ -32,7 +32,7 @@ use crate::constraints::normalize;
 use crate::objectives::{ground_m, ClearanceMethod, SegmentData};
 use crate::threat::{beyond_reach, point_segment_distance};
 use crate::wind::{heading_deviation_rad, WindMap};
-use terrain::clearance::{MaxPyramid, Point3};
+use terrain::clearance::{FastBilinear, MaxPyramid, Point3};
 use terrain::exact_clearance::{segment_min_agl_exact, segment_min_agl_pyramid};
 use terrain::Dem;
 
@@ -165,7 +165,14 @@ impl FlownModel<'_> {
 
         // F3: arc-length samples of the whole path.
         if length > 0.0 {
+            let fast = FastBilinear::new(self.dem);
+            let ground = |x: f64, y: f64| match &fast {
+                Some(f) => f.height(x, y),
+                None => ground_m(self.dem, x, y, dem_max_m),
+            };
             let mut k = 0;
+            let mut inv_len = 0.0;
+            let mut inv_for = usize::MAX;
             let mut sum = 0.0;
             for i in 0..ALTITUDE_SAMPLES {
                 let at = (i as f64 + 0.5) * length / ALTITUDE_SAMPLES as f64;
@@ -173,18 +180,18 @@ impl FlownModel<'_> {
                     k += 1;
                 }
                 let (a, b) = (s.flown[k], s.flown[k + 1]);
-                let len_k = s.seg[k].length_m;
-                let f = if len_k > 0.0 {
-                    ((at - s.cum[k]) / len_k).clamp(0.0, 1.0)
-                } else {
-                    0.0
-                };
+                if inv_for != k {
+                    let len_k = s.seg[k].length_m;
+                    inv_len = if len_k > 0.0 { 1.0 / len_k } else { 0.0 };
+                    inv_for = k;
+                }
+                let f = ((at - s.cum[k]) * inv_len).clamp(0.0, 1.0);
                 let (x, y, z) = (
                     a[0] + (b[0] - a[0]) * f,
                     a[1] + (b[1] - a[1]) * f,
                     a[2] + (b[2] - a[2]) * f,
                 );
-                let agl = z - ground_m(self.dem, x, y, dem_max_m);
+                let agl = z - ground(x, y);
                 sum += (agl - self.band_mid_m).abs();
             }
             t.f[2] = sum / ALTITUDE_SAMPLES as f64;

@@ -243,8 +243,10 @@ fn a_killed_plan_leaves_only_complete_files() {
             .spawn()
             .unwrap();
         let started = Instant::now();
-        // The folder is created once the scenario is loaded, before planning.
-        while !dir.exists() && child.try_wait().unwrap().is_none() {
+        // The folder is claimed (`.planN.claim` beside it) once the scenario is loaded, before
+        // planning; the files are staged in a hidden sibling and moved in at the end.
+        let claim = tmp.path().join(format!(".plan{round}.claim"));
+        while !claim.exists() && !dir.exists() && child.try_wait().unwrap().is_none() {
             assert!(
                 started.elapsed() < Duration::from_secs(5),
                 "no output folder"
@@ -261,6 +263,32 @@ fn a_killed_plan_leaves_only_complete_files() {
         if was_running && !files_under(&dir).is_empty() {
             killed_with_files += 1;
         }
+        // All or nothing: a killed run shows no output folder, or a finished one.
+        if dir.exists() {
+            assert!(dir.join("run.json").exists(), "partial folder {dir:?}");
+        }
+    }
+    // A rerun into a killed run's folder claims it and removes the stale staging folders.
+    let again = tmp.path().join("plan0");
+    if !again.exists() {
+        let out = Command::new(env!("CARGO_BIN_EXE_firepath"))
+            .args(["plan", "--figures", "none", "--out"])
+            .arg(&again)
+            .current_dir(tmp.path())
+            .env_remove("FIREPATH_DEM")
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let stale: Vec<_> = std::fs::read_dir(tmp.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .filter(|n| n.starts_with(".plan0.") && n.ends_with(".staging"))
+            .collect();
+        assert!(stale.is_empty(), "{stale:?}");
     }
     // Not asserted (timing-dependent): how many kills landed while files were being written.
     eprintln!("{killed_with_files} of 4 kills left a partial folder");

@@ -11,6 +11,18 @@
 //! device such as `/dev/stdout` or `/dev/null`, a FIFO — is written into directly, since
 //! renaming over it would swap the device for a plain file (as root, `--output /dev/full`
 //! did exactly that).
+//!
+//! Also here, for every writer: the one naming rule for identifiers that become file names
+//! ([`check_name`], [`case_collision`]), path containment ([`contained_join`]) and the
+//! exclusive claim of an output folder ([`OutputClaim`]).
+
+mod claim;
+mod contain;
+mod name;
+
+pub use claim::{ClaimError, OutputClaim};
+pub use contain::contained_join;
+pub use name::{case_collision, check_name, NameError, MAX_NAME_LEN, NAME_RULE};
 
 use std::fs::{self, File};
 use std::io::{self, Write};

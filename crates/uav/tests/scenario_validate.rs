@@ -669,3 +669,34 @@ fn huge_numbers_are_refused_naming_the_field_in_exponent_form() {
         assert!(m.contains(expected), "{m}\nlacks {expected}");
     }
 }
+
+/// UAV ids become file names: one rule (`outfile::check_name`), checked at load, naming the
+/// field; ids equal ignoring case collide (issue #15, class 1).
+#[test]
+fn uav_ids_that_cannot_be_file_names_are_refused_at_load() {
+    let with_id = |id: &str| BASE.replace("id = \"a\"", &format!("id = {id}"));
+    let long = format!("\"{}\"", "x".repeat(65));
+    let cases: [(&str, &str); 8] = [
+        ("\"../../etc\"", "starts with `.`"),
+        ("\"..\"", "starts with `.`"),
+        ("\"/abs\"", "character 1 is /"),
+        ("\"a/b\"", "character 2 is /"),
+        ("\"a\\u0000\"", "character 2 is \\u{0}"),
+        ("\"flügel\"", "character 3 is \\u{fc}"),
+        ("\"two words\"", "character 4 is  "),
+        (&long, "65 characters"),
+    ];
+    for (id, why) in cases {
+        let m = err(&with_id(id));
+        assert_has(
+            &m,
+            &["<scenario text>", "uav[1].id", why, "usable as a file name"],
+        );
+    }
+    let m = err(&with_id("\"\""));
+    assert_has(&m, &["uav[1].id", "it is empty"]);
+    let second = "\n[[uav]]\nid = \"A\"\nstart = { x = 30.0, y = 20.0, agl_m = 150.0 }\ngoal = { x = 300.0, y = 400.0, agl_m = 150.0 }\n";
+    let m = err(&format!("{BASE}{second}"));
+    assert_has(&m, &["uav[2].id", "\"A\"", "uav[1]'s \"a\"", "letter case"]);
+    assert!(load(&with_id("\"Uav-7.b_c\"")).is_ok());
+}

@@ -14,9 +14,9 @@
 //! `js` optimizes the scenario's scalar cost ([`uav::ScalarPathProblem`], spec §7 / §5).
 //!
 //! Everything is computed in memory first; the output folder (default
-//! `firepath-out/<scenario>-<UTC timestamp>`) is created up front so an unwritable place fails
-//! before the optimization, and is removed again if anything fails later, so an error never
-//! leaves a half-written result. Every file goes through `outfile` (temp file + rename).
+//! `firepath-out/<scenario>-<UTC timestamp>`) is claimed up front (`outfile::OutputClaim`) so
+//! an unwritable or busy place fails before the optimization; the files are staged in a hidden
+//! sibling and moved into place at the end, so an error never leaves a half-written result.
 //!
 //! - [`progress`]: progress bars / log lines and the convergence recorder (observers);
 //! - [`output`]: the files of one plan (run.json, per-UAV CSV/JSON, mission files, figures);
@@ -389,22 +389,17 @@ pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
     let settings = settings_of(&args, &scenario_name, &scenario);
     apply_settings(&mut scenario, &settings, limits)?;
     let load_time = t0.elapsed();
+    // Claimed before the work; dropped on any error, which removes whatever it staged.
     let out = output::OutputDir::create(args.out.clone(), &scenario.name)?;
-    let result = (|| -> anyhow::Result<()> {
-        let ids = scenario.uavs.iter().map(|u| u.id.clone()).collect();
-        let mut bar = progress::FleetProgress::new(ids, "");
-        let fleet = plan_scenario(&scenario, settings.threads, args.select.rule(), &mut bar)?;
-        let t1 = Instant::now();
-        let files = output::plan_files(&scenario, &settings, &fleet, args.figures, load_time)?;
-        let build_time = t1.elapsed();
-        out.write_all(&files)?;
-        output::print_summary(&scenario, &settings, &fleet, out.path(), build_time);
-        Ok(())
-    })();
-    if result.is_err() {
-        out.discard();
-    }
-    result
+    let ids = scenario.uavs.iter().map(|u| u.id.clone()).collect();
+    let mut bar = progress::FleetProgress::new(ids, "");
+    let fleet = plan_scenario(&scenario, settings.threads, args.select.rule(), &mut bar)?;
+    let t1 = Instant::now();
+    let files = output::plan_files(&scenario, &settings, &fleet, args.figures, load_time)?;
+    let build_time = t1.elapsed();
+    let path = out.write_all(&files)?;
+    output::print_summary(&scenario, &settings, &fleet, &path, build_time);
+    Ok(())
 }
 
 /// The shared objective names of a problem, as the figures label them.

@@ -587,21 +587,35 @@ impl Validator<'_> {
                 "at least one [[uav]] with id, start and goal",
             ));
         }
+        // Ids become folder and file names (`<out>/<id>/front.csv`, `<id>.plan`): one rule for
+        // all of them (`outfile::check_name`), checked here so a bad id never reaches a writer.
         for (i, u) in uavs.iter().enumerate() {
-            if u.id.trim().is_empty() {
+            if let Err(why) = outfile::check_name(&u.id) {
                 return Err(self.err(
                     format!("uav[{}].id", i + 1),
-                    "\"\"",
-                    "a non-empty identifier",
+                    format!("{:?}", u.id.chars().take(80).collect::<String>()),
+                    format!("an id of {} ({why})", outfile::NAME_RULE),
                 ));
             }
-            if let Some(j) = uavs[..i].iter().position(|w| w.id == u.id) {
-                return Err(self.err(
-                    format!("uav[{}].id", i + 1),
-                    format!("\"{}\"", u.id),
-                    format!("an id not already used (uav[{}] has it)", j + 1),
-                ));
-            }
+        }
+        if let Some((j, i)) =
+            outfile::case_collision(&uavs.iter().map(|u| &u.id[..]).collect::<Vec<_>>())
+        {
+            let expected = if uavs[i].id == uavs[j].id {
+                format!("an id not already used (uav[{}] has it)", j + 1)
+            } else {
+                format!(
+                    "an id that differs from uav[{}]'s \"{}\" in more than letter case (ids \
+                     become file names, and file systems may ignore case)",
+                    j + 1,
+                    uavs[j].id
+                )
+            };
+            return Err(self.err(
+                format!("uav[{}].id", i + 1),
+                format!("\"{}\"", uavs[i].id),
+                expected,
+            ));
         }
         Ok(())
     }

@@ -84,19 +84,13 @@ pub fn run(
         scenarios.push((s, settings));
     }
     let out = OutputDir::create(args.out.clone(), &format!("{}-compare", base.name))?;
-    let result = (|| -> anyhow::Result<()> {
-        let files = compare_files(args, &base, &scenarios)?;
-        out.write_all(&files)?;
-        if let Some((_, md)) = files.iter().find(|(p, _)| p.as_os_str() == "comparison.md") {
-            print!("{}", String::from_utf8_lossy(md));
-        }
-        println!("wrote {}", out.path().display());
-        Ok(())
-    })();
-    if result.is_err() {
-        out.discard();
+    let files = compare_files(args, &base, &scenarios)?;
+    let path = out.write_all(&files)?;
+    if let Some((_, md)) = files.iter().find(|(p, _)| p.as_os_str() == "comparison.md") {
+        print!("{}", String::from_utf8_lossy(md));
     }
-    result
+    println!("wrote {}", path.display());
+    Ok(())
 }
 
 fn compare_files(

@@ -26,7 +26,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-use anyhow::{bail, Context as _};
+use anyhow::Context as _;
 use serde_json::{json, Value};
 use terrain::LocalPoint;
 use uav::scenario::{RasterPos, Scenario, TerrainSource};
@@ -38,92 +38,38 @@ use super::{Figures, PlannedFleet, Settings};
 /// A file to write: path relative to the output folder, and its bytes.
 pub type OutFile = (PathBuf, Vec<u8>);
 
-/// The output folder: created before the optimization (so an unwritable place fails first)
-/// and removed again by [`OutputDir::discard`] when the run fails.
+/// The output folder, claimed before the optimization (so an unwritable or busy place fails
+/// first) through [`outfile::OutputClaim`]: of several runs started with the same `--out`
+/// exactly one proceeds; files go into a hidden staging folder and appear together when
+/// [`OutputDir::write_all`] commits them. Dropped without committing (an error, a
+/// cancellation), it leaves nothing behind.
 #[derive(Debug)]
 pub struct OutputDir {
-    path: PathBuf,
-    /// True when this run created the folder (then discarding removes it whole).
-    created: bool,
+    claim: outfile::OutputClaim,
 }
 
 impl OutputDir {
-    /// Creates `out` (default `firepath-out/<scenario>-<UTC timestamp>`). An existing folder
+    /// Claims `out` (default `firepath-out/<scenario>-<UTC timestamp>`). An existing folder
     /// must be empty.
     pub fn create(out: Option<PathBuf>, scenario_name: &str) -> anyhow::Result<Self> {
         let path = match out {
             Some(p) => p,
             None => default_dir(scenario_name),
         };
-        let created = if path.exists() {
-            if !path.is_dir() {
-                bail!(
-                    "output folder {}: exists and is not a folder (expected a new or empty folder)",
-                    path.display()
-                );
-            }
-            let non_empty = std::fs::read_dir(&path)
-                .with_context(|| format!("output folder {}: cannot be read", path.display()))?
-                .next()
-                .is_some();
-            if non_empty {
-                bail!(
-                    "output folder {}: is not empty (expected a new or empty folder; pick \
-                     another --out)",
-                    path.display()
-                );
-            }
-            false
-        } else {
-            std::fs::create_dir_all(&path)
-                .with_context(|| format!("output folder {}: cannot be created", path.display()))?;
-            true
-        };
-        let dir = Self { path, created };
-        // An existing but read-only folder: find out now, not after the optimization.
-        let probe = dir.path.join(".firepath-write-test");
-        if let Err(e) = outfile::write_atomic(&probe, b"") {
-            dir.discard();
-            bail!("output folder {}: not writable ({e})", dir.path.display());
-        }
-        let _ = std::fs::remove_file(&probe);
-        Ok(dir)
+        Ok(Self {
+            claim: outfile::OutputClaim::new(&path)?,
+        })
     }
 
-    /// The folder.
-    pub fn path(&self) -> &Path {
-        &self.path
-    }
-
-    /// Writes every file (creating sub-folders), each atomically.
-    pub fn write_all(&self, files: &[OutFile]) -> anyhow::Result<()> {
+    /// Writes every file (creating sub-folders; each path must stay inside the folder), each
+    /// atomically, then moves them into place. Returns the output folder.
+    pub fn write_all(self, files: &[OutFile]) -> anyhow::Result<PathBuf> {
         for (rel, bytes) in files {
-            let path = self.path.join(rel);
-            if let Some(parent) = path.parent() {
-                std::fs::create_dir_all(parent)
-                    .with_context(|| format!("{}: cannot create the folder", parent.display()))?;
-            }
-            outfile::write_atomic(&path, bytes)
-                .with_context(|| format!("{}: cannot write", path.display()))?;
+            self.claim
+                .write(rel, bytes)
+                .with_context(|| format!("{}: cannot write", rel.display()))?;
         }
-        Ok(())
-    }
-
-    /// Removes what this run wrote: the whole folder if the run created it, else nothing
-    /// but its own files (it found the folder empty, so everything in it is ours).
-    pub fn discard(&self) {
-        if self.created {
-            let _ = std::fs::remove_dir_all(&self.path);
-        } else if let Ok(entries) = std::fs::read_dir(&self.path) {
-            for e in entries.flatten() {
-                let p = e.path();
-                let _ = if p.is_dir() {
-                    std::fs::remove_dir_all(&p)
-                } else {
-                    std::fs::remove_file(&p)
-                };
-            }
-        }
+        Ok(self.claim.commit()?)
     }
 }
 

@@ -218,7 +218,7 @@ pub(crate) fn from_text(
         ScenarioOrigin::Bundled(n) => (*n).to_string(),
         _ => "scenario".to_string(),
     });
-    Ok(Scenario {
+    let scenario = Scenario {
         name,
         origin,
         label,
@@ -239,7 +239,20 @@ pub(crate) fn from_text(
         weights,
         optimizer,
         file,
-    })
+    };
+    // Backstop: every UAV's model configuration must pass the path model's own checks now,
+    // so nothing the checks above missed can fail once the optimization has started.
+    for spec in &scenario.uavs {
+        scenario
+            .path_config(spec, Vec::new())
+            .validate(&scenario.dem)
+            .map_err(|e| ScenarioError::Model {
+                file: scenario.label.clone(),
+                uav: spec.id.clone(),
+                message: e.to_string(),
+            })?;
+    }
+    Ok(scenario)
 }
 
 /// The parser's message on one line, prefixed with the line and column it points at (the
@@ -495,7 +508,7 @@ impl Validator<'_> {
             min_clearance_m: self.non_negative(
                 "altitude.min_clearance_m",
                 file.altitude.min_clearance_m.unwrap_or(d.min_clearance_m),
-                false,
+                true,
             )?,
             max_turn_rad: self.angle_deg("vehicle.max_turn_deg", s.max_turn_deg, 45.0)?,
             max_climb_rad: self.angle_deg("vehicle.max_climb_deg", s.max_climb_deg, 45.0)?,
@@ -699,6 +712,16 @@ impl Validator<'_> {
             }
             (r, m) => self.length_pair(&field, "radius", r, m, f64::NAN, cell)?,
         };
+        // A zero radius is no threat at all, and the mission exporters refuse a zero-radius
+        // exclusion zone: refused here, naming the key as written, not after the optimization.
+        if radius_m == 0.0 {
+            let key = if t.radius.is_some() {
+                "radius"
+            } else {
+                "radius_m"
+            };
+            return Err(self.err(format!("{field}.{key}"), 0, "a finite number > 0"));
+        }
         if let Some(h) = t.height_m {
             self.non_negative(&format!("{field}.height_m"), h, false)?;
         }

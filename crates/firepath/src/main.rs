@@ -41,10 +41,14 @@ enum Command {
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
-        Err(e) => {
-            let code = if e.use_stderr() { 2 } else { 0 };
+        Err(e) if !e.use_stderr() => {
+            // --help, --version: clap's own text on stdout.
             let _ = e.print();
-            return ExitCode::from(code);
+            return ExitCode::SUCCESS;
+        }
+        Err(e) => {
+            eprintln!("{}", usage_error_line(&e.render().to_string()));
+            return ExitCode::from(2);
         }
     };
     // clap keeps only the occurrences after the subcommand when `--limit` is given on both
@@ -85,6 +89,45 @@ fn one_line(e: &anyhow::Error) -> String {
         line.push_str(&text);
     }
     line
+}
+
+/// clap's usage error (an `error:` line, tips, a usage block, a pointer to `--help`) as one
+/// line, as every other firepath error: `error: unexpected argument '--sed' found (tip: a
+/// similar argument exists: '--seed'; usage: firepath plan --seed <SEED> [SCENARIO]; for more
+/// information, try '--help')`.
+fn usage_error_line(rendered: &str) -> String {
+    let mut lines = rendered.lines().map(str::trim).filter(|l| !l.is_empty());
+    let first = lines
+        .next()
+        .unwrap_or("error: invalid command line")
+        .to_string();
+    if !first.starts_with("error:") {
+        // A missing subcommand: clap prints the whole help text; say what is missing instead.
+        let usage = rendered
+            .lines()
+            .find_map(|l| l.trim().strip_prefix("Usage:"))
+            .unwrap_or(" firepath <COMMAND>")
+            .trim();
+        return format!(
+            "error: a subcommand is required (usage: {usage}; for more information, try \
+             '--help')"
+        );
+    }
+    let rest: Vec<String> = lines
+        .map(|l| match l.strip_prefix("Usage:") {
+            Some(u) => format!("usage:{u}"),
+            None => match l.strip_prefix("For more") {
+                Some(m) => format!("for more{m}"),
+                None => l.to_string(),
+            },
+        })
+        .map(|l| l.trim_end_matches('.').to_string())
+        .collect();
+    if rest.is_empty() {
+        first
+    } else {
+        format!("{first} ({})", rest.join("; "))
+    }
 }
 
 /// The values of every `--limit V` and `--limit=V` in `args`, in order, up to a `--`.
@@ -142,6 +185,20 @@ mod tests {
             one_line(&plain),
             "reading x.csv: population size 1 is too small"
         );
+    }
+
+    #[test]
+    fn usage_errors_become_one_line() {
+        let rendered = "error: unexpected argument '--sed' found\n\n  tip: a similar argument \
+                        exists: '--seed'\n\nUsage: firepath plan --seed <SEED> [SCENARIO]\n\nFor \
+                        more information, try '--help'.\n";
+        assert_eq!(
+            super::usage_error_line(rendered),
+            "error: unexpected argument '--sed' found (tip: a similar argument exists: \
+             '--seed'; usage: firepath plan --seed <SEED> [SCENARIO]; for more information, try \
+             '--help')"
+        );
+        assert_eq!(super::usage_error_line("error: x\n"), "error: x");
     }
 
     #[test]

@@ -113,20 +113,26 @@ fn an_evaluation_budget_below_one_population_is_refused() {
 
 #[test]
 fn unknown_flags_and_values_are_refused_by_the_parser() {
-    let tmp = tempfile::tempdir().unwrap();
     for args in [
         &["plan", "--frobnicate"][..],
         &["plan", "--algorithm", "simplex"][..],
         &["plan", "--select", "best"][..],
         &["plan", "--threads", "-1"][..],
+        &["plan", "--sed", "3"][..],
+        &["plan", "--iterations", "5", "--evaluations", "9"][..],
+        &["nonsense"][..],
+        &[][..],
     ] {
-        let run = firepath_in(tmp.path(), args);
-        assert_eq!(run.code, 2, "{args:?}: {}", run.stderr);
-        assert!(
-            run.stderr.starts_with("error: "),
-            "{args:?}: {}",
-            run.stderr
-        );
+        // One line, like every other error (clap prints a tip, a usage block and a pointer
+        // to --help on separate lines).
+        assert_error(args, &[]);
     }
-    assert!(std::fs::read_dir(tmp.path()).unwrap().next().is_none());
+    assert_error(
+        &["plan", "--sed", "3"],
+        &[
+            "'--sed'",
+            "tip: a similar argument exists: '--seed'",
+            "usage: firepath plan",
+        ],
+    );
 }

@@ -45,6 +45,32 @@ pub struct CampaignSpec {
     pub base_seed: u64,
 }
 
+impl CampaignSpec {
+    /// What differs between `self` (stored) and `requested`, on one line:
+    /// `runs: stored 30, requested 5; problems: stored ["UF1"], requested ["UF2"]` (each
+    /// setting as it appears in `campaign.json`).
+    pub fn differences(&self, requested: &CampaignSpec) -> String {
+        let (Ok(serde_json::Value::Object(a)), Ok(serde_json::Value::Object(b))) =
+            (serde_json::to_value(self), serde_json::to_value(requested))
+        else {
+            return "the settings differ".into();
+        };
+        let parts: Vec<String> = a
+            .iter()
+            .filter(|(k, v)| b.get(*k) != Some(*v))
+            .map(|(k, v)| {
+                let other = b.get(k).map_or_else(|| "nothing".into(), |w| w.to_string());
+                format!("{k}: stored {v}, requested {other}")
+            })
+            .collect();
+        if parts.is_empty() {
+            "the settings differ".into()
+        } else {
+            parts.join("; ")
+        }
+    }
+}
+
 /// One run of a campaign.
 #[derive(Debug, Clone, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 pub struct RunKey {
@@ -380,7 +406,7 @@ impl<'a> Campaign<'a> {
                 if existing != self.spec {
                     return Err(LabError::ManifestMismatch {
                         path: manifest,
-                        detail: format!("stored {existing:?}, requested {:?}", self.spec),
+                        detail: existing.differences(&self.spec),
                     });
                 }
             }

@@ -119,6 +119,14 @@ fn bad_settings_are_clear_errors() {
     let c2 = Campaign::new(other, dir.path(), 1, Shard::ALL, &factory).unwrap();
     let e = c2.run(&|_| {}).unwrap_err();
     assert!(e.to_string().contains("different settings"), "{e}");
+    // A readable one-line difference, not a Debug dump of both settings.
+    let m = e.to_string();
+    let stored = spec().runs;
+    assert!(
+        m.contains(&format!("(runs: stored {stored}, requested 4)")),
+        "{m}"
+    );
+    assert!(!m.contains("CampaignSpec") && !m.contains('\n'), "{m}");
 }
 
 fn failing_factory(name: &str, setup: &AlgorithmSetup) -> Result<Box<dyn Algorithm>, String> {

@@ -14,14 +14,17 @@
 //!
 //! Also here, for every writer: the one naming rule for identifiers that become file names
 //! ([`check_name`], [`case_collision`]), path containment ([`contained_join`]) and the
-//! exclusive claim of an output folder ([`OutputClaim`]).
+//! exclusive claim of an output folder ([`OutputClaim`]), and exact file-kind words for
+//! messages ([`file_kind`], [`regular_file_problem`]).
 
 mod claim;
 mod contain;
+mod kind;
 mod name;
 
 pub use claim::{ClaimError, OutputClaim};
 pub use contain::contained_join;
+pub use kind::{file_kind, regular_file_problem};
 pub use name::{case_collision, check_name, NameError, MAX_NAME_LEN, NAME_RULE};
 
 use std::fs::{self, File};

@@ -30,6 +30,22 @@ const HEADER_KEYS: [&str; 10] = [
     "nodata_value",
 ];
 
+/// The header quantities a key sets: `cellsize` sets both `dx` and `dy`, the corner and centre
+/// forms set the same origin. Two keys setting one quantity conflict.
+fn header_slots(key: &str) -> &'static [&'static str] {
+    match key {
+        "ncols" => &["ncols"],
+        "nrows" => &["nrows"],
+        "xllcorner" | "xllcenter" => &["x"],
+        "yllcorner" | "yllcenter" => &["y"],
+        "cellsize" => &["dx", "dy"],
+        "dx" => &["dx"],
+        "dy" => &["dy"],
+        "nodata_value" => &["nodata"],
+        _ => &[],
+    }
+}
+
 /// Reads an Esri ASCII grid.
 pub fn read_ascii_grid(path: &Path, limits: &ReadLimits) -> Result<Dem, DemError> {
     let file = open_regular_file(path)?;
@@ -61,6 +77,7 @@ pub fn read_ascii_grid_from<R: BufRead>(
     let mut h = Header::default();
     let mut line = String::new();
     let mut line_no = 0usize;
+    let mut seen: Vec<(String, usize)> = Vec::new();
     // Header lines until the first line that starts with a number.
     let first_data_line = loop {
         line.clear();
@@ -126,6 +143,29 @@ pub fn read_ascii_grid_from<R: BufRead>(
                 )
             })
         };
+        // A key given twice, or two keys for one quantity (`xllcorner` and `xllcenter`,
+        // `cellsize` and `dx`), is refused: the later one silently won (a 4 km shift).
+        if let Some((earlier, earlier_line)) = seen
+            .iter()
+            .find(|(e, _)| {
+                let e = e.to_ascii_lowercase();
+                header_slots(&e)
+                    .iter()
+                    .any(|s| header_slots(&key).contains(s))
+            })
+            .cloned()
+        {
+            return Err(DemError::format(
+                path,
+                format!(
+                    "line {line_no}: header key {k:?} conflicts with {earlier:?} on line \
+                     {earlier_line}"
+                ),
+                "each header quantity once (one of xllcorner/xllcenter, one of \
+                 yllcorner/yllcenter, cellsize or dx + dy)",
+            ));
+        }
+        seen.push((k.to_string(), line_no));
         match key.as_str() {
             "ncols" => h.ncols = Some(count("ncols")?),
             "nrows" => h.nrows = Some(count("nrows")?),

@@ -87,16 +87,7 @@ pub(crate) fn open_regular_file(path: &Path) -> Result<File, DemError> {
         what: format!("file kind ({kind})"),
         supported: "regular files".into(),
     };
-    let kind = |m: &std::fs::Metadata| {
-        let t = m.file_type();
-        if t.is_dir() {
-            "a folder"
-        } else if t.is_symlink() {
-            "a symbolic link"
-        } else {
-            "a device, FIFO or socket"
-        }
-    };
+    let kind = outfile::file_kind;
     let meta = std::fs::metadata(path).map_err(io)?;
     if !meta.is_file() {
         return Err(not_regular(kind(&meta)));

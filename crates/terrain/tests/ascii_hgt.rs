@@ -197,3 +197,40 @@ mod fuzz {
         }
     }
 }
+
+/// A header that sets one quantity twice is refused, naming both lines (issue #15): with
+/// `xllcorner` and `xllcenter` the later one won silently (a 4 km shift in the reported case).
+#[test]
+fn conflicting_or_repeated_ascii_header_keys_are_refused() {
+    use terrain::ascii_grid::read_ascii_grid_from;
+    use terrain::ReadLimits;
+    let p = std::path::Path::new("conflict.asc");
+    let grid = |header: &str| format!("{header}1 2\n3 4\n");
+    let base = "ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n";
+    assert!(read_ascii_grid_from(grid(base).as_bytes(), p, &ReadLimits::default()).is_ok());
+    let cases = [
+        (
+            "xllcenter 4000\n",
+            "\"xllcenter\" conflicts with \"xllcorner\" on line 3",
+        ),
+        (
+            "YLLCENTER 1\n",
+            "\"YLLCENTER\" conflicts with \"yllcorner\" on line 4",
+        ),
+        ("dx 2\n", "\"dx\" conflicts with \"cellsize\" on line 5"),
+        ("ncols 3\n", "\"ncols\" conflicts with \"ncols\" on line 1"),
+    ];
+    for (extra, want) in cases {
+        let text = grid(&format!("{base}{extra}"));
+        let e = read_ascii_grid_from(text.as_bytes(), p, &ReadLimits::default())
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("conflict.asc") && e.contains("line 6") && e.contains(want),
+            "{e}"
+        );
+    }
+    // dx with dy is the documented alternative to cellsize, not a conflict.
+    let dxdy = grid("ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ndx 1\ndy 2\n");
+    assert!(read_ascii_grid_from(dxdy.as_bytes(), p, &ReadLimits::default()).is_ok());
+}

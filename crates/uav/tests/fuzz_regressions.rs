@@ -77,22 +77,23 @@ fn dem_paths_that_are_not_regular_files_are_errors() {
         .is_ok_and(|s| s.success());
     let folder = dir.path().join("folder.tif");
     std::fs::create_dir(&folder).unwrap();
-    let mut paths = vec![PathBuf::from("/dev/zero"), folder];
+    let mut paths = vec![
+        (PathBuf::from("/dev/zero"), "is a character device"),
+        (folder, "is a folder"),
+    ];
     if made_fifo {
-        paths.push(fifo);
+        paths.push((fifo, "is a FIFO"));
     } else {
         eprintln!("mkfifo unavailable: FIFO case skipped");
     }
-    for p in paths {
+    for (p, kind) in paths {
         let msg = load_within(with_dem(&p), dir.path().to_path_buf(), 10)
             .expect_err("a non-regular DEM path was accepted");
-        assert!(
-            msg.contains("<scenario text>: terrain: ")
-                && msg.contains(&p.display().to_string())
-                && msg.contains("supported: regular files"),
-            "{}: {msg}",
+        let want = format!(
+            "<scenario text>: terrain file {} (from the scenario's [terrain] dem) {kind}",
             p.display()
         );
+        assert!(msg.contains(&want), "{msg}\nlacks {want}");
     }
 }
 
@@ -100,30 +101,93 @@ fn dem_paths_that_are_not_regular_files_are_errors() {
 fn scenario_paths_that_are_not_regular_files_are_errors() {
     let dir = tempfile::tempdir().unwrap();
     let fifo = dir.path().join("pipe.toml");
-    let mut paths = vec![PathBuf::from("/dev/zero"), dir.path().to_path_buf()];
+    let mut paths = vec![
+        (PathBuf::from("/dev/zero"), "is a character device"),
+        (dir.path().to_path_buf(), "is a folder"),
+        (dir.path().join("missing.toml"), "does not exist"),
+    ];
     if std::process::Command::new("mkfifo")
         .arg(&fifo)
         .status()
         .is_ok_and(|s| s.success())
     {
-        paths.push(fifo);
+        paths.push((fifo, "is a FIFO"));
     }
-    for p in paths {
-        // /dev/zero was read until memory ran out; opening a FIFO blocked.
+    for (p, kind) in paths {
+        // /dev/zero was read until memory ran out; opening a FIFO blocked. `resolve_with` (a
+        // bundled name or a path) said "no file at that path" for an existing folder or FIFO.
         let (tx, rx) = mpsc::channel();
         let q = p.clone();
         std::thread::spawn(move || {
             let r = Scenario::load_with(&q, &LoadOptions::default()).map(|_| ());
-            let _ = tx.send(r.map_err(|e| e.to_string()));
+            let s = Scenario::resolve_with(q.to_str().unwrap(), &LoadOptions::default());
+            let _ = tx.send((
+                r.map_err(|e| e.to_string()),
+                s.map(|_| ()).map_err(|e| e.to_string()),
+            ));
         });
-        let msg = match rx.recv_timeout(Duration::from_secs(10)) {
-            Ok(r) => r.expect_err("a non-regular scenario path was accepted"),
+        let (msg, resolved) = match rx.recv_timeout(Duration::from_secs(10)) {
+            Ok((r, s)) => (
+                r.expect_err("a non-regular scenario path was accepted"),
+                s.expect_err("a non-regular scenario path was resolved"),
+            ),
             Err(e) => panic!("{}: loading did not finish: {e:?}", p.display()),
         };
-        assert!(
-            msg.contains(&p.display().to_string()) && msg.contains("not a regular file"),
-            "{}: {msg}",
+        let want = format!(
+            "{} (from the scenario argument) {kind}; expected a scenario TOML file",
             p.display()
         );
+        assert!(msg.contains(&want), "{msg}\nlacks {want}");
+        if kind != "does not exist" {
+            assert!(resolved.contains(&want), "{resolved}\nlacks {want}");
+        } else {
+            assert!(resolved.contains("not a bundled scenario"), "{resolved}");
+        }
     }
+}
+
+/// A DEM path that exists but is not a regular file is named exactly, with where it came from.
+#[test]
+fn dem_paths_say_what_they_are_and_where_they_came_from() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = |dem: &str| {
+        format!(
+            "[terrain]\ndem = \"{dem}\"\n[[uav]]\nid = \"a\"\nstart = {{ x = 1.0, y = 1.0, agl_m = 100.0 }}\ngoal = {{ x = 2.0, y = 2.0, agl_m = 100.0 }}\n"
+        )
+    };
+    let folder = dir.path().join("tiles.tif");
+    std::fs::create_dir(&folder).unwrap();
+    let text = scenario(folder.to_str().unwrap());
+    let m = Scenario::from_toml_str_with(&text, dir.path(), &LoadOptions::default())
+        .unwrap_err()
+        .to_string();
+    let want = format!(
+        "terrain file {} (from the scenario's [terrain] dem) is a folder; expected a GeoTIFF",
+        folder.display()
+    );
+    assert!(m.contains(&want), "{m}");
+    let env = LoadOptions {
+        env_dem: Some(PathBuf::from("/dev/null")),
+        ..LoadOptions::default()
+    };
+    let m = Scenario::from_toml_str_with(&text, dir.path(), &env)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        m.contains("/dev/null (from FIREPATH_DEM) is a character device"),
+        "{m}"
+    );
+    let flag = LoadOptions::default().with_dem(dir.path());
+    let m = Scenario::from_toml_str_with(&text, dir.path(), &flag)
+        .unwrap_err()
+        .to_string();
+    assert!(m.contains("(from --dem) is a folder"), "{m}");
+    let missing = scenario("nowhere.tif");
+    let m = Scenario::from_toml_str_with(&missing, dir.path(), &LoadOptions::default())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        m.contains("nowhere.tif (from the scenario's [terrain] dem)"),
+        "{m}"
+    );
 }

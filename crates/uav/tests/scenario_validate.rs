@@ -577,7 +577,7 @@ fn dem_files_resolve_relative_to_the_scenario_and_through_overrides() {
     let m = Scenario::load_with(dir.path().join("absent.toml"), &opts())
         .unwrap_err()
         .to_string();
-    assert_has(&m, &["absent.toml", "cannot read"]);
+    assert_has(&m, &["absent.toml", "does not exist"]);
 }
 
 proptest::proptest! {

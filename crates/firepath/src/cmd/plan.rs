@@ -248,9 +248,9 @@ fn load_scenario(name: &str, dem: Option<&Path>, limits: &Limits) -> anyhow::Res
     let mut options = LoadOptions::from_env();
     options.limits = limits.scenario;
     if let Some(d) = dem {
-        if !d.is_file() {
+        if let Some(problem) = outfile::regular_file_problem(d) {
             bail!(
-                "--dem {}: no such file (expected a GeoTIFF, Esri ASCII grid or SRTM .hgt DEM)",
+                "--dem {} {problem}; expected a GeoTIFF, Esri ASCII grid or SRTM .hgt DEM file",
                 d.display()
             );
         }

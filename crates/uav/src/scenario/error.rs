@@ -16,6 +16,22 @@ pub enum ScenarioError {
         /// The OS error (in the message, so not repeated as a source).
         error: std::io::Error,
     },
+    /// A path (the scenario's own, or the DEM it needs) exists but is not a readable regular
+    /// file: a folder, a FIFO, a device, unreadable — said exactly, with where the path came
+    /// from (the scenario argument, `--dem`, `FIREPATH_DEM`, the scenario's `[terrain] dem`).
+    #[error("{prefix}{path} (from {from}) {problem}; expected {expected}")]
+    BadPath {
+        /// `"FILE: "` when the path came from inside a scenario, else empty.
+        prefix: String,
+        /// The path.
+        path: PathBuf,
+        /// Where it came from.
+        from: String,
+        /// What it is instead (`is a folder`, `is a FIFO`, `does not exist`, …).
+        problem: String,
+        /// What was expected.
+        expected: &'static str,
+    },
     /// The file is not valid TOML for the scenario schema (syntax, unknown or missing field,
     /// wrong type). `message` comes from the TOML parser and names the line and the field.
     #[error("{file}: {message}")]

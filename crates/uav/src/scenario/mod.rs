@@ -275,7 +275,8 @@ impl Scenario {
     }
 
     /// [`Scenario::resolve`] with explicit options: an existing file at that path first,
-    /// otherwise a bundled name, otherwise an error listing the bundled names.
+    /// otherwise a bundled name, otherwise an error naming what the path is (folder, FIFO, …)
+    /// or, when nothing is there, listing the bundled names.
     pub fn resolve_with(name_or_path: &str, options: &LoadOptions) -> Result<Self, ScenarioError> {
         let path = Path::new(name_or_path);
         if path.is_file() {
@@ -283,6 +284,10 @@ impl Scenario {
         }
         if bundled::get(name_or_path).is_some() {
             return Self::bundled_with(name_or_path, options);
+        }
+        // It exists but is no regular file (a folder, a FIFO, a device, unreadable): say so.
+        if std::fs::symlink_metadata(path).is_ok() {
+            return Self::load_with(path, options);
         }
         Err(ScenarioError::UnknownScenario {
             name: name_or_path.to_string(),

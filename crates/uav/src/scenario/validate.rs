@@ -104,16 +104,19 @@ pub(crate) fn load_file(path: &Path, options: &LoadOptions) -> Result<Scenario, 
         path: path.to_path_buf(),
         error: source,
     };
-    let meta = std::fs::metadata(path).map_err(io)?;
-    let label = path.display().to_string();
     // A device reports length 0 and never ends (/dev/zero), a FIFO blocks in open: only regular
     // files are read, and never more than the limit even if the file grows meanwhile.
-    if !meta.is_file() {
-        return Err(io(std::io::Error::new(
-            std::io::ErrorKind::InvalidInput,
-            "not a regular file (a folder, device or FIFO); expected a scenario TOML file",
-        )));
+    if let Some(problem) = outfile::regular_file_problem(path) {
+        return Err(ScenarioError::BadPath {
+            prefix: String::new(),
+            path: path.to_path_buf(),
+            from: "the scenario argument".into(),
+            problem,
+            expected: "a scenario TOML file",
+        });
     }
+    let meta = std::fs::metadata(path).map_err(io)?;
+    let label = path.display().to_string();
     let too_large = |len: u64| ScenarioError::Limit {
         file: label.clone(),
         field: "file size".into(),
@@ -278,6 +281,17 @@ fn toml_message(text: &str, e: &toml::de::Error) -> String {
         }
         None => message,
     }
+}
+
+/// Where a DEM path came from, for messages.
+#[derive(Clone, Copy)]
+enum DemFrom {
+    /// `--dem PATH` ([`LoadOptions::dem_override`]).
+    Flag,
+    /// `FIREPATH_DEM`.
+    Env,
+    /// The scenario's `[terrain] dem`.
+    Scenario,
 }
 
 struct Validator<'a> {
@@ -941,7 +955,7 @@ impl Validator<'_> {
                 ))
             }
             (_, _, Some(over)) => (
-                self.open_dem(over, over, false)?,
+                self.open_dem(over, over, DemFrom::Flag)?,
                 TerrainSource::File(over.clone()),
             ),
             (Some(named), None, None) => {
@@ -956,9 +970,13 @@ impl Validator<'_> {
                         }
                     }
                 };
-                let from_env = options.env_dem.is_some();
+                let from = if options.env_dem.is_some() {
+                    DemFrom::Env
+                } else {
+                    DemFrom::Scenario
+                };
                 (
-                    self.open_dem(Path::new(named), &path, from_env)?,
+                    self.open_dem(Path::new(named), &path, from)?,
                     TerrainSource::File(path),
                 )
             }
@@ -983,24 +1001,33 @@ impl Validator<'_> {
         Ok((dem, source))
     }
 
-    fn open_dem(&self, named: &Path, path: &Path, from_env: bool) -> Result<Dem, ScenarioError> {
-        // Only a missing path is "not found": a folder, device or FIFO exists, and the reader
-        // refuses it as not a regular file (without opening it, so a FIFO cannot block).
+    fn open_dem(&self, named: &Path, path: &Path, from: DemFrom) -> Result<Dem, ScenarioError> {
+        let from_text = match from {
+            DemFrom::Flag => "--dem".to_string(),
+            DemFrom::Env => DEM_ENV_VAR.to_string(),
+            DemFrom::Scenario => "the scenario's [terrain] dem".to_string(),
+        };
+        // A missing file gets the hint how to supply it; any other kind of path is named
+        // exactly (folder, FIFO, device, unreadable) without opening it, so a FIFO cannot block.
         if !path.exists() {
             let file_name = named.file_name().map_or_else(
                 || named.display().to_string(),
                 |n| n.to_string_lossy().into_owned(),
             );
-            let tried = if from_env {
-                format!("{} (from {DEM_ENV_VAR})", path.display())
-            } else {
-                path.display().to_string()
-            };
             return Err(ScenarioError::DemMissing {
                 file: self.label.to_string(),
                 dem: named.display().to_string(),
                 file_name,
-                tried,
+                tried: format!("{} (from {from_text})", path.display()),
+            });
+        }
+        if let Some(problem) = outfile::regular_file_problem(path) {
+            return Err(ScenarioError::BadPath {
+                prefix: format!("{}: terrain file ", self.label),
+                path: path.to_path_buf(),
+                from: from_text,
+                problem,
+                expected: "a GeoTIFF, Esri ASCII grid or SRTM .hgt DEM file",
             });
         }
         Dem::open_with_limits(path, &self.limits.raster).map_err(|source| ScenarioError::Dem {

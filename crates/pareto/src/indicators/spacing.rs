@@ -5,8 +5,17 @@
 //! - [`spacing`]: `sqrt(Σ_i (d_i − d̄)² / (|A| − 1))` (Schott; PlatEMO);
 //! - [`spacing_n`]: the same with divisor `|A|` (pymoo `SpacingIndicator`).
 //!
-//! Both are undefined (`None`) for fewer than 2 points. Time `O(|A|² · M)`,
-//! memory `O(|A| · M)`.
+//! Both are undefined (`None`) for fewer than 2 points. Memory `O(|A| · M)`.
+//!
+//! The nearest neighbours are found on the front sorted by its first objective: from each
+//! point the scan walks outwards in both directions and stops when the first-objective gap
+//! alone reaches the best distance found (a Manhattan distance is at least that gap, also in
+//! floating point: a sum of non-negative terms never rounds below one of them). On a front —
+//! spread along its first objective — that visits a few neighbours per point, so the cost is
+//! the `O(|A| log |A|)` sort (1 M two-objective points: well under a second; it was
+//! `O(|A|²)`, days for 11 M points). The worst case (many points sharing a first objective)
+//! stays `O(|A|² · M)`. The minimum is the one a full scan finds, bit for bit: the same
+//! distances are compared, only fewer of them (`|x − y| = |y − x|` exactly).
 
 use crate::error::{IndicatorError, PointSetRole};
 use crate::points::{check_set, flatten};
@@ -28,20 +37,32 @@ fn nearest_manhattan<A: AsRef<[f64]>>(
     let m = dim.unwrap_or_default();
     let flat = flatten(front, m);
     let n = front.len();
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_unstable_by(|&a, &b| flat[a * m].total_cmp(&flat[b * m]));
+    let sorted: Vec<f64> = order
+        .iter()
+        .flat_map(|&i| flat[i * m..i * m + m].iter().copied())
+        .collect();
+    let row = |p: usize| &sorted[p * m..p * m + m];
+    let distance =
+        |a: &[f64], b: &[f64]| -> f64 { a.iter().zip(b).map(|(x, y)| (x - y).abs()).sum() };
     let mut nearest = vec![f64::INFINITY; n];
-    // Each pair is measured once and offered to both ends.
-    for i in 0..n {
-        let a = &flat[i * m..i * m + m];
-        for j in i + 1..n {
-            let b = &flat[j * m..j * m + m];
-            let d: f64 = a.iter().zip(b).map(|(x, y)| (x - y).abs()).sum();
-            if d < nearest[i] {
-                nearest[i] = d;
+    for p in 0..n {
+        let a = row(p);
+        let mut best = f64::INFINITY;
+        for q in p + 1..n {
+            if sorted[q * m] - a[0] >= best {
+                break;
             }
-            if d < nearest[j] {
-                nearest[j] = d;
-            }
+            best = best.min(distance(a, row(q)));
         }
+        for q in (0..p).rev() {
+            if a[0] - sorted[q * m] >= best {
+                break;
+            }
+            best = best.min(distance(a, row(q)));
+        }
+        nearest[order[p]] = best;
     }
     Ok(nearest)
 }
@@ -97,4 +118,68 @@ pub fn spacing_n<A: AsRef<[f64]>>(front: &[A]) -> Option<f64> {
 pub fn try_spacing_n<A: AsRef<[f64]>>(front: &[A]) -> Result<f64, IndicatorError> {
     let d = nearest_manhattan("Spacing_n", front)?;
     Ok(spread(&d, d.len() as f64))
+}
+
+#[cfg(test)]
+mod pruning_tests {
+    use super::nearest_manhattan;
+
+    /// The all-pairs scan the pruned one replaced.
+    fn naive(front: &[Vec<f64>]) -> Vec<f64> {
+        let n = front.len();
+        let mut nearest = vec![f64::INFINITY; n];
+        for i in 0..n {
+            for j in i + 1..n {
+                let d: f64 = front[i]
+                    .iter()
+                    .zip(&front[j])
+                    .map(|(x, y)| (x - y).abs())
+                    .sum();
+                nearest[i] = nearest[i].min(d);
+                nearest[j] = nearest[j].min(d);
+            }
+        }
+        nearest
+    }
+
+    #[test]
+    fn pruned_nearest_distances_equal_the_full_scan_bit_for_bit() {
+        // splitmix64: a fixed, dependency-free sequence.
+        let mut state = 15u64;
+        let mut next = move || {
+            state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+            let mut z = state;
+            z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+            z ^ (z >> 31)
+        };
+        for trial in 0..300 {
+            let n = 2 + (next() % 120) as usize;
+            let m = 1 + (next() % 4) as usize;
+            // Coarse grids give ties and duplicates; wide ranges give rounding.
+            let (grid, scale) = [(0.0, 1.0), (0.25, 1.0), (0.0, 1e6), (1e-3, 1e-6)][trial % 4];
+            let front: Vec<Vec<f64>> = (0..n)
+                .map(|_| {
+                    (0..m)
+                        .map(|_| {
+                            let v =
+                                ((next() >> 11) as f64 / (1u64 << 53) as f64 * 6.0 - 3.0) * scale;
+                            if grid > 0.0 {
+                                (v / grid).round() * grid
+                            } else {
+                                v
+                            }
+                        })
+                        .collect()
+                })
+                .collect();
+            let fast = nearest_manhattan("Spacing", &front).unwrap();
+            let slow = naive(&front);
+            let same = fast
+                .iter()
+                .zip(&slow)
+                .all(|(a, b)| a.to_bits() == b.to_bits());
+            assert!(same, "trial {trial}: {fast:?} vs {slow:?}");
+        }
+    }
 }

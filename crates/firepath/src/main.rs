@@ -9,6 +9,7 @@ use clap::{Parser, Subcommand};
 
 mod cmd;
 mod limits;
+mod signals;
 
 /// Plan 3D flight paths for firefighting drones with multi-objective optimizers.
 #[derive(Debug, Parser)]

@@ -310,3 +310,139 @@ fn a_killed_plan_leaves_only_complete_files() {
     assert!(files.len() >= 10, "{files:?}");
     assert_no_truncated_file(&full);
 }
+
+/// Sends `signal` (`TERM`, `INT`) to `child` unless it already ended; true if it was running.
+fn signal(child: &mut Child, signal: &str) -> bool {
+    if child.try_wait().unwrap().is_some() {
+        return false;
+    }
+    let sent = Command::new("kill")
+        .args([format!("-{signal}"), child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(sent.success(), "kill -{signal} failed");
+    true
+}
+
+/// SIGTERM / SIGINT at seeded moments (issue #15, class 6): the campaign stops at the next safe
+/// point with one `error: cancelled …` line, leaves no temporary file and no truncated file,
+/// and a rerun resumes to the uninterrupted summary.
+#[test]
+fn a_signalled_bench_campaign_stops_cleanly_and_resumes() {
+    let tmp = tempfile::tempdir().unwrap();
+    let reference = tmp.path().join("reference");
+    let reference_started = Instant::now();
+    let out = bench_command(&reference).output().unwrap();
+    let max_delay_ms = (reference_started.elapsed().as_millis() as u64 / 10).clamp(1, 100);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let total = run_records(&reference);
+
+    let dir = tmp.path().join("signalled");
+    let mut cancelled = 0;
+    for round in 0..4 {
+        let before = run_records(&dir);
+        let mut child = bench_command(&dir).spawn().unwrap();
+        let started = Instant::now();
+        while run_records(&dir) <= before && child.try_wait().unwrap().is_none() {
+            assert!(
+                started.elapsed() < Duration::from_secs(5),
+                "no run finished"
+            );
+            std::thread::sleep(Duration::from_millis(2));
+        }
+        std::thread::sleep(delay(50 + round, max_delay_ms));
+        let which = if round % 2 == 0 { "TERM" } else { "INT" };
+        let was_running = signal(&mut child, which);
+        let out = child.wait_with_output().unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        let code = out
+            .status
+            .code()
+            .expect("ended by itself, not by the signal");
+        if was_running && code == 2 {
+            cancelled += 1;
+            let last = stderr.lines().last().unwrap_or_default();
+            assert!(
+                last.starts_with("error: cancelled: "),
+                "SIG{which}: {stderr}"
+            );
+        } else {
+            assert_eq!(code, 0, "SIG{which}: {stderr}");
+        }
+        let temporaries: Vec<_> = files_under(&dir)
+            .into_iter()
+            .filter(|p| is_temporary(p))
+            .collect();
+        assert!(temporaries.is_empty(), "SIG{which} left {temporaries:?}");
+        assert_no_truncated_file(&dir);
+    }
+    assert!(cancelled >= 1, "no signal interrupted the campaign");
+    let out = bench_command(&dir).output().unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_eq!(run_records(&dir), total);
+    assert_eq!(
+        summary_without_seconds(&dir),
+        summary_without_seconds(&reference)
+    );
+}
+
+/// SIGINT / SIGTERM during `plan` at seeded moments: the run stops between iterations with
+/// one error line, and nothing is left — no output folder, no staging folder, no claim file.
+#[test]
+fn a_signalled_plan_leaves_nothing_behind() {
+    let tmp = tempfile::tempdir().unwrap();
+    let mut cancelled = 0;
+    for round in 0..4 {
+        let dir = tmp.path().join(format!("plan{round}"));
+        let mut child = Command::new(env!("CARGO_BIN_EXE_firepath"))
+            .args(["plan", "--figures", "none", "--iterations", "400", "--out"])
+            .arg(&dir)
+            .current_dir(tmp.path())
+            .env_remove("FIREPATH_DEM")
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let claim = tmp.path().join(format!(".plan{round}.claim"));
+        let started = Instant::now();
+        while !claim.exists() && child.try_wait().unwrap().is_none() {
+            assert!(started.elapsed() < Duration::from_secs(10), "never claimed");
+            std::thread::sleep(Duration::from_millis(1));
+        }
+        std::thread::sleep(delay(200 + round, 300));
+        let which = if round % 2 == 0 { "INT" } else { "TERM" };
+        let was_running = signal(&mut child, which);
+        let out = child.wait_with_output().unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        let code = out
+            .status
+            .code()
+            .expect("ended by itself, not by the signal");
+        let beside: Vec<String> = std::fs::read_dir(tmp.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .filter(|n| n.contains(&format!("plan{round}")))
+            .collect();
+        if was_running && code == 2 {
+            cancelled += 1;
+            // Progress lines (stderr off a terminal), then one error line, last.
+            let errors: Vec<&str> = stderr.lines().filter(|l| l.starts_with("error")).collect();
+            assert_eq!(errors.len(), 1, "{stderr}");
+            assert_eq!(stderr.lines().last(), Some(errors[0]), "{stderr}");
+            assert!(errors[0].contains("cancelled"), "{stderr}");
+            assert!(beside.is_empty(), "SIG{which} left {beside:?}");
+        } else {
+            assert_eq!(code, 0, "SIG{which}: {stderr}");
+            assert_eq!(beside, [format!("plan{round}")]);
+        }
+    }
+    assert!(cancelled >= 1, "no signal interrupted a plan");
+}

@@ -167,6 +167,7 @@ pub struct Campaign<'a> {
     shard: Shard,
     factory: &'a AlgorithmFactory<'a>,
     limits: CampaignLimits,
+    cancel: Option<moo::CancelToken>,
 }
 
 /// Size limits of a campaign, checked before its run list is built (a
@@ -325,7 +326,17 @@ impl<'a> Campaign<'a> {
             shard,
             factory,
             limits,
+            cancel: None,
         })
+    }
+
+    /// Stops the campaign at the next safe point once `token` is cancelled: no new run starts,
+    /// runs in progress stop between iterations and write nothing (their files are not
+    /// started, so no temporary is left), and [`Campaign::run`] returns
+    /// [`LabError::Cancelled`]. Finished runs stay; a rerun resumes after them.
+    pub fn with_cancel(mut self, token: moo::CancelToken) -> Self {
+        self.cancel = Some(token);
+        self
     }
 
     /// The campaign's settings.
@@ -460,8 +471,13 @@ impl<'a> Campaign<'a> {
         let done = AtomicUsize::new(0);
         let failed = AtomicBool::new(false);
         let errors: std::sync::Mutex<Vec<(usize, LabError)>> = std::sync::Mutex::new(Vec::new());
+        let cancelled = || {
+            self.cancel
+                .as_ref()
+                .is_some_and(moo::CancelToken::is_cancelled)
+        };
         let worker = || loop {
-            if failed.load(Ordering::SeqCst) {
+            if failed.load(Ordering::SeqCst) || cancelled() {
                 return;
             }
             let i = next.fetch_add(1, Ordering::SeqCst);
@@ -469,6 +485,8 @@ impl<'a> Campaign<'a> {
                 return;
             };
             match self.run_one(key) {
+                // Reported once, with the counts, after the workers stop.
+                Err(LabError::Cancelled { .. }) => return,
                 Ok(record) => {
                     let n = done.fetch_add(1, Ordering::SeqCst) + 1;
                     on_run(&CampaignProgress {
@@ -500,6 +518,12 @@ impl<'a> Campaign<'a> {
         if let Some((_, e)) = errors.into_iter().next() {
             return Err(e);
         }
+        if cancelled() {
+            return Err(LabError::Cancelled {
+                finished: done.load(Ordering::SeqCst),
+                pending: total,
+            });
+        }
         Ok(CampaignOutcome {
             computed: total,
             skipped,
@@ -523,16 +547,24 @@ impl<'a> Campaign<'a> {
             })?;
         let seed = run_seed(self.spec.base_seed, &key.problem, key.run);
         let start = Instant::now();
-        let result = Executor::new(&problem, algorithm)
+        let mut executor = Executor::new(&problem, algorithm)
             .seed(seed)
             .threads(Some(1))
-            .termination(self.spec.budget.termination())
-            .run()
-            .map_err(|source| LabError::Optimizer {
-                algorithm: key.algorithm.clone(),
-                problem: key.problem.clone(),
-                source: Box::new(source),
-            })?;
+            .termination(self.spec.budget.termination());
+        if let Some(token) = &self.cancel {
+            executor = executor.cancel_on(token.clone());
+        }
+        let result = executor.run().map_err(|source| LabError::Optimizer {
+            algorithm: key.algorithm.clone(),
+            problem: key.problem.clone(),
+            source: Box::new(source),
+        })?;
+        if result.stopped_by == moo::StopReason::Cancelled {
+            return Err(LabError::Cancelled {
+                finished: 0,
+                pending: 1,
+            });
+        }
         let seconds = start.elapsed().as_secs_f64();
         let final_set = final_set(result.pareto_set, self.spec.budget.final_set_size(n_obj));
         let reference = problem.natural_reference_front();

@@ -25,6 +25,17 @@ pub enum LabError {
         /// What was expected.
         expected: String,
     },
+    /// The campaign was cancelled ([`crate::Campaign::with_cancel`]); finished runs are kept.
+    #[error(
+        "cancelled: {finished} of {pending} pending runs finished and were kept; rerun the same \
+         command to resume"
+    )]
+    Cancelled {
+        /// Runs finished in this invocation.
+        finished: usize,
+        /// Runs that were pending when it started.
+        pending: usize,
+    },
     /// The output folder holds a campaign with other settings.
     #[error("{path} holds a campaign with different settings ({detail}); use another --out folder or the same settings to resume")]
     ManifestMismatch {

@@ -91,6 +91,7 @@ pub struct Executor<'a, A: Algorithm> {
     termination: Termination,
     threads: Option<usize>,
     observers: Vec<&'a mut dyn Observer>,
+    cancel: Option<crate::CancelToken>,
 }
 
 impl<A: Algorithm> std::fmt::Debug for Executor<'_, A> {
@@ -115,6 +116,7 @@ impl<'a, A: Algorithm> Executor<'a, A> {
             termination: Termination::MaxIterations(100),
             threads: None,
             observers: Vec::new(),
+            cancel: None,
         }
     }
 
@@ -134,6 +136,13 @@ impl<'a, A: Algorithm> Executor<'a, A> {
     /// global pool). Zero threads is rejected by [`Executor::run`].
     pub fn threads(mut self, threads: Option<usize>) -> Self {
         self.threads = threads;
+        self
+    }
+
+    /// Stops the run at the next safe point (before a batch of evaluations) once `token` is
+    /// cancelled; the result then says [`StopReason::Cancelled`] and is not reproducible.
+    pub fn cancel_on(mut self, token: crate::CancelToken) -> Self {
+        self.cancel = Some(token);
         self
     }
 
@@ -193,7 +202,12 @@ impl<'a, A: Algorithm> Executor<'a, A> {
         // Initialisation: one or more batches (PVDE-MOJS replaces eliminated
         // individuals) until the algorithm says its first population is ready.
         // Those evaluations count against the budget but never cut it short.
+        let cancelled =
+            |c: &Option<crate::CancelToken>| c.as_ref().is_some_and(|t| t.is_cancelled());
         while !self.algorithm.is_initialized() {
+            if cancelled(&self.cancel) {
+                return Ok(self.cancelled_before_start(threads, max_iterations, start));
+            }
             let batch = self.algorithm.ask(&ctx);
             if batch.is_empty() {
                 return Err(MooError::InvalidParameter {
@@ -232,6 +246,9 @@ impl<'a, A: Algorithm> Executor<'a, A> {
                 evaluations,
                 elapsed: start.elapsed(),
             };
+            if cancelled(&self.cancel) {
+                break StopReason::Cancelled;
+            }
             if let Some(reason) =
                 self.termination
                     .should_stop(&budget, per_iteration, max_iterations)
@@ -281,12 +298,36 @@ impl<'a, A: Algorithm> Executor<'a, A> {
             history,
             elapsed: start.elapsed(),
             stopped_by,
-            reproducible: stopped_by != StopReason::WallTime,
+            reproducible: !matches!(stopped_by, StopReason::WallTime | StopReason::Cancelled),
         };
         for o in self.observers.iter_mut() {
             o.on_finish(&result);
         }
         Ok(result)
+    }
+
+    /// The result of a run cancelled during initialisation: nothing evaluated is kept.
+    fn cancelled_before_start(
+        &self,
+        threads: usize,
+        max_iterations: usize,
+        start: Instant,
+    ) -> RunResult {
+        RunResult {
+            algorithm: self.algorithm.name().to_string(),
+            problem: self.problem.name().to_string(),
+            seed: self.seed,
+            threads,
+            population: Vec::new(),
+            pareto_set: Vec::new(),
+            evaluations: 0,
+            iterations: 0,
+            max_iterations,
+            history: Vec::new(),
+            elapsed: start.elapsed(),
+            stopped_by: StopReason::Cancelled,
+            reproducible: false,
+        }
     }
 
     fn record(

@@ -14,6 +14,7 @@
 pub mod algorithm;
 pub mod algorithms;
 pub mod archive;
+pub mod cancel;
 pub mod crowding;
 pub mod dominance;
 pub mod error;
@@ -27,6 +28,7 @@ pub mod termination;
 pub mod testing;
 
 pub use algorithm::{Algorithm, Context};
+pub use cancel::CancelToken;
 pub use error::MooError;
 pub use executor::{Executor, RunResult};
 pub use problem::{evaluate_checked, validate_problem, Bounds, Evaluation, Problem};

@@ -36,6 +36,8 @@ pub enum StopReason {
     MaxEvaluations,
     /// The wall-time limit was reached (result not reproducible).
     WallTime,
+    /// The run's [`crate::CancelToken`] was cancelled (result not reproducible).
+    Cancelled,
 }
 
 /// How far a run is, as the executor sees it.

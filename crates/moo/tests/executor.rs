@@ -187,3 +187,97 @@ fn boxed_algorithms_run_like_concrete_ones() {
     assert_eq!(a.algorithm, "random-search");
     assert_eq!(bits(&a), bits(&b));
 }
+
+/// Cancels its token after `at` iterations.
+struct CancelAfter {
+    at: usize,
+    token: moo::CancelToken,
+}
+
+impl Observer for CancelAfter {
+    fn on_iteration(&mut self, p: &Progress<'_>) {
+        if p.iteration == self.at {
+            self.token.cancel();
+        }
+    }
+}
+
+/// A cancelled token stops the run at the next safe point (before the next batch): the
+/// iterations done so far are kept, the reason is `Cancelled`, the result not reproducible.
+#[test]
+fn a_cancelled_token_stops_the_run_between_iterations() {
+    let problem = Schaffer2::new(2);
+    for at in [1, 3, 7] {
+        let token = moo::CancelToken::new();
+        let mut obs = CancelAfter {
+            at,
+            token: token.clone(),
+        };
+        let r = Executor::new(&problem, RandomSearch::new(10))
+            .termination(Termination::MaxIterations(50))
+            .cancel_on(token)
+            .observe(&mut obs)
+            .run()
+            .unwrap();
+        assert_eq!(r.stopped_by, StopReason::Cancelled);
+        assert_eq!(r.iterations, at);
+        assert_eq!(r.evaluations, 10 * (at + 1));
+        assert!(!r.reproducible);
+        assert!(!r.pareto_set.is_empty());
+    }
+    // Cancelled before it starts: nothing is evaluated.
+    let token = moo::CancelToken::new();
+    token.cancel();
+    let r = Executor::new(&problem, RandomSearch::new(10))
+        .cancel_on(token)
+        .run()
+        .unwrap();
+    assert_eq!((r.stopped_by, r.evaluations), (StopReason::Cancelled, 0));
+    // An uncancelled token changes nothing.
+    let plain = Executor::new(&problem, RandomSearch::new(10))
+        .seed(3)
+        .run()
+        .unwrap();
+    let with = Executor::new(&problem, RandomSearch::new(10))
+        .seed(3)
+        .cancel_on(moo::CancelToken::new())
+        .run()
+        .unwrap();
+    assert_eq!(plain.stopped_by, with.stopped_by);
+    assert_eq!(plain.pareto_set, with.pareto_set);
+}
+
+/// Cancelled from another thread at seeded random moments: every run ends, with `Cancelled`
+/// or its budget, and never with a partial iteration.
+#[test]
+fn cancelling_from_another_thread_at_random_moments_always_ends_cleanly() {
+    let problem = Schaffer2::new(2);
+    let mut state = 15u64;
+    for _ in 0..20 {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        let delay = std::time::Duration::from_micros((state >> 33) % 3000);
+        let token = moo::CancelToken::new();
+        let remote = token.clone();
+        let canceller = std::thread::spawn(move || {
+            std::thread::sleep(delay);
+            remote.cancel();
+        });
+        let r = Executor::new(&problem, RandomSearch::new(20))
+            .termination(Termination::MaxIterations(2000))
+            .cancel_on(token)
+            .run()
+            .unwrap();
+        canceller.join().unwrap();
+        assert!(matches!(
+            r.stopped_by,
+            StopReason::Cancelled | StopReason::MaxIterations
+        ));
+        // Whole batches only: the initial population plus one batch per finished iteration
+        // (or nothing, when cancelled before the first batch).
+        if r.evaluations > 0 {
+            assert_eq!(r.evaluations, 20 * (r.iterations + 1));
+        }
+    }
+}

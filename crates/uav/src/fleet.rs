@@ -36,6 +36,12 @@ pub enum FleetError {
         #[source]
         source: MooError,
     },
+    /// The run was cancelled ([`FleetOptions::cancel`]) before it finished.
+    #[error("UAV `{uav}`: cancelled before the optimization finished")]
+    Cancelled {
+        /// The UAV being planned.
+        uav: String,
+    },
     /// The run ended with an empty Pareto set, so there is no path to choose.
     #[error("UAV `{uav}`: the optimizer returned no solution; expected a non-empty Pareto set")]
     NoSolution {
@@ -66,6 +72,9 @@ pub struct FleetOptions {
     /// Optimize the scalar cost ([`ScalarPathProblem`], for single-objective algorithms such as
     /// `js`) instead of the multi-objective problem.
     pub scalar: bool,
+    /// Stop at the next safe point once cancelled ([`moo::CancelToken`]); the fleet plan then
+    /// fails with [`FleetError::Cancelled`].
+    pub cancel: Option<moo::CancelToken>,
 }
 
 impl FleetOptions {
@@ -77,6 +86,7 @@ impl FleetOptions {
             threads: None,
             termination: scenario.optimizer.budget.termination(),
             scalar: scenario.optimizer.algorithm == "js",
+            cancel: None,
         }
     }
 }
@@ -287,6 +297,11 @@ where
             let run = run_one(&problem, algorithm, seed, options, observers).map_err(run_err)?;
             (Holder::Multi(problem), run)
         };
+        if run.stopped_by == moo::StopReason::Cancelled {
+            return Err(FleetError::Cancelled {
+                uav: uav.id.clone(),
+            });
+        }
         let problem = holder.problem();
         if run.pareto_set.is_empty() {
             return Err(FleetError::NoSolution {
@@ -363,6 +378,9 @@ fn run_one<A: Algorithm>(
         .seed(seed)
         .termination(options.termination.clone())
         .threads(options.threads);
+    if let Some(token) = &options.cancel {
+        exec = exec.cancel_on(token.clone());
+    }
     for o in observers.iter_mut() {
         exec = exec.observe(&mut **o);
     }

@@ -22,6 +22,7 @@ fn plan(s: &Scenario, seed: u64, threads: Option<usize>) -> FleetPlan {
         threads,
         termination: Termination::MaxEvaluations(60),
         scalar: false,
+        cancel: None,
     };
     plan_fleet(
         s,
@@ -214,6 +215,7 @@ fn observers_see_every_uav_run_and_scalar_mode_works() {
         threads: Some(1),
         termination: Termination::MaxEvaluations(40),
         scalar: true,
+        cancel: None,
     };
     let p = plan_fleet(
         &s,

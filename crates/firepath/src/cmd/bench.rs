@@ -200,7 +200,8 @@ pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
         base_seed: args.seed,
     };
     let campaign =
-        Campaign::with_limits(spec, &args.out, jobs, shard, &factory, limits.campaign())?;
+        Campaign::with_limits(spec, &args.out, jobs, shard, &factory, limits.campaign())?
+            .with_cancel(crate::signals::cancel_token());
     let pending = campaign.pending_keys()?.len();
     let shard_total = campaign.shard_keys().len();
     eprintln!(

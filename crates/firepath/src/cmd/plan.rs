@@ -342,6 +342,7 @@ fn plan_scenario(
 ) -> anyhow::Result<PlannedFleet> {
     let options = FleetOptions {
         threads,
+        cancel: Some(crate::signals::cancel_token()),
         ..FleetOptions::from_scenario(scenario)
     };
     let mut recorder = progress::Recorder::default();

@@ -700,3 +700,36 @@ fn uav_ids_that_cannot_be_file_names_are_refused_at_load() {
     assert_has(&m, &["uav[2].id", "\"A\"", "uav[1]'s \"a\"", "letter case"]);
     assert!(load(&with_id("\"Uav-7.b_c\"")).is_ok());
 }
+
+/// Implausible but legal settings load, with one warning each naming the field (issue #15,
+/// class 7); an ordinary scenario has none.
+#[test]
+fn implausible_settings_load_with_one_warning_each() {
+    assert!(load(BASE).unwrap().warnings.is_empty());
+    let high = format!("{BASE}[altitude]\nh_min_m = 9000.0\nh_max_m = 12000.0\n");
+    let w = load(&high).unwrap().warnings;
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert_has(
+        &w[0],
+        &["<scenario text>", "altitude.h_max_m", "12000", "10 km"],
+    );
+    let windy = format!("{BASE}[wind]\nregions_mps = [[[3.0, 0.0], [12.0, -16.0]]]\n");
+    let w = load(&windy).unwrap().warnings;
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert_has(
+        &w[0],
+        &[
+            "wind.regions_mps[1][2]",
+            "= 20 m/s",
+            "uav[1] (`a`)",
+            "airspeed 15 m/s",
+        ],
+    );
+    let twin = "\n[[uav]]\nid = \"b\"\nstart = { x = 20.0, y = 20.0, agl_m = 150.0 }\ngoal = { x = 380.0, y = 480.0, agl_m = 150.0 }\n";
+    let w = load(&format!("{BASE}{twin}")).unwrap().warnings;
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert_has(
+        &w[0],
+        &["uav[2] (`b`)", "same start and goal as uav[1] (`a`)"],
+    );
+}

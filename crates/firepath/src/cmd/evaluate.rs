@@ -185,6 +185,7 @@ fn run_scenario(args: &Args, name: &str, limits: &Limits) -> anyhow::Result<()> 
     options.dem_override = args.dem.clone();
     options.limits = limits.scenario;
     let scenario = Scenario::resolve_with(name, &options)?;
+    super::print_warnings(&scenario);
     let uav = match &args.uav {
         Some(id) => scenario.uav(id)?,
         None => &scenario.uavs[0],

@@ -256,7 +256,9 @@ fn load_scenario(name: &str, dem: Option<&Path>, limits: &Limits) -> anyhow::Res
         }
         options = options.with_dem(d);
     }
-    Ok(Scenario::resolve_with(name, &options)?)
+    let scenario = Scenario::resolve_with(name, &options)?;
+    super::print_warnings(&scenario);
+    Ok(scenario)
 }
 
 /// Applies the settings to the scenario's optimizer section and checks the algorithm accepts

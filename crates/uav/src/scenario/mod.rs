@@ -213,6 +213,10 @@ pub struct Scenario {
     pub optimizer: OptimizerSettings,
     /// The file as parsed.
     pub file: ScenarioFile,
+    /// Physically implausible but legal settings, one sentence each naming the file and the
+    /// field (an altitude band above 10 km, wind faster than a UAV's airspeed, two UAVs with
+    /// identical start and goal). Front ends print them as `warning:` lines and continue.
+    pub warnings: Vec<String>,
 }
 
 impl Scenario {

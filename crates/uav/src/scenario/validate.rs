@@ -242,7 +242,10 @@ pub(crate) fn from_text(
         weights,
         optimizer,
         file,
+        warnings: Vec::new(),
     };
+    let mut scenario = scenario;
+    scenario.warnings = implausible(&scenario);
     // Backstop: every UAV's model configuration must pass the path model's own checks now,
     // so nothing the checks above missed can fail once the optimization has started.
     for spec in &scenario.uavs {
@@ -256,6 +259,64 @@ pub(crate) fn from_text(
             })?;
     }
     Ok(scenario)
+}
+
+/// Highest altitude band top a mission plausibly uses, metres above ground (10 km: above any
+/// firefighting drone's service ceiling).
+const PLAUSIBLE_BAND_TOP_M: f64 = 10_000.0;
+
+/// The warnings of a valid scenario ([`Scenario::warnings`]).
+fn implausible(s: &Scenario) -> Vec<String> {
+    let mut out = Vec::new();
+    let file = &s.label;
+    if s.band.h_max_m > PLAUSIBLE_BAND_TOP_M {
+        out.push(format!(
+            "{file}: field `altitude.h_max_m` = {}: an altitude band above {} km above ground \
+             is implausible for a drone; planning anyway",
+            fmt_f(s.band.h_max_m),
+            PLAUSIBLE_BAND_TOP_M / 1000.0
+        ));
+    }
+    let (mut fastest, mut at) = (0.0f64, (0, 0));
+    for r in 0..s.wind.rows {
+        for c in 0..s.wind.cols {
+            let w = &s.wind.vectors[r * s.wind.cols + c];
+            let speed = w.east_mps.hypot(w.north_mps);
+            if speed > fastest {
+                (fastest, at) = (speed, (r + 1, c + 1));
+            }
+        }
+    }
+    for (i, u) in s.uavs.iter().enumerate() {
+        if fastest > u.airspeed_mps {
+            out.push(format!(
+                "{file}: field `wind.regions_mps[{}][{}]` = {} m/s is faster than uav[{}] \
+                 (`{}`)'s airspeed {} m/s: it cannot make headway against that wind; planning \
+                 anyway",
+                at.0,
+                at.1,
+                fmt_f(fastest),
+                i + 1,
+                u.id,
+                fmt_f(u.airspeed_mps)
+            ));
+        }
+        if let Some(j) = s.uavs[..i]
+            .iter()
+            .position(|w| w.start == u.start && w.goal == u.goal)
+        {
+            out.push(format!(
+                "{file}: uav[{}] (`{}`) has the same start and goal as uav[{}] (`{}`): two \
+                 UAVs take off from one point, so their separation cannot hold at the start; \
+                 planning anyway",
+                i + 1,
+                u.id,
+                j + 1,
+                s.uavs[j].id
+            ));
+        }
+    }
+    out
 }
 
 /// The parser's message on one line, prefixed with the line and column it points at (the

@@ -167,6 +167,146 @@ pub fn read_matrix_with(
     parse_matrix(&text, path, width)
 }
 
+/// The rows of a matrix file one at a time, in memory independent of the file's size (for
+/// `firepath evaluate`, whose output row depends only on its input row). Same format, checks
+/// and [`CsvLimits`] as [`read_matrix_with`]: each item is `(line, row)`; a bad line is an
+/// error item, after which the iteration ends; a file without rows ends with
+/// [`CsvError::Empty`].
+#[derive(Debug)]
+pub struct RowReader {
+    path: PathBuf,
+    reader: std::io::BufReader<std::io::Take<std::fs::File>>,
+    width: Option<Width>,
+    max_bytes: u64,
+    read_bytes: u64,
+    line: usize,
+    columns: Option<(usize, usize)>,
+    buffer: String,
+    done: bool,
+}
+
+impl RowReader {
+    /// Opens `path` (a regular file or a pipe; not a folder) under `limits`.
+    pub fn open(path: &Path, width: Option<&Width>, limits: &CsvLimits) -> Result<Self, CsvError> {
+        use std::io::Read as _;
+        let read_err = |error| CsvError::Read {
+            path: path.to_path_buf(),
+            error,
+        };
+        let file = std::fs::File::open(path).map_err(read_err)?;
+        let meta = file.metadata().map_err(read_err)?;
+        if meta.is_dir() {
+            return Err(read_err(std::io::Error::new(
+                std::io::ErrorKind::InvalidInput,
+                "it is a folder; expected a CSV file",
+            )));
+        }
+        if meta.len() > limits.max_bytes {
+            return Err(CsvError::TooLarge {
+                path: path.to_path_buf(),
+                max_bytes: limits.max_bytes,
+            });
+        }
+        Ok(Self {
+            path: path.to_path_buf(),
+            reader: std::io::BufReader::new(file.take(limits.max_bytes.saturating_add(1))),
+            width: width.cloned(),
+            max_bytes: limits.max_bytes,
+            read_bytes: 0,
+            line: 0,
+            columns: None,
+            buffer: String::new(),
+            done: false,
+        })
+    }
+
+    /// The file being read.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    fn next_row(&mut self) -> Result<Option<(usize, Vec<f64>)>, CsvError> {
+        use std::io::BufRead as _;
+        loop {
+            self.buffer.clear();
+            let n = self
+                .reader
+                .read_line(&mut self.buffer)
+                .map_err(|error| CsvError::Read {
+                    path: self.path.clone(),
+                    error,
+                })?;
+            self.read_bytes += n as u64;
+            if self.read_bytes > self.max_bytes {
+                return Err(CsvError::TooLarge {
+                    path: self.path.clone(),
+                    max_bytes: self.max_bytes,
+                });
+            }
+            if n == 0 {
+                return match self.columns {
+                    None => Err(CsvError::Empty {
+                        path: self.path.clone(),
+                    }),
+                    Some(_) => Ok(None),
+                };
+            }
+            self.line += 1;
+            let mut raw = self.buffer.trim_end_matches(['\n', '\r']);
+            if self.line == 1 {
+                raw = raw.strip_prefix('\u{feff}').unwrap_or(raw);
+            }
+            if raw.trim().is_empty() {
+                continue;
+            }
+            let row = parse_row(raw, &self.path, self.line)?;
+            let expected = match (&self.width, self.columns) {
+                (Some(w), _) => w.columns,
+                (None, Some((cols, _))) => cols,
+                (None, None) => row.len(),
+            };
+            if row.len() != expected {
+                return Err(CsvError::ColumnCount {
+                    path: self.path.clone(),
+                    line: self.line,
+                    found: row.len(),
+                    expected,
+                    why: match (&self.width, self.columns) {
+                        (Some(w), _) => w.why.clone(),
+                        (None, Some((_, first))) => format!("as on line {first}"),
+                        (None, None) => String::new(),
+                    },
+                });
+            }
+            if self.columns.is_none() {
+                self.columns = Some((row.len(), self.line));
+            }
+            return Ok(Some((self.line, row)));
+        }
+    }
+}
+
+impl Iterator for RowReader {
+    type Item = Result<(usize, Vec<f64>), CsvError>;
+
+    fn next(&mut self) -> Option<Self::Item> {
+        if self.done {
+            return None;
+        }
+        match self.next_row() {
+            Ok(Some(row)) => Some(Ok(row)),
+            Ok(None) => {
+                self.done = true;
+                None
+            }
+            Err(e) => {
+                self.done = true;
+                Some(Err(e))
+            }
+        }
+    }
+}
+
 /// Parses `text` as if read from `path` (see [`read_matrix`]).
 pub fn parse_matrix(text: &str, path: &Path, width: Option<&Width>) -> Result<Matrix, CsvError> {
     let mut rows: Vec<Vec<f64>> = Vec::new();

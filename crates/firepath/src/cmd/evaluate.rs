@@ -23,12 +23,12 @@
 //! the parity cost model, SPSO's `cost`, `J1`–`J4` (`"inf"` where infinite).
 //! `--dem` (or the environment variable `FIREPATH_DEM`) supplies the DEM file.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context as _};
 use moo::{evaluate_checked, Evaluation, Problem};
 
-use pareto::csv_matrix::{format_matrix, read_matrix_with, write_matrix, Matrix, Width};
+use pareto::csv_matrix::{format_matrix, read_matrix_with, RowReader, Width};
 
 use crate::limits::Limits;
 
@@ -97,21 +97,25 @@ fn build_problem(args: &Args, limits: &Limits) -> anyhow::Result<Box<dyn Problem
 }
 
 /// Rejects any coordinate outside the box, naming line, column and bound.
-fn check_bounds(problem: &dyn Problem, input: &Matrix) -> anyhow::Result<()> {
+/// Refuses a row outside the problem's box, naming the line, column and bound.
+fn check_bounds(
+    problem: &dyn Problem,
+    path: &Path,
+    line: usize,
+    row: &[f64],
+) -> anyhow::Result<()> {
     let bounds = problem.bounds();
-    for (row, &line) in input.rows.iter().zip(&input.lines) {
-        for (d, &value) in row.iter().enumerate() {
-            let (lo, hi) = (bounds.lower()[d], bounds.upper()[d]);
-            if value < lo || value > hi {
-                bail!(
-                    "{}: line {line}, column {}: {value} is outside the bounds [{lo}, {hi}] of \
-                     variable x{} of {}",
-                    input.path.display(),
-                    d + 1,
-                    d + 1,
-                    problem.name()
-                );
-            }
+    for (d, &value) in row.iter().enumerate() {
+        let (lo, hi) = (bounds.lower()[d], bounds.upper()[d]);
+        if value < lo || value > hi {
+            bail!(
+                "{}: line {line}, column {}: {value} is outside the bounds [{lo}, {hi}] of \
+                 variable x{} of {}",
+                path.display(),
+                d + 1,
+                d + 1,
+                problem.name()
+            );
         }
     }
     Ok(())
@@ -131,30 +135,73 @@ pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
             problem.name()
         ),
     };
-    let input = read_matrix_with(&args.input, Some(&width), &limits.csv)?;
-    check_bounds(problem.as_ref(), &input)?;
-
-    let mut out = Evaluation::for_problem(problem.as_ref());
-    let mut objectives = Vec::with_capacity(input.rows.len());
-    for (x, line) in input.rows.iter().zip(&input.lines) {
-        evaluate_checked(problem.as_ref(), x, &mut out)
-            .with_context(|| format!("{}: line {line}", input.path.display()))?;
-        objectives.push(out.objectives.clone());
-    }
-
-    if args.format == Some(Format::Json) {
-        let rows: Vec<serde_json::Value> = objectives
-            .iter()
-            .zip(&input.lines)
-            .map(|(f, line)| serde_json::json!({ "line": line, "objectives": f }))
-            .collect();
-        let mut text = serde_json::to_string_pretty(&rows)?;
-        text.push('\n');
-        return emit(args.output.as_deref(), &text);
-    }
+    // Streamed: one row in memory at a time, whatever the input size. With --output the file
+    // appears only when every row succeeded (outfile). For stdout, a regular input file is
+    // first checked and evaluated in full without output, so an error leaves stdout empty; a
+    // pipe cannot be read twice, so rows before a failing line may already be printed.
+    let json = args.format == Some(Format::Json);
+    let open = || RowReader::open(&args.input, Some(&width), &limits.csv);
     match &args.output {
-        Some(path) => write_matrix(path, &objectives)?,
-        None => emit(None, &format_matrix(&objectives))?,
+        Some(path) => {
+            let rows = open()?;
+            let mut failure = None;
+            let written = outfile::write_atomic_with(path, |w| {
+                stream(rows, problem.as_ref(), json, w).map_err(|e| {
+                    failure = Some(e);
+                    std::io::Error::other("evaluation failed")
+                })
+            });
+            if let Some(e) = failure {
+                return Err(e);
+            }
+            written.with_context(|| format!("{}: cannot write", path.display()))
+        }
+        None => {
+            use std::io::Write as _;
+            if std::fs::metadata(&args.input).is_ok_and(|m| m.is_file()) {
+                stream(open()?, problem.as_ref(), json, &mut std::io::sink())?;
+            }
+            let mut stdout = std::io::BufWriter::new(std::io::stdout().lock());
+            stream(open()?, problem.as_ref(), json, &mut stdout)?;
+            stdout.flush().context("cannot write to stdout")
+        }
+    }
+}
+
+/// Evaluates every row of `rows` and writes the objectives (CSV rows, or the JSON array of
+/// `{"line", "objectives"}` objects) to `w` as it goes.
+fn stream(
+    rows: RowReader,
+    problem: &dyn Problem,
+    json: bool,
+    w: &mut dyn std::io::Write,
+) -> anyhow::Result<()> {
+    let write_err = |e: std::io::Error| anyhow::anyhow!("cannot write the objectives: {e}");
+    let mut out = Evaluation::for_problem(problem);
+    let path = rows.path().to_path_buf();
+    let mut first = true;
+    if json {
+        w.write_all(b"[").map_err(write_err)?;
+    }
+    for item in rows {
+        let (line, x) = item?;
+        check_bounds(problem, &path, line, &x)?;
+        evaluate_checked(problem, &x, &mut out)
+            .with_context(|| format!("{}: line {line}", path.display()))?;
+        if json {
+            let row = serde_json::json!({ "line": line, "objectives": out.objectives });
+            let text = serde_json::to_string_pretty(&row)?;
+            w.write_all(if first { b"\n  " } else { b",\n  " })
+                .and_then(|()| w.write_all(text.replace('\n', "\n  ").as_bytes()))
+                .map_err(write_err)?;
+        } else {
+            w.write_all(format_matrix(&[&out.objectives]).as_bytes())
+                .map_err(write_err)?;
+        }
+        first = false;
+    }
+    if json {
+        w.write_all(b"\n]\n").map_err(write_err)?;
     }
     Ok(())
 }

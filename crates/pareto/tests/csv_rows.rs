@@ -3,14 +3,10 @@
 
 use pareto::csv_matrix::{read_matrix_with, CsvLimits, RowReader, Width};
 
-fn both(
-    text: &[u8],
-    width: Option<&Width>,
-    limits: &CsvLimits,
-) -> (
-    Result<Vec<(usize, Vec<f64>)>, String>,
-    Result<Vec<(usize, Vec<f64>)>, String>,
-) {
+/// The rows (line, values) or the error message of one reader.
+type Read = Result<Vec<(usize, Vec<f64>)>, String>;
+
+fn both(text: &[u8], width: Option<&Width>, limits: &CsvLimits) -> (Read, Read) {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("in.csv");
     std::fs::write(&path, text).unwrap();

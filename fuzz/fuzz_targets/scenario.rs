@@ -49,6 +49,15 @@ fuzz_target!(|data: &[u8]| {
                 }
             }
             assert!(s.band.h_min_m < s.band.h_max_m, "{:?}", s.band);
+            // Ids become file names: each follows the one rule, none collides ignoring case,
+            // and every threat that loaded has a positive radius (issue #15).
+            for u in &s.uavs {
+                assert!(outfile::check_name(&u.id).is_ok(), "id {:?} loaded", u.id);
+            }
+            let ids: Vec<&str> = s.uavs.iter().map(|u| u.id.as_str()).collect();
+            assert_eq!(outfile::case_collision(&ids), None, "{ids:?}");
+            assert!(s.threats.iter().all(|t| t.radius_m > 0.0), "{:?}", s.threats);
+            assert!(s.warnings.iter().all(|w| w.contains(LABEL) && !w.contains('\n')));
         }
         Err(e) => {
             let msg = e.to_string();

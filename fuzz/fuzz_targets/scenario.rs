@@ -56,8 +56,15 @@ fuzz_target!(|data: &[u8]| {
             }
             let ids: Vec<&str> = s.uavs.iter().map(|u| u.id.as_str()).collect();
             assert_eq!(outfile::case_collision(&ids), None, "{ids:?}");
-            assert!(s.threats.iter().all(|t| t.radius_m > 0.0), "{:?}", s.threats);
-            assert!(s.warnings.iter().all(|w| w.contains(LABEL) && !w.contains('\n')));
+            assert!(
+                s.threats.iter().all(|t| t.radius_m > 0.0),
+                "{:?}",
+                s.threats
+            );
+            assert!(s
+                .warnings
+                .iter()
+                .all(|w| w.contains(LABEL) && !w.contains('\n')));
         }
         Err(e) => {
             let msg = e.to_string();

@@ -91,6 +91,7 @@ pub struct Executor<'a, A: Algorithm> {
     termination: Termination,
     threads: Option<usize>,
     observers: Vec<&'a mut dyn Observer>,
+    cancel: Option<crate::CancelToken>,
 }
 
 impl<A: Algorithm> std::fmt::Debug for Executor<'_, A> {
@@ -115,6 +116,7 @@ impl<'a, A: Algorithm> Executor<'a, A> {
             termination: Termination::MaxIterations(100),
             threads: None,
             observers: Vec::new(),
+            cancel: None,
         }
     }
 
@@ -134,6 +136,13 @@ impl<'a, A: Algorithm> Executor<'a, A> {
     /// global pool). Zero threads is rejected by [`Executor::run`].
     pub fn threads(mut self, threads: Option<usize>) -> Self {
         self.threads = threads;
+        self
+    }
+
+    /// Stops the run at the next safe point (before a batch of evaluations) once `token` is
+    /// cancelled; the result then says [`StopReason::Cancelled`] and is not reproducible.
+    pub fn cancel_on(mut self, token: crate::CancelToken) -> Self {
+        self.cancel = Some(token);
         self
     }
 
@@ -195,7 +204,12 @@ impl<'a, A: Algorithm> Executor<'a, A> {
         // Those evaluations count against the budget like any other: a batch
         // is cut to what the budget has left (algorithms treat a short batch
         // as the end of their budget).
+        let cancelled =
+            |c: &Option<crate::CancelToken>| c.as_ref().is_some_and(|t| t.is_cancelled());
         while !self.algorithm.is_initialized() {
+            if cancelled(&self.cancel) {
+                return Ok(self.cancelled_before_start(threads, max_iterations, start));
+            }
             if self.termination.remaining_evaluations(evaluations) == Some(0) {
                 break;
             }
@@ -240,6 +254,9 @@ impl<'a, A: Algorithm> Executor<'a, A> {
                 evaluations,
                 elapsed: start.elapsed(),
             };
+            if cancelled(&self.cancel) {
+                break StopReason::Cancelled;
+            }
             if let Some(reason) = self.termination.should_stop(&budget, max_iterations) {
                 break reason;
             }
@@ -291,7 +308,7 @@ impl<'a, A: Algorithm> Executor<'a, A> {
             history,
             elapsed: start.elapsed(),
             stopped_by,
-            reproducible: stopped_by != StopReason::WallTime,
+            reproducible: !matches!(stopped_by, StopReason::WallTime | StopReason::Cancelled),
         };
         for o in self.observers.iter_mut() {
             o.on_finish(&result);
@@ -303,6 +320,30 @@ impl<'a, A: Algorithm> Executor<'a, A> {
     /// every history row, observer and result sees.
     fn pareto_set(&self) -> Vec<Solution> {
         distinct_objectives(self.algorithm.pareto_set())
+    }
+
+    /// The result of a run cancelled during initialisation: nothing evaluated is kept.
+    fn cancelled_before_start(
+        &self,
+        threads: usize,
+        max_iterations: usize,
+        start: Instant,
+    ) -> RunResult {
+        RunResult {
+            algorithm: self.algorithm.name().to_string(),
+            problem: self.problem.name().to_string(),
+            seed: self.seed,
+            threads,
+            population: Vec::new(),
+            pareto_set: Vec::new(),
+            evaluations: 0,
+            iterations: 0,
+            max_iterations,
+            history: Vec::new(),
+            elapsed: start.elapsed(),
+            stopped_by: StopReason::Cancelled,
+            reproducible: false,
+        }
     }
 
     fn record(

@@ -577,7 +577,7 @@ fn dem_files_resolve_relative_to_the_scenario_and_through_overrides() {
     let m = Scenario::load_with(dir.path().join("absent.toml"), &opts())
         .unwrap_err()
         .to_string();
-    assert_has(&m, &["absent.toml", "cannot read"]);
+    assert_has(&m, &["absent.toml", "does not exist"]);
 }
 
 proptest::proptest! {
@@ -668,4 +668,68 @@ fn huge_numbers_are_refused_naming_the_field_in_exponent_form() {
         let m = err(&BASE.replacen(from, to, 1));
         assert!(m.contains(expected), "{m}\nlacks {expected}");
     }
+}
+
+/// UAV ids become file names: one rule (`outfile::check_name`), checked at load, naming the
+/// field; ids equal ignoring case collide (issue #15, class 1).
+#[test]
+fn uav_ids_that_cannot_be_file_names_are_refused_at_load() {
+    let with_id = |id: &str| BASE.replace("id = \"a\"", &format!("id = {id}"));
+    let long = format!("\"{}\"", "x".repeat(65));
+    let cases: [(&str, &str); 8] = [
+        ("\"../../etc\"", "starts with `.`"),
+        ("\"..\"", "starts with `.`"),
+        ("\"/abs\"", "character 1 is /"),
+        ("\"a/b\"", "character 2 is /"),
+        ("\"a\\u0000\"", "character 2 is \\u{0}"),
+        ("\"flügel\"", "character 3 is \\u{fc}"),
+        ("\"two words\"", "character 4 is  "),
+        (&long, "65 characters"),
+    ];
+    for (id, why) in cases {
+        let m = err(&with_id(id));
+        assert_has(
+            &m,
+            &["<scenario text>", "uav[1].id", why, "usable as a file name"],
+        );
+    }
+    let m = err(&with_id("\"\""));
+    assert_has(&m, &["uav[1].id", "it is empty"]);
+    let second = "\n[[uav]]\nid = \"A\"\nstart = { x = 30.0, y = 20.0, agl_m = 150.0 }\ngoal = { x = 300.0, y = 400.0, agl_m = 150.0 }\n";
+    let m = err(&format!("{BASE}{second}"));
+    assert_has(&m, &["uav[2].id", "\"A\"", "uav[1]'s \"a\"", "letter case"]);
+    assert!(load(&with_id("\"Uav-7.b_c\"")).is_ok());
+}
+
+/// Implausible but legal settings load, with one warning each naming the field (issue #15,
+/// class 7); an ordinary scenario has none.
+#[test]
+fn implausible_settings_load_with_one_warning_each() {
+    assert!(load(BASE).unwrap().warnings.is_empty());
+    let high = format!("{BASE}[altitude]\nh_min_m = 9000.0\nh_max_m = 12000.0\n");
+    let w = load(&high).unwrap().warnings;
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert_has(
+        &w[0],
+        &["<scenario text>", "altitude.h_max_m", "12000", "10 km"],
+    );
+    let windy = format!("{BASE}[wind]\nregions_mps = [[[3.0, 0.0], [12.0, -16.0]]]\n");
+    let w = load(&windy).unwrap().warnings;
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert_has(
+        &w[0],
+        &[
+            "wind.regions_mps[1][2]",
+            "= 20 m/s",
+            "uav[1] (`a`)",
+            "airspeed 15 m/s",
+        ],
+    );
+    let twin = "\n[[uav]]\nid = \"b\"\nstart = { x = 20.0, y = 20.0, agl_m = 150.0 }\ngoal = { x = 380.0, y = 480.0, agl_m = 150.0 }\n";
+    let w = load(&format!("{BASE}{twin}")).unwrap().warnings;
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert_has(
+        &w[0],
+        &["uav[2] (`b`)", "same start and goal as uav[1] (`a`)"],
+    );
 }

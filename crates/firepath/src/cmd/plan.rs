@@ -14,9 +14,9 @@
 //! `js` optimizes the scenario's scalar cost ([`uav::ScalarPathProblem`], spec §7 / §5).
 //!
 //! Everything is computed in memory first; the output folder (default
-//! `firepath-out/<scenario>-<UTC timestamp>`) is created up front so an unwritable place fails
-//! before the optimization, and is removed again if anything fails later, so an error never
-//! leaves a half-written result. Every file goes through `outfile` (temp file + rename).
+//! `firepath-out/<scenario>-<UTC timestamp>`) is claimed up front (`outfile::OutputClaim`) so
+//! an unwritable or busy place fails before the optimization; the files are staged in a hidden
+//! sibling and moved into place at the end, so an error never leaves a half-written result.
 //!
 //! - [`progress`]: progress bars / log lines and the convergence recorder (observers);
 //! - [`output`]: the files of one plan (run.json, per-UAV CSV/JSON, mission files, figures);
@@ -248,15 +248,17 @@ fn load_scenario(name: &str, dem: Option<&Path>, limits: &Limits) -> anyhow::Res
     let mut options = LoadOptions::from_env();
     options.limits = limits.scenario;
     if let Some(d) = dem {
-        if !d.is_file() {
+        if let Some(problem) = outfile::regular_file_problem(d) {
             bail!(
-                "--dem {}: no such file (expected a GeoTIFF, Esri ASCII grid or SRTM .hgt DEM)",
+                "--dem {} {problem}; expected a GeoTIFF, Esri ASCII grid or SRTM .hgt DEM file",
                 d.display()
             );
         }
         options = options.with_dem(d);
     }
-    Ok(Scenario::resolve_with(name, &options)?)
+    let scenario = Scenario::resolve_with(name, &options)?;
+    super::print_warnings(&scenario);
+    Ok(scenario)
 }
 
 /// Applies the settings to the scenario's optimizer section and checks the algorithm accepts
@@ -342,6 +344,7 @@ fn plan_scenario(
 ) -> anyhow::Result<PlannedFleet> {
     let options = FleetOptions {
         threads,
+        cancel: Some(crate::signals::cancel_token()),
         ..FleetOptions::from_scenario(scenario)
     };
     let mut recorder = progress::Recorder::default();
@@ -389,22 +392,17 @@ pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
     let settings = settings_of(&args, &scenario_name, &scenario);
     apply_settings(&mut scenario, &settings, limits)?;
     let load_time = t0.elapsed();
+    // Claimed before the work; dropped on any error, which removes whatever it staged.
     let out = output::OutputDir::create(args.out.clone(), &scenario.name)?;
-    let result = (|| -> anyhow::Result<()> {
-        let ids = scenario.uavs.iter().map(|u| u.id.clone()).collect();
-        let mut bar = progress::FleetProgress::new(ids, "");
-        let fleet = plan_scenario(&scenario, settings.threads, args.select.rule(), &mut bar)?;
-        let t1 = Instant::now();
-        let files = output::plan_files(&scenario, &settings, &fleet, args.figures, load_time)?;
-        let build_time = t1.elapsed();
-        out.write_all(&files)?;
-        output::print_summary(&scenario, &settings, &fleet, out.path(), build_time);
-        Ok(())
-    })();
-    if result.is_err() {
-        out.discard();
-    }
-    result
+    let ids = scenario.uavs.iter().map(|u| u.id.clone()).collect();
+    let mut bar = progress::FleetProgress::new(ids, "");
+    let fleet = plan_scenario(&scenario, settings.threads, args.select.rule(), &mut bar)?;
+    let t1 = Instant::now();
+    let files = output::plan_files(&scenario, &settings, &fleet, args.figures, load_time)?;
+    let build_time = t1.elapsed();
+    let path = out.write_all(&files)?;
+    output::print_summary(&scenario, &settings, &fleet, &path, build_time);
+    Ok(())
 }
 
 /// The shared objective names of a problem, as the figures label them.

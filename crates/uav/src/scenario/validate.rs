@@ -104,16 +104,19 @@ pub(crate) fn load_file(path: &Path, options: &LoadOptions) -> Result<Scenario, 
         path: path.to_path_buf(),
         error: source,
     };
-    let meta = std::fs::metadata(path).map_err(io)?;
-    let label = path.display().to_string();
     // A device reports length 0 and never ends (/dev/zero), a FIFO blocks in open: only regular
     // files are read, and never more than the limit even if the file grows meanwhile.
-    if !meta.is_file() {
-        return Err(io(std::io::Error::new(
-            std::io::ErrorKind::InvalidInput,
-            "not a regular file (a folder, device or FIFO); expected a scenario TOML file",
-        )));
+    if let Some(problem) = outfile::regular_file_problem(path) {
+        return Err(ScenarioError::BadPath {
+            prefix: String::new(),
+            path: path.to_path_buf(),
+            from: "the scenario argument".into(),
+            problem,
+            expected: "a scenario TOML file",
+        });
     }
+    let meta = std::fs::metadata(path).map_err(io)?;
+    let label = path.display().to_string();
     let too_large = |len: u64| ScenarioError::Limit {
         file: label.clone(),
         field: "file size".into(),
@@ -218,7 +221,7 @@ pub(crate) fn from_text(
         ScenarioOrigin::Bundled(n) => (*n).to_string(),
         _ => "scenario".to_string(),
     });
-    Ok(Scenario {
+    let scenario = Scenario {
         name,
         origin,
         label,
@@ -240,7 +243,81 @@ pub(crate) fn from_text(
         weights,
         optimizer,
         file,
-    })
+        warnings: Vec::new(),
+    };
+    let mut scenario = scenario;
+    scenario.warnings = implausible(&scenario);
+    // Backstop: every UAV's model configuration must pass the path model's own checks now,
+    // so nothing the checks above missed can fail once the optimization has started.
+    for spec in &scenario.uavs {
+        scenario
+            .path_config(spec, Vec::new())
+            .validate(&scenario.dem)
+            .map_err(|e| ScenarioError::Model {
+                file: scenario.label.clone(),
+                uav: spec.id.clone(),
+                message: e.to_string(),
+            })?;
+    }
+    Ok(scenario)
+}
+
+/// Highest altitude band top a mission plausibly uses, metres above ground (10 km: above any
+/// firefighting drone's service ceiling).
+const PLAUSIBLE_BAND_TOP_M: f64 = 10_000.0;
+
+/// The warnings of a valid scenario ([`Scenario::warnings`]).
+fn implausible(s: &Scenario) -> Vec<String> {
+    let mut out = Vec::new();
+    let file = &s.label;
+    if s.band.h_max_m > PLAUSIBLE_BAND_TOP_M {
+        out.push(format!(
+            "{file}: field `altitude.h_max_m` = {}: an altitude band above {} km above ground \
+             is implausible for a drone; planning anyway",
+            fmt_f(s.band.h_max_m),
+            PLAUSIBLE_BAND_TOP_M / 1000.0
+        ));
+    }
+    let (mut fastest, mut at) = (0.0f64, (0, 0));
+    for r in 0..s.wind.rows {
+        for c in 0..s.wind.cols {
+            let w = &s.wind.vectors[r * s.wind.cols + c];
+            let speed = w.east_mps.hypot(w.north_mps);
+            if speed > fastest {
+                (fastest, at) = (speed, (r + 1, c + 1));
+            }
+        }
+    }
+    for (i, u) in s.uavs.iter().enumerate() {
+        if fastest > u.airspeed_mps {
+            out.push(format!(
+                "{file}: field `wind.regions_mps[{}][{}]` = {} m/s is faster than uav[{}] \
+                 (`{}`)'s airspeed {} m/s: it cannot make headway against that wind; planning \
+                 anyway",
+                at.0,
+                at.1,
+                fmt_f(fastest),
+                i + 1,
+                u.id,
+                fmt_f(u.airspeed_mps)
+            ));
+        }
+        if let Some(j) = s.uavs[..i]
+            .iter()
+            .position(|w| w.start == u.start && w.goal == u.goal)
+        {
+            out.push(format!(
+                "{file}: uav[{}] (`{}`) has the same start and goal as uav[{}] (`{}`): two \
+                 UAVs take off from one point, so their separation cannot hold at the start; \
+                 planning anyway",
+                i + 1,
+                u.id,
+                j + 1,
+                s.uavs[j].id
+            ));
+        }
+    }
+    out
 }
 
 /// The parser's message on one line, prefixed with the line and column it points at (the
@@ -266,6 +343,17 @@ fn toml_message(text: &str, e: &toml::de::Error) -> String {
         }
         None => message,
     }
+}
+
+/// Where a DEM path came from, for messages.
+#[derive(Clone, Copy)]
+enum DemFrom {
+    /// `--dem PATH` ([`LoadOptions::dem_override`]).
+    Flag,
+    /// `FIREPATH_DEM`.
+    Env,
+    /// The scenario's `[terrain] dem`.
+    Scenario,
 }
 
 struct Validator<'a> {
@@ -496,7 +584,7 @@ impl Validator<'_> {
             min_clearance_m: self.non_negative(
                 "altitude.min_clearance_m",
                 file.altitude.min_clearance_m.unwrap_or(d.min_clearance_m),
-                false,
+                true,
             )?,
             max_turn_rad: self.angle_deg("vehicle.max_turn_deg", s.max_turn_deg, 45.0)?,
             max_climb_rad: self.angle_deg("vehicle.max_climb_deg", s.max_climb_deg, 45.0)?,
@@ -588,21 +676,35 @@ impl Validator<'_> {
                 "at least one [[uav]] with id, start and goal",
             ));
         }
+        // Ids become folder and file names (`<out>/<id>/front.csv`, `<id>.plan`): one rule for
+        // all of them (`outfile::check_name`), checked here so a bad id never reaches a writer.
         for (i, u) in uavs.iter().enumerate() {
-            if u.id.trim().is_empty() {
+            if let Err(why) = outfile::check_name(&u.id) {
                 return Err(self.err(
                     format!("uav[{}].id", i + 1),
-                    "\"\"",
-                    "a non-empty identifier",
+                    format!("{:?}", u.id.chars().take(80).collect::<String>()),
+                    format!("an id of {} ({why})", outfile::NAME_RULE),
                 ));
             }
-            if let Some(j) = uavs[..i].iter().position(|w| w.id == u.id) {
-                return Err(self.err(
-                    format!("uav[{}].id", i + 1),
-                    format!("\"{}\"", u.id),
-                    format!("an id not already used (uav[{}] has it)", j + 1),
-                ));
-            }
+        }
+        if let Some((j, i)) =
+            outfile::case_collision(&uavs.iter().map(|u| &u.id[..]).collect::<Vec<_>>())
+        {
+            let expected = if uavs[i].id == uavs[j].id {
+                format!("an id not already used (uav[{}] has it)", j + 1)
+            } else {
+                format!(
+                    "an id that differs from uav[{}]'s \"{}\" in more than letter case (ids \
+                     become file names, and file systems may ignore case)",
+                    j + 1,
+                    uavs[j].id
+                )
+            };
+            return Err(self.err(
+                format!("uav[{}].id", i + 1),
+                format!("\"{}\"", uavs[i].id),
+                expected,
+            ));
         }
         Ok(())
     }
@@ -686,6 +788,16 @@ impl Validator<'_> {
             }
             (r, m) => self.length_pair(&field, "radius", r, m, f64::NAN, cell)?,
         };
+        // A zero radius is no threat at all, and the mission exporters refuse a zero-radius
+        // exclusion zone: refused here, naming the key as written, not after the optimization.
+        if radius_m == 0.0 {
+            let key = if t.radius.is_some() {
+                "radius"
+            } else {
+                "radius_m"
+            };
+            return Err(self.err(format!("{field}.{key}"), 0, "a finite number > 0"));
+        }
         if let Some(h) = t.height_m {
             self.non_negative(&format!("{field}.height_m"), h, false)?;
         }
@@ -905,7 +1017,7 @@ impl Validator<'_> {
                 ))
             }
             (_, _, Some(over)) => (
-                self.open_dem(over, over, false)?,
+                self.open_dem(over, over, DemFrom::Flag)?,
                 TerrainSource::File(over.clone()),
             ),
             (Some(named), None, None) => {
@@ -920,9 +1032,13 @@ impl Validator<'_> {
                         }
                     }
                 };
-                let from_env = options.env_dem.is_some();
+                let from = if options.env_dem.is_some() {
+                    DemFrom::Env
+                } else {
+                    DemFrom::Scenario
+                };
                 (
-                    self.open_dem(Path::new(named), &path, from_env)?,
+                    self.open_dem(Path::new(named), &path, from)?,
                     TerrainSource::File(path),
                 )
             }
@@ -947,24 +1063,33 @@ impl Validator<'_> {
         Ok((dem, source))
     }
 
-    fn open_dem(&self, named: &Path, path: &Path, from_env: bool) -> Result<Dem, ScenarioError> {
-        // Only a missing path is "not found": a folder, device or FIFO exists, and the reader
-        // refuses it as not a regular file (without opening it, so a FIFO cannot block).
+    fn open_dem(&self, named: &Path, path: &Path, from: DemFrom) -> Result<Dem, ScenarioError> {
+        let from_text = match from {
+            DemFrom::Flag => "--dem".to_string(),
+            DemFrom::Env => DEM_ENV_VAR.to_string(),
+            DemFrom::Scenario => "the scenario's [terrain] dem".to_string(),
+        };
+        // A missing file gets the hint how to supply it; any other kind of path is named
+        // exactly (folder, FIFO, device, unreadable) without opening it, so a FIFO cannot block.
         if !path.exists() {
             let file_name = named.file_name().map_or_else(
                 || named.display().to_string(),
                 |n| n.to_string_lossy().into_owned(),
             );
-            let tried = if from_env {
-                format!("{} (from {DEM_ENV_VAR})", path.display())
-            } else {
-                path.display().to_string()
-            };
             return Err(ScenarioError::DemMissing {
                 file: self.label.to_string(),
                 dem: named.display().to_string(),
                 file_name,
-                tried,
+                tried: format!("{} (from {from_text})", path.display()),
+            });
+        }
+        if let Some(problem) = outfile::regular_file_problem(path) {
+            return Err(ScenarioError::BadPath {
+                prefix: format!("{}: terrain file ", self.label),
+                path: path.to_path_buf(),
+                from: from_text,
+                problem,
+                expected: "a GeoTIFF, Esri ASCII grid or SRTM .hgt DEM file",
             });
         }
         Dem::open_with_limits(path, &self.limits.raster).map_err(|source| ScenarioError::Dem {

@@ -9,9 +9,13 @@
 //!
 //! Non-finite stored heights (NaN, ±∞) are treated as NoData whatever the declared NoData value.
 
+use std::sync::Arc;
+
 use crate::error::DemError;
 use crate::frames::{LocalPoint, RasterCell};
 use crate::georef::GeoReference;
+use crate::model_frame::ModelFrame;
+use crate::projection::CrsTransform;
 
 /// A digital elevation model: `rows × cols` heights in metres, row 0 the northern edge.
 #[derive(Debug, Clone, PartialEq)]
@@ -26,6 +30,10 @@ pub struct Dem {
     /// Row-major index of the first NoData cell, found once here: every path problem on the
     /// DEM asks for it, and on a 1 M-cell raster the scan was 3 % of a fleet plan.
     first_nodata: Option<usize>,
+    /// The georeference's CRS as a projection (`None`: no CRS we can transform).
+    crs_transform: Option<Arc<CrsTransform>>,
+    /// How the model frame was chosen for that CRS.
+    frame: Option<ModelFrame>,
 }
 
 /// The rectangle covered by the DEM in the model frame (`min` is always the origin).
@@ -130,6 +138,8 @@ impl Dem {
             nodata,
             georef: None,
             first_nodata,
+            crs_transform: None,
+            frame: None,
         })
     }
 
@@ -137,6 +147,27 @@ impl Dem {
     pub fn with_georef(mut self, georef: GeoReference) -> Self {
         self.georef = Some(georef);
         self
+    }
+
+    /// Attaches the CRS transform of the georeference and the model frame chosen for it
+    /// ([`crate::model_frame::choose`]); the model-frame cell size becomes the frame's.
+    pub fn with_crs_transform(mut self, t: CrsTransform, frame: ModelFrame) -> Self {
+        self.cell_width_m = frame.cell_width_m;
+        self.cell_height_m = frame.cell_height_m;
+        self.crs_transform = Some(Arc::new(t));
+        self.frame = Some(frame);
+        self
+    }
+
+    /// The CRS transform, when the georeference's CRS is one we can transform.
+    pub fn crs_transform(&self) -> Option<&CrsTransform> {
+        self.crs_transform.as_deref()
+    }
+
+    /// The model frame chosen for the CRS (native grid or local affine), if georeferenced
+    /// with a known CRS.
+    pub fn model_frame(&self) -> Option<&ModelFrame> {
+        self.frame.as_ref()
     }
 
     /// Overrides the cell size (both directions) used by the model frame. SPSO and the paper's
@@ -344,7 +375,21 @@ impl Dem {
     /// GDA94 coordinates are returned as WGS84 (1–2 m apart; see `georef`).
     pub fn to_wgs84(&self, p: LocalPoint) -> Option<crate::LatLon> {
         let (x, y) = self.to_map(p)?;
-        self.georef.as_ref()?.map_to_wgs84(x, y)
+        let g = self.georef.as_ref()?;
+        // UTM/MGA on GRS80 keeps our own Krüger-series inverse (matches PROJ to < 1 mm, and
+        // keeps earlier outputs bit for bit); other CRSs go through the projection library.
+        match (&self.crs_transform, g.crs.utm_zone()) {
+            (Some(t), None) => t.map_to_wgs84(x, y),
+            _ => g.map_to_wgs84(x, y),
+        }
+    }
+
+    /// Latitude/longitude of a model-frame point in the DEM's **own** geodetic datum (GDA94
+    /// for EPSG:28348, OSGB36 for EPSG:27700), as PROJ's inverse projection gives it; `None`
+    /// without a CRS transform.
+    pub fn to_geodetic(&self, p: LocalPoint) -> Option<crate::LatLon> {
+        let (x, y) = self.to_map(p)?;
+        self.crs_transform.as_ref()?.map_to_geodetic(x, y)
     }
 
     /// Minimum, maximum, mean and NoData count over the whole raster.

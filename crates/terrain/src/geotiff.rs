@@ -27,7 +27,9 @@ use crate::dem::Dem;
 use crate::error::DemError;
 use crate::georef::{equivalent_epsg, Crs, GeoReference, RasterType};
 use crate::limits::ReadLimits;
+use crate::model_frame;
 use crate::open::open_regular_file;
+use crate::projection::CrsTransform;
 use crate::tm;
 
 const TAG_PIXEL_SCALE: u16 = 33550;
@@ -129,7 +131,7 @@ pub fn read_geotiff_from<R: Read + Seek>(
     let (cell_w, cell_h, georef) = match geo {
         Some((g, unit)) => {
             let (w, h) = cell_size_m(&g, height as usize, unit);
-            (w, h, Some(g))
+            (w, h, Some((g, unit)))
         }
         // No georeferencing: one cell is one metre until the caller says otherwise.
         None => (1.0, 1.0, None),
@@ -143,10 +145,53 @@ pub fn read_geotiff_from<R: Read + Seek>(
         nodata,
     )
     .map_err(|e| DemError::format(path, e.to_string(), "a consistent raster"))?;
-    Ok(match georef {
-        Some(g) => dem.with_georef(g),
-        None => dem,
-    })
+    match georef {
+        Some((g, unit)) => attach_crs(dem, g, unit, path),
+        None => Ok(dem),
+    }
+}
+
+/// The projection of a CRS stated by EPSG code (or recognised as one), if our EPSG
+/// definitions know it. Geographic CRSs without a known code are read as WGS84 degrees.
+pub(crate) fn crs_transform_of(crs: &Crs) -> Option<CrsTransform> {
+    match crs {
+        Crs::ProjectedEpsg { code, .. } => CrsTransform::from_epsg(*code).ok(),
+        Crs::UserDefinedProjected {
+            equivalent_epsg: Some(code),
+            ..
+        } => CrsTransform::from_epsg(*code).ok(),
+        Crs::Geographic { code } => code
+            .and_then(|c| CrsTransform::from_epsg(c).ok())
+            .or_else(|| CrsTransform::from_epsg(4326).ok()),
+        _ => None,
+    }
+}
+
+/// Attaches the georeference, and — when the CRS is one we can transform — the CRS transform
+/// and the model frame ([`crate::model_frame::choose`]). A CRS whose metric frame would be
+/// too inaccurate is refused, naming the file.
+pub(crate) fn attach_crs(
+    dem: Dem,
+    g: GeoReference,
+    linear_unit: Option<u16>,
+    path: &Path,
+) -> Result<Dem, DemError> {
+    let Some(t) = crs_transform_of(&g.crs) else {
+        return Ok(dem.with_georef(g));
+    };
+    let native = (!t.is_geographic()).then(|| {
+        let f = linear_unit.map_or(t.to_meter(), unit_factor);
+        (g.pixel_scale_x * f, g.pixel_scale_y * f)
+    });
+    let frame = model_frame::choose(&g, &t, dem.rows(), dem.cols(), native).map_err(|why| {
+        DemError::Unsupported {
+            path: path.into(),
+            what: format!("CRS {}: {why}", g.crs.describe()),
+            supported: "CRSs in ground metres, or maps small enough for a local metric frame"
+                .into(),
+        }
+    })?;
+    Ok(dem.with_georef(g).with_crs_transform(t, frame))
 }
 
 fn tiff_error(path: &Path, e: tiff::TiffError) -> DemError {

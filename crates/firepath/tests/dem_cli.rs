@@ -72,3 +72,37 @@ fn corrupt_and_missing_files_fail_with_one_line_and_code_2() {
         assert!(out.stdout.is_empty());
     }
 }
+
+#[test]
+fn info_says_which_model_frame_a_web_mercator_dem_gets() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../terrain/tests/data/gdal/webmerc_victoria.tif");
+    let out = command()
+        .args(["dem", "info", "--json"])
+        .arg(&path)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["epsg"], 3857);
+    assert_eq!(v["model_frame"], "local-affine");
+    // 10 Web Mercator metres at 37.5°S are 7.93 ground metres.
+    let w = v["cell_width_m"].as_f64().unwrap();
+    assert!((w - 7.9335).abs() < 1e-3, "{v}");
+    assert!(
+        v["frame_affine_error_m"].as_f64().unwrap() < 0.01 * w,
+        "{v}"
+    );
+    let south = v["wgs84_extent"]["south_deg"].as_f64().unwrap();
+    assert!((south + 37.501).abs() < 1e-3, "{v}");
+    let out = command().args(["dem", "info"]).arg(&path).output().unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("model frame: local transverse Mercator"),
+        "{text}"
+    );
+}

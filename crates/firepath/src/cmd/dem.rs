@@ -49,6 +49,17 @@ struct Info {
     crs_user_defined: bool,
     datum_note: Option<String>,
     raster_type: Option<&'static str>,
+    /// The CRS as the PROJ string used to transform it (none: no lat/lon for this CRS).
+    proj_definition: Option<String>,
+    /// `native` (the CRS grid in metres) or `local-affine` (a local transverse Mercator
+    /// approximated over the raster): the model frame for this CRS.
+    model_frame: Option<terrain::model_frame::FrameKind>,
+    /// One-line description of the model frame and the figures behind the choice.
+    model_frame_note: Option<String>,
+    /// Largest error of the affine model frame over the map (m; 0 for native).
+    frame_affine_error_m: Option<f64>,
+    /// Angle from true north to the raster's up direction at the centre, degrees clockwise.
+    grid_north_deg: Option<f64>,
     map_extent: Option<MapExtent>,
     wgs84_extent: Option<GeoExtent>,
     min_m: Option<f64>,
@@ -135,11 +146,23 @@ fn info(args: InfoArgs, limits: &Limits) -> anyhow::Result<()> {
             g.map(|g| &g.crs),
             Some(terrain::Crs::UserDefinedProjected { .. })
         ),
-        datum_note: g.and_then(|g| g.crs.datum_note()).map(str::to_string),
+        datum_note: match dem.crs_transform() {
+            Some(t) if t.shifts_datum() => Some(
+                "lat/lon shifted to WGS84 with the EPSG definition's Helmert (+towgs84) \
+                 parameters; a few metres from PROJ's best transformation"
+                    .to_string(),
+            ),
+            _ => g.and_then(|g| g.crs.datum_note()).map(str::to_string),
+        },
         raster_type: g.map(|g| match g.raster_type {
             RasterType::PixelIsArea => "PixelIsArea",
             RasterType::PixelIsPoint => "PixelIsPoint",
         }),
+        proj_definition: dem.crs_transform().map(|t| t.definition().to_string()),
+        model_frame: dem.model_frame().map(|f| f.kind),
+        model_frame_note: dem.model_frame().map(|f| f.describe()),
+        frame_affine_error_m: dem.model_frame().map(|f| f.affine_error_m),
+        grid_north_deg: dem.model_frame().map(|f| f.convergence_deg),
         map_extent,
         wgs84_extent,
         min_m: finite(s.min_m),
@@ -189,6 +212,16 @@ fn text(i: &Info) -> String {
     }
     if let Some(r) = i.raster_type {
         line("raster type:", r.to_string());
+    }
+    match (&i.model_frame_note, &i.crs) {
+        (Some(n), _) => line("model frame:", n.clone()),
+        (None, Some(_)) => line(
+            "model frame:",
+            "the CRS grid, its units taken as metres (CRS not in our EPSG definitions: no \
+             lat/lon)"
+                .into(),
+        ),
+        (None, None) => {}
     }
     line(
         "extent:",

@@ -3,8 +3,9 @@
 //! `cellsize` (or GDAL's `dx`/`dy`), optional `NODATA_value`; keys are case-insensitive — then
 //! `nrows` rows of `ncols` numbers, north row first.
 //!
-//! The format carries no CRS (a sibling `.prj` is not read): the georeference is kept with
-//! [`Crs::Unknown`] and `cellsize` is taken to be metres.
+//! The format carries no CRS: a sibling `.prj` (WKT, see [`crate::wkt`]) gives it when present;
+//! without one the georeference is kept with [`Crs::Unknown`] and `cellsize` is taken to be
+//! metres.
 
 use std::io::{BufRead, BufReader};
 use std::path::Path;
@@ -224,7 +225,7 @@ pub fn read_ascii_grid_from<R: BufRead>(
     };
     let dem = Dem::new(nrows as usize, ncols as usize, dx, dy, heights, nodata)
         .map_err(|e| DemError::format(path, e.to_string(), "a consistent grid"))?;
-    Ok(dem.with_georef(georef))
+    crate::prj::attach_sidecar_prj(dem, georef, path)
 }
 
 /// Writes `dem` as an Esri ASCII grid (atomically: temp file then rename). The corner comes

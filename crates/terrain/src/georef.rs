@@ -58,6 +58,14 @@ pub enum Crs {
         /// Geographic position of map coordinate (0, 0).
         origin: LatLon,
     },
+    /// A CRS read from WKT text without an EPSG code (e.g. an Esri `.prj`), with the PROJ
+    /// string built from its parameters.
+    Wkt {
+        /// The CRS's name in the WKT.
+        name: String,
+        /// The PROJ string it amounts to.
+        proj: String,
+    },
     /// The source declares no CRS (e.g. an ASCII grid without `.prj`); coordinates are kept as
     /// given but cannot be turned into lat/lon.
     Unknown,
@@ -98,6 +106,7 @@ impl Crs {
                 "local tangent plane at {:.6}°, {:.6}° (WGS84)",
                 origin.lat_deg, origin.lon_deg
             ),
+            Crs::Wkt { name, .. } => format!("{name} (from WKT, no EPSG code)"),
             Crs::Unknown => "unknown".to_string(),
         }
     }

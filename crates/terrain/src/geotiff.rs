@@ -160,6 +160,7 @@ pub(crate) fn crs_transform_of(crs: &Crs) -> Option<CrsTransform> {
             equivalent_epsg: Some(code),
             ..
         } => CrsTransform::from_epsg(*code).ok(),
+        Crs::Wkt { proj, .. } => CrsTransform::from_proj_string(proj).ok(),
         Crs::Geographic { code } => code
             .and_then(|c| CrsTransform::from_epsg(c).ok())
             .or_else(|| CrsTransform::from_epsg(4326).ok()),
@@ -176,7 +177,19 @@ pub(crate) fn attach_crs(
     linear_unit: Option<u16>,
     path: &Path,
 ) -> Result<Dem, DemError> {
-    let Some(t) = crs_transform_of(&g.crs) else {
+    let t = crs_transform_of(&g.crs);
+    attach_transform(dem, g, t, linear_unit, path)
+}
+
+/// [`attach_crs`] with the transform given.
+pub(crate) fn attach_transform(
+    dem: Dem,
+    g: GeoReference,
+    t: Option<CrsTransform>,
+    linear_unit: Option<u16>,
+    path: &Path,
+) -> Result<Dem, DemError> {
+    let Some(t) = t else {
         return Ok(dem.with_georef(g));
     };
     let native = (!t.is_geographic()).then(|| {

@@ -260,6 +260,13 @@ pub fn encode_geotiff(dem: &Dem, opts: &WriteOptions) -> Result<Vec<u8>, DemErro
                 keys.push([1024, 0, 1, 2]);
                 keys.push([2048, 0, 1, code.unwrap_or(32767)]);
             }
+            // A WKT-only CRS has no GeoKeys form here; it is written without a CRS (only
+            // the citation names it).
+            Crs::Wkt { name, .. } => {
+                let c = format!("{name}|");
+                keys.push([1026, 34737, c.len() as u16, text.len() as u16]);
+                text.push_str(&c);
+            }
             Crs::LocalTangent { .. } | Crs::Unknown => {}
         }
         keys.sort_by_key(|k| k[0]);

@@ -25,9 +25,11 @@ pub mod hgt;
 mod limits;
 pub mod model_frame;
 mod open;
+mod prj;
 pub mod projection;
 pub mod synthetic;
 pub mod tm;
+pub mod wkt;
 mod write;
 
 pub use dem::{Dem, DemStats, LocalExtent};

@@ -42,7 +42,7 @@ fn metres_apart(lat1: f64, lon1: f64, lat2: f64, lon2: f64) -> f64 {
 fn every_corpus_file_reads_as_gdal_reads_it() {
     let r = reference();
     let files = r["files"].as_object().unwrap();
-    assert!(files.len() >= 13, "{} files", files.len());
+    assert!(files.len() >= 20, "{} files", files.len());
     for (name, want) in files {
         let path = dir().join(name);
         let dem = Dem::open(&path).unwrap_or_else(|e| panic!("{e}"));
@@ -145,6 +145,13 @@ fn frames_follow_the_crs_units() {
     let k = dem.cell_width_m() / 10.0;
     assert!((k - 0.7946).abs() < 2e-3, "{f:?}");
     assert!(f.affine_error_m < 0.01 * dem.cell_width_m());
+    // The same grid as an Esri ASCII grid with GDAL's Esri-dialect .prj: the same frame.
+    let (fa, asc) = frame("webmerc_victoria.asc");
+    assert_eq!(fa.kind, FrameKind::LocalAffine);
+    assert!(
+        (asc.cell_width_m() - dem.cell_width_m()).abs() < 1e-9,
+        "{fa:?}"
+    );
     // Statistics Canada Lambert (standard parallels 49° and 77°N) at 51.2°N: k = 0.992, so
     // not native; grid north is 21.7° west of true north there.
     let (f, dem) = frame("statcan_lcc_rockies.tif");

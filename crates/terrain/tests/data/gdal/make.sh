@@ -122,6 +122,12 @@ gdal.Warp("laea_warped_edges.tif", "utm33n_austria.tif", dstSRS="EPSG:3035", xRe
           dstNodata=-9999.0, resampleAlg="bilinear", outputType=gdal.GDT_Float32)
 describe("laea_warped_edges.tif", "laea_warped_edges", 3035)
 
+# Esri ASCII grids with the Esri-dialect .prj GDAL writes beside them (no EPSG code in it).
+for name in ["utm33n_austria", "bng_scotland", "webmerc_victoria", "geographic_alps",
+             "lambert93_massif", "antarctic_ps", "statcan_lcc_rockies"]:
+    gdal.Translate(name + ".asc", name + ".tif", format="AAIGrid", creationOptions=["DECIMAL_PRECISION=3"])
+    describe(name + ".asc", name, None)
+
 # Reference lat/lon (GDA94, PROJ) of positions on the shared SPSO DEM, when it is beside the
 # workspace; only PROJ's numbers are written, not the file.
 import os
@@ -135,5 +141,5 @@ with open("reference.json", "w") as f:
     json.dump(ref, f, indent=1, sort_keys=True)
     f.write("\n")
 PY
-rm -f ./*.aux.xml
+rm -f ./*.aux.xml ./*.asc.aux.xml
 ls -l

@@ -149,6 +149,22 @@ impl Dem {
         self
     }
 
+    /// The same DEM (georeference, CRS, frame) with new row-major heights of the same size.
+    pub fn with_heights(mut self, heights: Vec<f32>) -> Result<Self, DemError> {
+        if heights.len() != self.heights.len() {
+            return Err(DemError::invalid(
+                "height count",
+                heights.len(),
+                format!("rows*cols = {}", self.heights.len()),
+            ));
+        }
+        self.first_nodata = heights
+            .iter()
+            .position(|&v| !v.is_finite() || self.nodata == Some(v));
+        self.heights = heights;
+        Ok(self)
+    }
+
     /// Attaches the CRS transform of the georeference and the model frame chosen for it
     /// ([`crate::model_frame::choose`]); the model-frame cell size becomes the frame's.
     pub fn with_crs_transform(mut self, t: CrsTransform, frame: ModelFrame) -> Self {

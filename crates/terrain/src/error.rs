@@ -82,6 +82,22 @@ pub enum DemError {
         /// 0-based column of the NoData cell.
         col: usize,
     },
+    /// The DEM has NoData voids and the NoData rule is `error`.
+    #[error(
+        "DEM has {cells} NoData cells in {voids} void(s), the first at row {row}, col {col} \
+         (0-based, row 0 north); expected none with the NoData rule \"error\" (use \
+         `nodata = \"fill\"` or `\"no-fly\"` in [terrain], or --nodata)"
+    )]
+    Voids {
+        /// NoData cells.
+        cells: usize,
+        /// 8-connected voids.
+        voids: usize,
+        /// Row of the first void cell.
+        row: usize,
+        /// Column of the first void cell.
+        col: usize,
+    },
     /// A parameter or coordinate is outside its valid range.
     #[error("invalid {what}: {value}; expected {expected}")]
     Invalid {

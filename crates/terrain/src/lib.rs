@@ -29,6 +29,7 @@ mod prj;
 pub mod projection;
 pub mod synthetic;
 pub mod tm;
+pub mod voids;
 pub mod wkt;
 mod write;
 
@@ -38,3 +39,4 @@ pub use frames::{LatLon, LocalPoint, RasterCell};
 pub use georef::{Crs, GeoReference, RasterType};
 pub use limits::ReadLimits;
 pub use tm::UtmZone;
+pub use voids::{NodataRule, VoidReport};

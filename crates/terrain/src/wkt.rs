@@ -316,7 +316,10 @@ mod tests {
         )
         .unwrap();
         assert_eq!(crs.epsg(), Some(27700));
-        assert!(proj.contains("+lon_0=-2") && proj.contains("OSGB36"), "{proj}");
+        assert!(
+            proj.contains("+lon_0=-2") && proj.contains("OSGB36"),
+            "{proj}"
+        );
     }
 
     #[test]

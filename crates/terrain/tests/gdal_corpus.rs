@@ -192,3 +192,37 @@ fn christmas_terrain_lat_lon_agree_with_proj_both_ways() {
         assert!(d < 1e-3, "proj4rs lat/lon {g:?} is {d} m from PROJ at {p}");
     }
 }
+
+#[test]
+fn a_lake_is_filled_and_warped_edges_stay_no_fly_by_default() {
+    use terrain::NodataRule;
+    let lake = Dem::open(dir().join("utm33n_lake.tif")).unwrap();
+    let (filled, rep) = lake.apply_nodata_rule(NodataRule::default()).unwrap();
+    assert_eq!(
+        (rep.void_cells, rep.filled_cells, rep.no_fly_cells),
+        (30, 30, 0)
+    );
+    assert_eq!(filled.stats().nodata_count, 0);
+    // The filled heights lie within the rim's range.
+    let s = filled.stats();
+    assert!(s.min_m >= 100.0 && s.max_m <= 260.0, "{s:?}");
+
+    let warped = Dem::open(dir().join("laea_warped_edges.tif")).unwrap();
+    let n = warped.stats().nodata_count;
+    let (kept, rep) = warped.apply_nodata_rule(NodataRule::default()).unwrap();
+    assert_eq!(rep.void_cells, n);
+    assert_eq!(rep.filled_cells, 0, "{rep:?}");
+    assert_eq!(rep.no_fly_cells, n);
+    // A segment along the top row crosses the NoData wedge there.
+    let top = kept.extent_m().max.y_m - 0.5 * kept.cell_height_m();
+    let l = kept.void_length_m(
+        LocalPoint::new(0.0, top),
+        LocalPoint::new(kept.extent_m().max.x_m, top),
+    );
+    assert!(l > 0.0, "{rep:?}");
+    let e = Dem::open(dir().join("laea_warped_edges.tif"))
+        .unwrap()
+        .apply_nodata_rule(NodataRule::Error)
+        .unwrap_err();
+    assert!(e.to_string().contains(&format!("{n} NoData cells")), "{e}");
+}

@@ -62,6 +62,10 @@ pub struct Args {
     /// variable FIREPATH_DEM, else the file the scenario names).
     #[arg(long, value_name = "PATH", requires = "scenario")]
     pub dem: Option<PathBuf>,
+    /// What to do with the DEM's NoData cells: `fill`, `no-fly` or `error` (default: the
+    /// scenario's `[terrain] nodata`, else `fill`).
+    #[arg(long, value_name = "RULE", requires = "scenario", value_parser = crate::cmd::plan::parse_nodata)]
+    pub nodata: Option<terrain::NodataRule>,
     /// Rows are waypoint paths x1,y1,z1,x2,… of the free nodes (scenario
     /// input coordinates, z in metres above ground) instead of decision vectors.
     #[arg(long, requires = "scenario")]
@@ -183,6 +187,7 @@ fn run_scenario(args: &Args, name: &str, limits: &Limits) -> anyhow::Result<()> 
 
     let mut options = LoadOptions::from_env();
     options.dem_override = args.dem.clone();
+    options.nodata = args.nodata;
     options.limits = limits.scenario;
     let scenario = Scenario::resolve_with(name, &options)?;
     let uav = match &args.uav {

@@ -4,7 +4,7 @@
 //! ```text
 //! firepath plan [SCENARIO] [--algorithm pvde-mojs|mojs|mojs-tuned|mopso|nsga2|js] [--seed N]
 //!               [--threads N] [--population N] [--iterations N | --evaluations N]
-//!               [--select weighted|topsis|knee] [--dem PATH] [--out DIR] [--figures svg|png|none]
+//!               [--select weighted|topsis|knee] [--dem PATH] [--nodata fill|no-fly|error] [--out DIR] [--figures svg|png|none]
 //! firepath plan --compare pvde-mojs,mojs,mopso --runs 10 [SCENARIO] ...
 //! ```
 //!
@@ -138,6 +138,11 @@ pub struct Args {
     /// terrain is a file, else the file the scenario names).
     #[arg(long, value_name = "PATH")]
     pub dem: Option<PathBuf>,
+    /// What to do with the DEM's NoData cells: `fill` (interior voids at most 16 cells
+    /// across interpolated, the rest no-fly), `no-fly` or `error` (default: the scenario's
+    /// `[terrain] nodata`, else `fill`).
+    #[arg(long, value_name = "RULE", value_parser = parse_nodata)]
+    pub nodata: Option<terrain::NodataRule>,
     /// Output folder (default: firepath-out/<scenario>-<UTC timestamp>). Must not exist or be
     /// empty.
     #[arg(long, value_name = "DIR")]
@@ -165,6 +170,9 @@ pub struct Settings {
     pub scenario: String,
     /// `--dem`, if given.
     pub dem: Option<PathBuf>,
+    /// `--nodata`, if given.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub nodata: Option<terrain::NodataRule>,
     /// Optimizer name.
     pub algorithm: String,
     /// Run seed.
@@ -189,6 +197,9 @@ impl Settings {
         let mut s = format!("firepath plan {}", shell_word(&self.scenario));
         if let Some(d) = &self.dem {
             s += &format!(" --dem {}", shell_word(&d.display().to_string()));
+        }
+        if let Some(r) = self.nodata {
+            s += &format!(" --nodata {r}");
         }
         s += &format!(" --algorithm {} --seed {}", self.algorithm, self.seed);
         if let Some(t) = self.threads {
@@ -244,9 +255,15 @@ pub struct PlannedFleet {
 }
 
 /// Loads the scenario of `args` (DEM override from `--dem`, else `FIREPATH_DEM`).
-fn load_scenario(name: &str, dem: Option<&Path>, limits: &Limits) -> anyhow::Result<Scenario> {
+fn load_scenario(
+    name: &str,
+    dem: Option<&Path>,
+    nodata: Option<terrain::NodataRule>,
+    limits: &Limits,
+) -> anyhow::Result<Scenario> {
     let mut options = LoadOptions::from_env();
     options.limits = limits.scenario;
+    options.nodata = nodata;
     if let Some(d) = dem {
         if !d.is_file() {
             bail!(
@@ -319,6 +336,7 @@ fn settings_of(args: &Args, scenario_name: &str, scenario: &Scenario) -> Setting
     Settings {
         scenario: scenario_name.to_string(),
         dem: args.dem.clone(),
+        nodata: args.nodata,
         algorithm: args
             .algorithm
             .map_or_else(|| o.algorithm.clone(), |a| a.as_str().to_string()),
@@ -385,7 +403,7 @@ pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
         return compare::run(&args, &scenario_name, algorithms, limits);
     }
     let t0 = Instant::now();
-    let mut scenario = load_scenario(&scenario_name, args.dem.as_deref(), limits)?;
+    let mut scenario = load_scenario(&scenario_name, args.dem.as_deref(), args.nodata, limits)?;
     let settings = settings_of(&args, &scenario_name, &scenario);
     apply_settings(&mut scenario, &settings, limits)?;
     let load_time = t0.elapsed();
@@ -414,4 +432,9 @@ fn objective_labels(problem: &PathProblem) -> Vec<String> {
         .iter()
         .map(|n| n.to_string())
         .collect()
+}
+
+/// `--nodata RULE` (clap value parser): the terrain crate's rule names.
+pub(crate) fn parse_nodata(s: &str) -> Result<terrain::NodataRule, String> {
+    s.parse().map_err(|e: terrain::DemError| e.to_string())
 }

@@ -193,6 +193,8 @@ pub struct Scenario {
     /// The terrain (cell-size override applied, georeference dropped when
     /// `geographic = false`).
     pub dem: Arc<Dem>,
+    /// The NoData rule applied to the terrain and what it did.
+    pub nodata: (terrain::NodataRule, terrain::VoidReport),
     /// Altitude band of the free nodes.
     pub band: AltitudeBand,
     /// Threats.

@@ -17,6 +17,7 @@
 //! | `[terrain.synthetic]` | instead of `dem`: `seed` (1), `rows` (200), `cols` (200), `cell_m` (5), `base_height_m` (60), `relief_m` (220), `hills` (5), `ridge` (true), `valley` (true), `detail_m` (12), `detail_wavelength_m` (250), `octaves` (5), `persistence` (0.5), `origin = { lat_deg, lon_deg }` (south-west corner) (none) |
 //! | `[terrain] cell_size_m` | overrides the cell size, metres (the DEM's) |
 //! | `[terrain] geographic` | keep the DEM's georeference for lat/lon exports (true) |
+//! | `[terrain] nodata` | NoData rule: `"fill"` (interior voids ≤ 16 cells across interpolated, the rest no-fly), `"no-fly"`, `"error"`; replaced by `--nodata` ("fill") |
 //! | `[altitude]` | `h_min_m` (100), `h_max_m` (200) (AGL band of the free nodes), `min_clearance_m` (10) |
 //! | `[[threat]]` | `x`, `y`, `radius` (file units) or `radius_m`, `height_m` (drawing only), `name` |
 //! | `[wind] regions_mps` | rows × cols of `[east_mps, north_mps]`, row 1 north (calm) |
@@ -108,6 +109,10 @@ pub struct TerrainSpec {
     /// Keep the DEM's georeference for lat/lon exports (true). `false` drops it (the paper
     /// runs, whose 1 m cells are not the DEM's true 5 m).
     pub geographic: Option<bool>,
+    /// What to do with NoData cells: `"fill"` (default: interior voids at most 16 cells
+    /// across interpolated, the rest no-fly), `"no-fly"` or `"error"`
+    /// ([`terrain::NodataRule`]); `--nodata` replaces it.
+    pub nodata: Option<terrain::NodataRule>,
 }
 
 /// `[altitude]`: band of the free nodes (AGL) and terrain clearance.

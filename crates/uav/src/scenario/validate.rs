@@ -77,6 +77,8 @@ pub struct LoadOptions {
     /// `FIREPATH_DEM`: replaces the DEM file of scenarios whose terrain is a file (a synthetic
     /// terrain is kept, so a global setting cannot silently change the `default` scenario).
     pub env_dem: Option<PathBuf>,
+    /// `--nodata RULE`: replaces the scenario's `[terrain] nodata`.
+    pub nodata: Option<terrain::NodataRule>,
     /// Size limits.
     pub limits: ScenarioLimits,
 }
@@ -190,7 +192,7 @@ pub(crate) fn from_text(
     let weights = v.weights(&file)?;
     let optimizer = v.optimizer(&file)?;
     v.uav_ids(&file.uavs)?;
-    let (dem, terrain_source) = v.terrain(&file, base_dir, options)?;
+    let (dem, terrain_source, nodata) = v.terrain(&file, base_dir, options)?;
     let cell = dem.cell_width_m();
 
     // Lengths in the file's units → metres and cells.
@@ -228,6 +230,7 @@ pub(crate) fn from_text(
         },
         coordinates: file.coordinates,
         terrain_source,
+        nodata,
         dem: Arc::new(dem),
         band,
         threats,
@@ -882,7 +885,14 @@ impl Validator<'_> {
         file: &ScenarioFile,
         base_dir: &Path,
         options: &LoadOptions,
-    ) -> Result<(Dem, TerrainSource), ScenarioError> {
+    ) -> Result<
+        (
+            Dem,
+            TerrainSource,
+            (terrain::NodataRule, terrain::VoidReport),
+        ),
+        ScenarioError,
+    > {
         let t = &file.terrain;
         let dem_err = |source| ScenarioError::Dem {
             file: self.label.to_string(),
@@ -927,6 +937,30 @@ impl Validator<'_> {
             }
             (None, Some(s), None) => (self.synthetic(s)?, TerrainSource::Synthetic(s.clone())),
         };
+        // NoData rule: `--nodata`, else the scenario's, else fill. Errors name the DEM file
+        // and where its path came from.
+        let (rule, rule_from) = match (options.nodata, t.nodata) {
+            (Some(r), _) => (r, "--nodata"),
+            (None, Some(r)) => (r, "[terrain] nodata"),
+            (None, None) => (terrain::NodataRule::default(), "the default NoData rule"),
+        };
+        let (dem_applied, voids) = dem.apply_nodata_rule(rule).map_err(|error| {
+            let dem_from = match (&options.dem_override, &options.env_dem, &source) {
+                (Some(p), _, _) => format!("DEM {} (from --dem)", p.display()),
+                (None, Some(p), TerrainSource::File(_)) => {
+                    format!("DEM {} (from {DEM_ENV_VAR})", p.display())
+                }
+                (None, _, TerrainSource::File(p)) => {
+                    format!("DEM {} (from [terrain] dem)", p.display())
+                }
+                (None, _, TerrainSource::Synthetic(_)) => "synthetic DEM".to_string(),
+            };
+            ScenarioError::Dem {
+                file: format!("{}: {dem_from}, NoData rule from {rule_from}", self.label),
+                error,
+            }
+        })?;
+        dem = dem_applied;
         if let Some(c) = t.cell_size_m {
             self.non_negative("terrain.cell_size_m", c, true)?;
             dem = dem.with_cell_size_m(c).map_err(dem_err)?;
@@ -943,7 +977,7 @@ impl Validator<'_> {
             )
             .map_err(dem_err)?;
         }
-        Ok((dem, source))
+        Ok((dem, source, (rule, voids)))
     }
 
     fn open_dem(&self, named: &Path, path: &Path, from_env: bool) -> Result<Dem, ScenarioError> {

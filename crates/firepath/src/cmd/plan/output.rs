@@ -738,6 +738,13 @@ fn notes(
     geographic: bool,
 ) -> Vec<String> {
     let mut n = vec![format!("rerun: {}", settings.command_line())];
+    let (rule, voids) = &scenario.nodata;
+    if voids.void_cells > 0 {
+        n.push(format!(
+            "terrain NoData (rule {rule}): {}",
+            voids.describe()
+        ));
+    }
     if !geographic {
         n.push(format!(
             "scenario \"{}\" has no geographic reference (e.g. cell_size_m = 1 or \

@@ -1,0 +1,90 @@
+//! `firepath plan` on DEMs with NoData (issue 16 item 2): a LiDAR-like tile with an interior
+//! void (a lake) plans out of the box (default rule `fill`), writes mission files and notes how
+//! many cells were filled; `--nodata error` refuses in one line naming the DEM and where its
+//! path and the rule came from.
+
+mod common;
+use common::{assert_error, firepath_in, ok, p};
+
+fn lake_scenario(dir: &std::path::Path) -> std::path::PathBuf {
+    let dem = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../terrain/tests/data/gdal/utm33n_lake.tif")
+        .canonicalize()
+        .unwrap();
+    let text = format!(
+        r#"name = "lake"
+cost_model = "firepath"
+coordinates = "metres"
+
+[terrain]
+dem = "{}"
+
+[altitude]
+h_min_m = 50.0
+h_max_m = 150.0
+min_clearance_m = 10.0
+
+[[uav]]
+id = "uav1"
+start = {{ x = 100.0, y = 100.0, agl_m = 80.0 }}
+goal = {{ x = 1100.0, y = 800.0, agl_m = 80.0 }}
+nodes = 6
+
+[optimizer]
+algorithm = "pvde-mojs"
+population = 20
+iterations = 5
+seed = 1
+"#,
+        dem.display()
+    );
+    let path = dir.join("lake.toml");
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn a_dem_with_a_lake_plans_by_default_and_says_what_was_filled() {
+    let tmp = tempfile::tempdir().unwrap();
+    let scenario = lake_scenario(tmp.path());
+    let run = ok(firepath_in(
+        tmp.path(),
+        &["plan", p(&scenario), "--out", "out"],
+    ));
+    assert!(
+        run.stdout
+            .contains("terrain NoData (rule fill): 30 NoData cells in 1 void(s): 30 filled"),
+        "{}",
+        run.stdout
+    );
+    let out = tmp.path().join("out");
+    assert!(out.join("mission.geojson").is_file());
+    assert!(out.join("uav1").is_dir());
+}
+
+#[test]
+fn nodata_error_names_the_dem_and_the_sources() {
+    let tmp = tempfile::tempdir().unwrap();
+    let scenario = lake_scenario(tmp.path());
+    let run = firepath_in(
+        tmp.path(),
+        &["plan", p(&scenario), "--nodata", "error", "--out", "out"],
+    );
+    assert_error(
+        &run,
+        &[
+            "utm33n_lake.tif (from [terrain] dem)",
+            "NoData rule from --nodata",
+            "30 NoData cells in 1 void(s), the first at row 10, col 12",
+        ],
+    );
+    let run = firepath_in(tmp.path(), &["plan", p(&scenario), "--nodata", "nofly"]);
+    // clap's usage error (exit 2) names the value and the accepted ones.
+    assert_eq!(run.code, 2);
+    assert!(
+        run.stderr
+            .contains("\"nofly\"; expected \"no-fly\", \"fill\" or \"error\""),
+        "{}",
+        run.stderr
+    );
+}

@@ -88,6 +88,7 @@ pub fn read_geotiff_from<R: Read + Seek>(
         .find_tag_unsigned(Tag::SamplesPerPixel)
         .map_err(tiff_err)?
         .unwrap_or(1);
+    refuse_unsupported_features(&mut dec, path, spp)?;
     let color = dec.colortype().map_err(tiff_err)?;
     let bits = match color {
         ColorType::Gray(b) if spp == 1 => b,
@@ -205,6 +206,77 @@ pub(crate) fn attach_transform(
         }
     })?;
     Ok(dem.with_georef(g).with_crs_transform(t, frame))
+}
+
+/// TIFF compression codes (TIFF 6.0 §3 and the registered extensions GDAL writes) that the
+/// decoder cannot read, by name.
+fn compression_name(code: u64) -> Option<&'static str> {
+    Some(match code {
+        2 => "CCITT Group 3 compression",
+        3 => "CCITT T.4 compression",
+        4 => "CCITT T.6 compression",
+        6 | 7 => "JPEG compression",
+        34676 | 34677 => "SGI LogLuv compression",
+        34712 => "JPEG 2000 compression",
+        34887 => "LERC compression",
+        34925 => "LZMA compression",
+        50000 => "ZSTD compression",
+        50001 => "WebP compression",
+        50002 => "JPEG XL compression",
+        _ => return None,
+    })
+}
+
+/// Refuses, in words and with the `gdal_translate` command that converts the file, what the
+/// decoder would otherwise reject with a code: several bands, an unsupported compression, the
+/// horizontal-differencing predictor on floating-point samples.
+fn refuse_unsupported_features<R: Read + Seek>(
+    dec: &mut Decoder<R>,
+    path: &Path,
+    spp: u64,
+) -> Result<(), DemError> {
+    let tag = |dec: &mut Decoder<R>, t: Tag| {
+        dec.find_tag_unsigned::<u64>(t)
+            .map_err(|e| tiff_error(path, e))
+    };
+    let p = path.display();
+    let out = path.with_extension("").display().to_string();
+    if spp > 1 {
+        return Err(DemError::Unsupported {
+            path: path.into(),
+            what: format!("{spp} bands (SamplesPerPixel = {spp})"),
+            supported: format!(
+                "single-band rasters; extract the elevation band with `gdal_translate -b 1 \
+                 {p} {out}-band1.tif`"
+            ),
+        });
+    }
+    let compression = tag(dec, Tag::Compression)?.unwrap_or(1);
+    if let Some(name) = compression_name(compression) {
+        return Err(DemError::Unsupported {
+            path: path.into(),
+            what: format!("{name} (Compression = {compression})"),
+            supported: format!(
+                "uncompressed, LZW, DEFLATE or PackBits; convert it with `gdal_translate -co \
+                 COMPRESS=DEFLATE -co PREDICTOR=1 {p} {out}-deflate.tif`"
+            ),
+        });
+    }
+    let predictor = tag(dec, Tag::Predictor)?.unwrap_or(1);
+    let sample_format = tag(dec, Tag::SampleFormat)?.unwrap_or(1);
+    if predictor == 2 && sample_format == 3 {
+        return Err(DemError::Unsupported {
+            path: path.into(),
+            what: "horizontal differencing predictor (Predictor = 2) on floating-point samples"
+                .into(),
+            supported: format!(
+                "predictor 2 on integer samples, the floating-point predictor (3) on floats; \
+                 convert it with `gdal_translate -co COMPRESS=DEFLATE -co PREDICTOR=3 {p} \
+                 {out}-deflate.tif`"
+            ),
+        });
+    }
+    Ok(())
 }
 
 fn tiff_error(path: &Path, e: tiff::TiffError) -> DemError {

@@ -226,3 +226,17 @@ fn a_lake_is_filled_and_warped_edges_stay_no_fly_by_default() {
         .unwrap_err();
     assert!(e.to_string().contains(&format!("{n} NoData cells")), "{e}");
 }
+
+#[test]
+fn refused_encodings_name_the_feature_and_the_conversion() {
+    let r = reference();
+    let refused = r["refused"].as_object().unwrap();
+    assert!(refused.len() >= 5);
+    for (name, feature) in refused {
+        let e = Dem::open(dir().join(name)).unwrap_err().to_string();
+        assert!(e.contains(name.as_str()), "{e}");
+        assert!(e.contains(feature.as_str().unwrap()), "{name}: {e}");
+        assert!(e.contains("gdal_translate"), "{name}: {e}");
+        assert_eq!(e.lines().count(), 1, "{e}");
+    }
+}

@@ -128,6 +128,28 @@ for name in ["utm33n_austria", "bng_scotland", "webmerc_victoria", "geographic_a
     gdal.Translate(name + ".asc", name + ".tif", format="AAIGrid", creationOptions=["DECIMAL_PRECISION=3"])
     describe(name + ".asc", name, None)
 
+# Encodings of one DEM: read ones are checked like the rest; refused ones must be refused in
+# one line naming the feature (and suggesting the gdal_translate command that converts them).
+src = "utm33n_austria.tif"
+for name, kw in {
+    "fmt_deflate_pred2_int16": dict(outputType=gdal.GDT_Int16, creationOptions=["COMPRESS=DEFLATE", "PREDICTOR=2"]),
+    "fmt_deflate_pred3_float32": dict(creationOptions=["COMPRESS=DEFLATE", "PREDICTOR=3"]),
+    "fmt_deflate_pred3_float64": dict(outputType=gdal.GDT_Float64, creationOptions=["COMPRESS=DEFLATE", "PREDICTOR=3", "TILED=YES", "BLOCKXSIZE=16", "BLOCKYSIZE=16"]),
+    "fmt_lzw_bigendian_uint16": dict(outputType=gdal.GDT_UInt16, creationOptions=["COMPRESS=LZW", "ENDIANNESS=BIG"]),
+}.items():
+    gdal.Translate(name + ".tif", src, **kw)
+    describe(name + ".tif", name, 32633)
+ref["refused"] = {}
+for name, feature, kw in [
+    ("fmt_zstd", "ZSTD compression", dict(creationOptions=["COMPRESS=ZSTD"])),
+    ("fmt_lzma", "LZMA compression", dict(creationOptions=["COMPRESS=LZMA"])),
+    ("fmt_lerc", "LERC compression", dict(creationOptions=["COMPRESS=LERC"])),
+    ("fmt_two_bands", "2 bands", dict(bandList=[1, 1])),
+    ("fmt_deflate_pred2_float32", "horizontal differencing predictor (Predictor = 2) on floating-point samples", dict(creationOptions=["COMPRESS=DEFLATE", "PREDICTOR=2"])),
+]:
+    gdal.Translate(name + ".tif", src, **kw)
+    ref["refused"][name + ".tif"] = feature
+
 # Reference lat/lon (GDA94, PROJ) of positions on the shared SPSO DEM, when it is beside the
 # workspace; only PROJ's numbers are written, not the file.
 import os

@@ -395,6 +395,11 @@ fn scenario_json(scenario: &Scenario) -> Value {
             "rows": dem.rows(), "cols": dem.cols(),
             "cell_width_m": dem.cell_width_m(), "cell_height_m": dem.cell_height_m(),
             "georeference": dem.georef().map(|g| g.crs.describe()),
+            "model_frame": dem.model_frame().map(|f| json!({
+                "kind": f.kind, "note": f.describe(), "affine_error_m": f.affine_error_m,
+                "grid_north_deg": f.convergence_deg,
+            })),
+            "nodata": json!({"rule": scenario.nodata.0, "voids": scenario.nodata.1}),
         },
         "altitude_band_agl_m": [scenario.band.h_min_m, scenario.band.h_max_m],
         "vehicle": {

@@ -106,3 +106,37 @@ fn info_says_which_model_frame_a_web_mercator_dem_gets() {
         "{text}"
     );
 }
+
+#[test]
+fn info_reads_the_band_asked_for_and_counts_bands() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../terrain/tests/data/gdal/fmt_two_bands_band_zstd.tif");
+    let json = |band: &str| {
+        let out = command()
+            .args(["dem", "info", "--json", "--band", band])
+            .arg(&path)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_slice::<serde_json::Value>(&out.stdout).unwrap()
+    };
+    let (b1, b2) = (json("1"), json("2"));
+    assert_eq!(
+        (b1["bands"].clone(), b2["band"].clone()),
+        (2.into(), 2.into())
+    );
+    let (lo1, lo2) = (b1["min_m"].as_f64().unwrap(), b2["min_m"].as_f64().unwrap());
+    assert_eq!(lo2 - lo1, 1000.0);
+    let out = command()
+        .args(["dem", "info", "--band", "3"])
+        .arg(&path)
+        .output()
+        .unwrap();
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("the file has 2 band(s)"), "{err}");
+}

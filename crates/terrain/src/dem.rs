@@ -34,6 +34,8 @@ pub struct Dem {
     crs_transform: Option<Arc<CrsTransform>>,
     /// How the model frame was chosen for that CRS.
     frame: Option<ModelFrame>,
+    /// Bands in the source file (this DEM holds one of them).
+    band_count: usize,
 }
 
 /// The rectangle covered by the DEM in the model frame (`min` is always the origin).
@@ -140,6 +142,7 @@ impl Dem {
             first_nodata,
             crs_transform: None,
             frame: None,
+            band_count: 1,
         })
     }
 
@@ -147,6 +150,17 @@ impl Dem {
     pub fn with_georef(mut self, georef: GeoReference) -> Self {
         self.georef = Some(georef);
         self
+    }
+
+    /// Records how many bands the source file has.
+    pub fn with_band_count(mut self, bands: usize) -> Self {
+        self.band_count = bands.max(1);
+        self
+    }
+
+    /// Bands in the source file (1 for single-band sources).
+    pub fn band_count(&self) -> usize {
+        self.band_count
     }
 
     /// The same DEM (georeference, CRS, frame) with new row-major heights of the same size.

@@ -26,6 +26,7 @@ use tiff::ColorType;
 use crate::dem::Dem;
 use crate::error::DemError;
 use crate::georef::{equivalent_epsg, Crs, GeoReference, RasterType};
+use crate::geotiff_chunks;
 use crate::limits::ReadLimits;
 use crate::model_frame;
 use crate::open::open_regular_file;
@@ -71,12 +72,36 @@ pub fn read_geotiff(path: &Path, limits: &ReadLimits) -> Result<Dem, DemError> {
     read_geotiff_from(BufReader::new(file), len, path, limits)
 }
 
+/// Reads band `band` (1-based) of a GeoTIFF file.
+pub fn read_geotiff_band(path: &Path, limits: &ReadLimits, band: usize) -> Result<Dem, DemError> {
+    let file = open_regular_file(path)?;
+    let len = file
+        .metadata()
+        .map_err(|source| DemError::Io {
+            path: path.into(),
+            source,
+        })?
+        .len();
+    read_geotiff_from_band(BufReader::new(file), len, path, limits, band)
+}
+
 /// Reads a GeoTIFF from any seekable source of `len` bytes; `path` only names it in errors.
 pub fn read_geotiff_from<R: Read + Seek>(
     reader: R,
     len: u64,
     path: &Path,
     limits: &ReadLimits,
+) -> Result<Dem, DemError> {
+    read_geotiff_from_band(reader, len, path, limits, 1)
+}
+
+/// [`read_geotiff_from`] for band `band` (1-based) of a multi-band file.
+pub fn read_geotiff_from_band<R: Read + Seek>(
+    reader: R,
+    len: u64,
+    path: &Path,
+    limits: &ReadLimits,
+    band: usize,
 ) -> Result<Dem, DemError> {
     let tiff_err = |e: tiff::TiffError| tiff_error(path, e);
     // The IFD itself is bounded by the decoder's ifd_value_size limit (1 MiB default).
@@ -89,6 +114,46 @@ pub fn read_geotiff_from<R: Read + Seek>(
         .map_err(tiff_err)?
         .unwrap_or(1);
     refuse_unsupported_features(&mut dec, path, spp)?;
+    let tag_u = |dec: &mut Decoder<R>, t: Tag| -> Result<Option<u64>, DemError> {
+        dec.find_tag_unsigned::<u64>(t).map_err(tiff_err)
+    };
+    let compression = tag_u(&mut dec, Tag::Compression)?.unwrap_or(1);
+    let predictor = tag_u(&mut dec, Tag::Predictor)?.unwrap_or(1);
+    // SampleFormat has one value per band.
+    let sample_format = match dec.find_tag(Tag::SampleFormat).map_err(tiff_err)? {
+        None => 1,
+        Some(v) => {
+            let v = v.into_u64_vec().map_err(tiff_err)?;
+            let first = v.first().copied().unwrap_or(1);
+            if v.iter().any(|&f| f != first) {
+                return Err(DemError::Unsupported {
+                    path: path.into(),
+                    what: format!("bands of different sample formats {v:?}"),
+                    supported: "the same sample format in every band".into(),
+                });
+            }
+            first
+        }
+    };
+    if band == 0 || band as u64 > spp {
+        return Err(DemError::invalid(
+            format!("band of {}", path.display()),
+            band,
+            format!("1 to {spp} (the file has {spp} band(s))"),
+        ));
+    }
+    if geotiff_chunks::needed(spp, compression, predictor, sample_format) {
+        return read_with_chunks(
+            dec,
+            path,
+            len,
+            limits,
+            band,
+            spp,
+            (width, height),
+            (compression, predictor, sample_format),
+        );
+    }
     let color = dec.colortype().map_err(tiff_err)?;
     let bits = match color {
         ColorType::Gray(b) if spp == 1 => b,
@@ -122,6 +187,19 @@ pub fn read_geotiff_from<R: Read + Seek>(
     let geo = read_geo(&mut dec, path)?;
 
     let heights = to_f32(dec.read_image().map_err(tiff_err)?);
+    finish(path, (width, height), heights, nodata, geo, 1)
+}
+
+/// Builds the DEM from decoded heights and the GeoTIFF tags.
+fn finish(
+    path: &Path,
+    (width, height): (u32, u32),
+    heights: Vec<f32>,
+    nodata: Option<f32>,
+    geo: Option<(GeoReference, Option<u16>)>,
+    bands: usize,
+) -> Result<Dem, DemError> {
+    let cells = width as usize * height as usize;
     if heights.len() != cells {
         return Err(DemError::format(
             path,
@@ -145,11 +223,113 @@ pub fn read_geotiff_from<R: Read + Seek>(
         heights,
         nodata,
     )
-    .map_err(|e| DemError::format(path, e.to_string(), "a consistent raster"))?;
+    .map_err(|e| DemError::format(path, e.to_string(), "a consistent raster"))?
+    .with_band_count(bands);
     match georef {
         Some((g, unit)) => attach_crs(dem, g, unit, path),
         None => Ok(dem),
     }
+}
+
+/// Decodes with [`geotiff_chunks`]: ZSTD, several bands, predictor 2 on floats.
+#[allow(clippy::too_many_arguments)]
+fn read_with_chunks<R: Read + Seek>(
+    mut dec: Decoder<R>,
+    path: &Path,
+    len: u64,
+    limits: &ReadLimits,
+    band: usize,
+    spp: u64,
+    (width, height): (u32, u32),
+    (compression, predictor, sample_format): (u64, u64, u64),
+) -> Result<Dem, DemError> {
+    let tiff_err = |e: tiff::TiffError| tiff_error(path, e);
+    let cells = limits.check(path, u64::from(height), u64::from(width))?;
+    let bits_v = dec.get_tag_u64_vec(Tag::BitsPerSample).map_err(tiff_err)?;
+    let bits = bits_v.first().copied().unwrap_or(1);
+    if bits_v.iter().any(|&b| b != bits) || !matches!(bits, 8 | 16 | 32 | 64) {
+        return Err(DemError::Unsupported {
+            path: path.into(),
+            what: format!("bits per sample {bits_v:?}"),
+            supported: "8, 16, 32 or 64 bits, the same for every band".into(),
+        });
+    }
+    if !matches!((sample_format, bits), (1 | 2, _) | (3, 32) | (3, 64)) {
+        return Err(DemError::Unsupported {
+            path: path.into(),
+            what: format!("SampleFormat {sample_format} with {bits} bits"),
+            supported: "unsigned or signed integers, 32- or 64-bit floats".into(),
+        });
+    }
+    let decoded = (cells as u64).saturating_mul(spp).saturating_mul(bits / 8);
+    check_chunks_in_file(&mut dec, path, len, decoded / spp.max(1))?;
+    let tag_u = |dec: &mut Decoder<R>, t: Tag| dec.find_tag_unsigned::<u64>(t).map_err(tiff_err);
+    let planar = tag_u(&mut dec, Tag::PlanarConfiguration)?.unwrap_or(1);
+    let tiled = dec.find_tag(Tag::TileOffsets).map_err(tiff_err)?.is_some();
+    let (tile, offsets, counts) = if tiled {
+        let tw = tag_u(&mut dec, Tag::TileWidth)?.unwrap_or(0) as usize;
+        let th = tag_u(&mut dec, Tag::TileLength)?.unwrap_or(0) as usize;
+        if tw == 0 || th == 0 || tw > 1 << 16 || th > 1 << 16 {
+            return Err(DemError::format(
+                path,
+                format!("tile size {tw} x {th}"),
+                "tiles of 1 to 65536 pixels a side",
+            ));
+        }
+        (
+            Some((tw, th)),
+            dec.get_tag_u64_vec(Tag::TileOffsets).map_err(tiff_err)?,
+            dec.get_tag_u64_vec(Tag::TileByteCounts).map_err(tiff_err)?,
+        )
+    } else {
+        (
+            None,
+            dec.get_tag_u64_vec(Tag::StripOffsets).map_err(tiff_err)?,
+            dec.get_tag_u64_vec(Tag::StripByteCounts)
+                .map_err(tiff_err)?,
+        )
+    };
+    let rows_per_strip = tag_u(&mut dec, Tag::RowsPerStrip)?
+        .unwrap_or(u64::from(height))
+        .clamp(1, u64::from(height).max(1)) as usize;
+    // The byte order is the file's first two bytes (`II` or `MM`).
+    let big_endian = {
+        let io = |source| DemError::Io {
+            path: path.into(),
+            source,
+        };
+        dec.goto_offset_u64(0).map_err(io)?;
+        dec.read_byte().map_err(io)? == b'M'
+    };
+    let layout = geotiff_chunks::Layout {
+        width: width as usize,
+        height: height as usize,
+        samples_per_pixel: spp as usize,
+        bits: bits as usize,
+        sample_format: sample_format as u16,
+        planar: planar as u16,
+        compression: compression as u16,
+        predictor: predictor as u16,
+        big_endian,
+        tile,
+        rows_per_strip,
+        offsets,
+        counts,
+    };
+    let nodata = read_nodata(&mut dec, path)?;
+    let geo = read_geo(&mut dec, path)?;
+    let heights = layout.read_band(
+        |off, buf| {
+            dec.goto_offset_u64(off)?;
+            for b in buf.iter_mut() {
+                *b = dec.read_byte()?;
+            }
+            Ok(())
+        },
+        path,
+        band - 1,
+    )?;
+    finish(path, (width, height), heights, nodata, geo, spp as usize)
 }
 
 /// The projection of a CRS stated by EPSG code (or recognised as one), if our EPSG
@@ -220,16 +400,14 @@ fn compression_name(code: u64) -> Option<&'static str> {
         34712 => "JPEG 2000 compression",
         34887 => "LERC compression",
         34925 => "LZMA compression",
-        50000 => "ZSTD compression",
         50001 => "WebP compression",
         50002 => "JPEG XL compression",
         _ => return None,
     })
 }
 
-/// Refuses, in words and with the `gdal_translate` command that converts the file, what the
-/// decoder would otherwise reject with a code: several bands, an unsupported compression, the
-/// horizontal-differencing predictor on floating-point samples.
+/// Refuses, in words and with the `gdal_translate` command that converts the file, a
+/// compression neither the `tiff` crate nor [`crate::geotiff_chunks`] decodes.
 fn refuse_unsupported_features<R: Read + Seek>(
     dec: &mut Decoder<R>,
     path: &Path,
@@ -239,18 +417,9 @@ fn refuse_unsupported_features<R: Read + Seek>(
         dec.find_tag_unsigned::<u64>(t)
             .map_err(|e| tiff_error(path, e))
     };
+    let _ = spp;
     let p = path.display();
     let out = path.with_extension("").display().to_string();
-    if spp > 1 {
-        return Err(DemError::Unsupported {
-            path: path.into(),
-            what: format!("{spp} bands (SamplesPerPixel = {spp})"),
-            supported: format!(
-                "single-band rasters; extract the elevation band with `gdal_translate -b 1 \
-                 {p} {out}-band1.tif`"
-            ),
-        });
-    }
     let compression = tag(dec, Tag::Compression)?.unwrap_or(1);
     if let Some(name) = compression_name(compression) {
         return Err(DemError::Unsupported {
@@ -259,20 +428,6 @@ fn refuse_unsupported_features<R: Read + Seek>(
             supported: format!(
                 "uncompressed, LZW, DEFLATE or PackBits; convert it with `gdal_translate -co \
                  COMPRESS=DEFLATE -co PREDICTOR=1 {p} {out}-deflate.tif`"
-            ),
-        });
-    }
-    let predictor = tag(dec, Tag::Predictor)?.unwrap_or(1);
-    let sample_format = tag(dec, Tag::SampleFormat)?.unwrap_or(1);
-    if predictor == 2 && sample_format == 3 {
-        return Err(DemError::Unsupported {
-            path: path.into(),
-            what: "horizontal differencing predictor (Predictor = 2) on floating-point samples"
-                .into(),
-            supported: format!(
-                "predictor 2 on integer samples, the floating-point predictor (3) on floats; \
-                 convert it with `gdal_translate -co COMPRESS=DEFLATE -co PREDICTOR=3 {p} \
-                 {out}-deflate.tif`"
             ),
         });
     }

@@ -20,6 +20,7 @@ mod error;
 mod frames;
 pub mod georef;
 pub mod geotiff;
+mod geotiff_chunks;
 pub mod geotiff_write;
 pub mod hgt;
 mod limits;

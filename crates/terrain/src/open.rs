@@ -16,6 +16,28 @@ impl Dem {
         Self::open_with_limits(path, &ReadLimits::default())
     }
 
+    /// Band `band` (1-based) of a multi-band GeoTIFF, with explicit limits. Other formats have
+    /// one band; asking for another is an error naming the file.
+    pub fn open_band(
+        path: impl AsRef<Path>,
+        limits: &ReadLimits,
+        band: usize,
+    ) -> Result<Dem, DemError> {
+        let path = path.as_ref();
+        if band == 1 {
+            return Self::open_with_limits(path, limits);
+        }
+        let dem = Self::open_with_limits(path, limits)?;
+        if dem.band_count() == 1 {
+            return Err(DemError::invalid(
+                format!("band of {}", path.display()),
+                band,
+                "1 (the file has 1 band)",
+            ));
+        }
+        geotiff::read_geotiff_band(path, limits, band)
+    }
+
     /// [`Dem::open`] with explicit resource limits.
     pub fn open_with_limits(path: impl AsRef<Path>, limits: &ReadLimits) -> Result<Dem, DemError> {
         let path = path.as_ref();

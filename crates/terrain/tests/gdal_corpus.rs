@@ -90,6 +90,27 @@ fn every_corpus_file_reads_as_gdal_reads_it() {
             let got = dem.height_at(cell).map(f64::from);
             assert_eq!(got, smp["value"].as_f64(), "{name} {cell:?}");
         }
+        assert_eq!(
+            dem.band_count() as u64,
+            want["bands"].as_u64().unwrap(),
+            "{name}"
+        );
+        if let Some(b2) = want.get("band2_samples") {
+            let dem2 = Dem::open_band(&path, &terrain::ReadLimits::default(), 2).unwrap();
+            for smp in b2.as_array().unwrap() {
+                let cell = RasterCell::new(
+                    smp["row"].as_u64().unwrap() as usize,
+                    smp["col"].as_u64().unwrap() as usize,
+                );
+                assert_eq!(
+                    dem2.height_at(cell).map(f64::from),
+                    smp["value"].as_f64(),
+                    "{name} band 2 {cell:?}"
+                );
+            }
+            let e = Dem::open_band(&path, &terrain::ReadLimits::default(), 3).unwrap_err();
+            assert!(e.to_string().contains("the file has 2 band(s)"), "{e}");
+        }
         let mut worst = 0.0f64;
         for p in want["points"].as_array().unwrap() {
             let q = model_point(&dem, f(&p["col"]), f(&p["row"]));
@@ -231,7 +252,7 @@ fn a_lake_is_filled_and_warped_edges_stay_no_fly_by_default() {
 fn refused_encodings_name_the_feature_and_the_conversion() {
     let r = reference();
     let refused = r["refused"].as_object().unwrap();
-    assert!(refused.len() >= 5);
+    assert!(refused.len() >= 2);
     for (name, feature) in refused {
         let e = Dem::open(dir().join(name)).unwrap_err().to_string();
         assert!(e.contains(name.as_str()), "{e}");

@@ -32,6 +32,9 @@ pub struct InfoArgs {
     /// Print one JSON object instead of text.
     #[arg(long)]
     pub json: bool,
+    /// Which band of a multi-band GeoTIFF (1-based).
+    #[arg(long, default_value_t = 1, value_name = "N")]
+    pub band: usize,
 }
 
 /// What `dem info` reports (also its JSON form).
@@ -40,6 +43,8 @@ struct Info {
     file: String,
     cols: usize,
     rows: usize,
+    bands: usize,
+    band: usize,
     cell_width_m: f64,
     cell_height_m: f64,
     width_m: f64,
@@ -99,8 +104,8 @@ fn finite(v: f64) -> Option<f64> {
 
 fn info(args: InfoArgs, limits: &Limits) -> anyhow::Result<()> {
     // The DemError message already names the file; keep it one line.
-    let dem =
-        Dem::open_with_limits(&args.file, &limits.raster).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let dem = Dem::open_band(&args.file, &limits.raster, args.band)
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
     let ext = dem.extent_m();
     let corners = [
         ext.min,
@@ -136,6 +141,8 @@ fn info(args: InfoArgs, limits: &Limits) -> anyhow::Result<()> {
         file: args.file.display().to_string(),
         cols: dem.cols(),
         rows: dem.rows(),
+        bands: dem.band_count(),
+        band: args.band,
         cell_width_m: dem.cell_width_m(),
         cell_height_m: dem.cell_height_m(),
         width_m: ext.width_m(),
@@ -197,6 +204,9 @@ fn text(i: &Info) -> String {
             i.cols * i.rows
         ),
     );
+    if i.bands > 1 {
+        line("bands:", format!("{} (reading band {})", i.bands, i.band));
+    }
     line(
         "cell size:",
         format!("{} m x {} m", i.cell_width_m, i.cell_height_m),

@@ -136,16 +136,36 @@ for name, kw in {
     "fmt_deflate_pred3_float32": dict(creationOptions=["COMPRESS=DEFLATE", "PREDICTOR=3"]),
     "fmt_deflate_pred3_float64": dict(outputType=gdal.GDT_Float64, creationOptions=["COMPRESS=DEFLATE", "PREDICTOR=3", "TILED=YES", "BLOCKXSIZE=16", "BLOCKYSIZE=16"]),
     "fmt_lzw_bigendian_uint16": dict(outputType=gdal.GDT_UInt16, creationOptions=["COMPRESS=LZW", "ENDIANNESS=BIG"]),
+    "fmt_zstd_float32": dict(creationOptions=["COMPRESS=ZSTD"]),
+    "fmt_zstd_pred3_float64_tiled": dict(outputType=gdal.GDT_Float64, creationOptions=["COMPRESS=ZSTD", "PREDICTOR=3", "TILED=YES", "BLOCKXSIZE=16", "BLOCKYSIZE=16"]),
+    "fmt_zstd_pred2_int16_bigendian": dict(outputType=gdal.GDT_Int16, creationOptions=["COMPRESS=ZSTD", "PREDICTOR=2", "ENDIANNESS=BIG"]),
+    "fmt_deflate_pred2_float32": dict(creationOptions=["COMPRESS=DEFLATE", "PREDICTOR=2"]),
+    "fmt_packbits_pred2_float64_bigendian": dict(outputType=gdal.GDT_Float64, creationOptions=["COMPRESS=PACKBITS", "PREDICTOR=2", "ENDIANNESS=BIG"]),
 }.items():
     gdal.Translate(name + ".tif", src, **kw)
     describe(name + ".tif", name, 32633)
+# Two bands (band 2 = band 1 + 1000), interleaved by pixel and by band; band 1 is read by
+# default, band 2 on request.
+base = gdal.Open(src)
+a1 = base.GetRasterBand(1).ReadAsArray()
+for name, opts in [("fmt_two_bands_pixel", ["INTERLEAVE=PIXEL", "COMPRESS=DEFLATE"]),
+                   ("fmt_two_bands_band_zstd", ["INTERLEAVE=BAND", "COMPRESS=ZSTD", "TILED=YES", "BLOCKXSIZE=16", "BLOCKYSIZE=16"])]:
+    ds = gdal.GetDriverByName("GTiff").Create(name + ".tif", COLS, ROWS, 2, gdal.GDT_Float32, opts)
+    ds.SetGeoTransform(base.GetGeoTransform())
+    ds.SetProjection(base.GetProjection())
+    ds.GetRasterBand(1).WriteArray(a1)
+    ds.GetRasterBand(2).WriteArray(a1 + 1000.0)
+    ds = None
+    describe(name + ".tif", name, 32633)
+    ds2 = gdal.Open(name + ".tif")
+    b2 = ds2.GetRasterBand(2).ReadAsArray()
+    ds2 = None
+    ref["files"][name + ".tif"]["band2_samples"] = [{"row": r, "col": c, "value": float(b2[r, c])} for (r, c) in [(0, 0), (15, 20), (29, 39)]]
+base = None
 ref["refused"] = {}
 for name, feature, kw in [
-    ("fmt_zstd", "ZSTD compression", dict(creationOptions=["COMPRESS=ZSTD"])),
     ("fmt_lzma", "LZMA compression", dict(creationOptions=["COMPRESS=LZMA"])),
     ("fmt_lerc", "LERC compression", dict(creationOptions=["COMPRESS=LERC"])),
-    ("fmt_two_bands", "2 bands", dict(bandList=[1, 1])),
-    ("fmt_deflate_pred2_float32", "horizontal differencing predictor (Predictor = 2) on floating-point samples", dict(creationOptions=["COMPRESS=DEFLATE", "PREDICTOR=2"])),
 ]:
     gdal.Translate(name + ".tif", src, **kw)
     ref["refused"][name + ".tif"] = feature

@@ -18,6 +18,8 @@ pub mod clearance;
 mod dem;
 mod error;
 mod frames;
+#[cfg(feature = "gdal")]
+pub mod gdal_reader;
 pub mod georef;
 pub mod geotiff;
 mod geotiff_chunks;

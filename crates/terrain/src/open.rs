@@ -24,10 +24,21 @@ impl Dem {
         band: usize,
     ) -> Result<Dem, DemError> {
         let path = path.as_ref();
-        if band == 1 {
-            return Self::open_with_limits(path, limits);
+        let native = Self::open_band_native(path, limits, band);
+        #[cfg(feature = "gdal")]
+        if let Err(DemError::Unsupported { .. }) = &native {
+            if path.is_file() {
+                return crate::gdal_reader::read_with_gdal(path, limits, band);
+            }
         }
-        let dem = Self::open_with_limits(path, limits)?;
+        native
+    }
+
+    fn open_band_native(path: &Path, limits: &ReadLimits, band: usize) -> Result<Dem, DemError> {
+        if band == 1 {
+            return Self::open_native(path, limits);
+        }
+        let dem = Self::open_native(path, limits)?;
         if dem.band_count() == 1 {
             return Err(DemError::invalid(
                 format!("band of {}", path.display()),
@@ -38,9 +49,21 @@ impl Dem {
         geotiff::read_geotiff_band(path, limits, band)
     }
 
-    /// [`Dem::open`] with explicit resource limits.
+    /// [`Dem::open`] with explicit resource limits. With the `gdal` feature, a file the
+    /// pure-Rust readers refuse as unsupported (or do not recognise) is opened through GDAL.
     pub fn open_with_limits(path: impl AsRef<Path>, limits: &ReadLimits) -> Result<Dem, DemError> {
         let path = path.as_ref();
+        let native = Self::open_native(path, limits);
+        #[cfg(feature = "gdal")]
+        if let Err(DemError::Unsupported { .. }) = &native {
+            if path.is_file() {
+                return crate::gdal_reader::read_with_gdal(path, limits, 1);
+            }
+        }
+        native
+    }
+
+    fn open_native(path: &Path, limits: &ReadLimits) -> Result<Dem, DemError> {
         let mut head = [0u8; 8];
         let n = {
             let mut f = open_regular_file(path)?;

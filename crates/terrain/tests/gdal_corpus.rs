@@ -248,6 +248,8 @@ fn a_lake_is_filled_and_warped_edges_stay_no_fly_by_default() {
     assert!(e.to_string().contains(&format!("{n} NoData cells")), "{e}");
 }
 
+// With the `gdal` feature these files open through GDAL instead (tests/gdal_feature.rs).
+#[cfg(not(feature = "gdal"))]
 #[test]
 fn refused_encodings_name_the_feature_and_the_conversion() {
     let r = reference();

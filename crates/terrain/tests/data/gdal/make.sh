@@ -170,6 +170,9 @@ for name, feature, kw in [
     gdal.Translate(name + ".tif", src, **kw)
     ref["refused"][name + ".tif"] = feature
 
+# A VRT (read only with the `gdal` cargo feature) over the UTM file.
+gdal.Translate("utm33n_austria.vrt", src, format="VRT")
+
 # Reference lat/lon (GDA94, PROJ) of positions on the shared SPSO DEM, when it is beside the
 # workspace; only PROJ's numbers are written, not the file.
 import os

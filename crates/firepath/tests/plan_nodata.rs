@@ -1,7 +1,7 @@
 //! `firepath plan` on DEMs with NoData (issue 16 item 2): a LiDAR-like tile with an interior
 //! void (a lake) plans out of the box (default rule `fill`), writes mission files and notes how
 //! many cells were filled; `--nodata error` refuses in one line naming the DEM and where its
-//! path and the rule came from.
+//! path and the rule came from; `--band N` picks the band of a multi-band DEM.
 
 mod common;
 use common::{assert_error, firepath_in, ok, p};
@@ -87,4 +87,38 @@ fn nodata_error_names_the_dem_and_the_sources() {
         "{}",
         run.stderr
     );
+}
+
+#[test]
+fn plan_reads_the_band_asked_for() {
+    let tmp = tempfile::tempdir().unwrap();
+    let scenario = lake_scenario(tmp.path());
+    let dem = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../terrain/tests/data/gdal/fmt_two_bands_pixel.tif");
+    let ground = |band: &str, out: &str| {
+        ok(firepath_in(
+            tmp.path(),
+            &[
+                "plan",
+                p(&scenario),
+                "--dem",
+                p(&dem),
+                "--band",
+                band,
+                "--out",
+                out,
+            ],
+        ));
+        let text = std::fs::read_to_string(tmp.path().join(out).join("uav1/paths.csv")).unwrap();
+        let row: Vec<&str> = text.lines().nth(1).unwrap().split(',').collect();
+        row[5].parse::<f64>().unwrap()
+    };
+    // Band 2 is band 1 + 1000 m (in f32); the start's ground height says which band was read.
+    let (g1, g2) = (ground("1", "b1"), ground("2", "b2"));
+    assert!((g2 - g1 - 1000.0).abs() < 1e-3, "{g1} {g2}");
+    let run = firepath_in(
+        tmp.path(),
+        &["plan", p(&scenario), "--dem", p(&dem), "--band", "3"],
+    );
+    assert_error(&run, &["fmt_two_bands_pixel.tif", "the file has 2 band(s)"]);
 }

@@ -66,6 +66,9 @@ pub struct Args {
     /// scenario's `[terrain] nodata`, else `fill`).
     #[arg(long, value_name = "RULE", requires = "scenario", value_parser = crate::cmd::plan::parse_nodata)]
     pub nodata: Option<terrain::NodataRule>,
+    /// Which band of a multi-band DEM file (1-based; default 1).
+    #[arg(long, value_name = "N", requires = "scenario")]
+    pub band: Option<usize>,
     /// Rows are waypoint paths x1,y1,z1,x2,… of the free nodes (scenario
     /// input coordinates, z in metres above ground) instead of decision vectors.
     #[arg(long, requires = "scenario")]
@@ -188,6 +191,7 @@ fn run_scenario(args: &Args, name: &str, limits: &Limits) -> anyhow::Result<()> 
     let mut options = LoadOptions::from_env();
     options.dem_override = args.dem.clone();
     options.nodata = args.nodata;
+    options.band = args.band;
     options.limits = limits.scenario;
     let scenario = Scenario::resolve_with(name, &options)?;
     let uav = match &args.uav {

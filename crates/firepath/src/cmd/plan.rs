@@ -4,7 +4,7 @@
 //! ```text
 //! firepath plan [SCENARIO] [--algorithm pvde-mojs|mojs|mojs-tuned|mopso|nsga2|js] [--seed N]
 //!               [--threads N] [--population N] [--iterations N | --evaluations N]
-//!               [--select weighted|topsis|knee] [--dem PATH] [--nodata fill|no-fly|error] [--out DIR] [--figures svg|png|none]
+//!               [--select weighted|topsis|knee] [--dem PATH] [--nodata fill|no-fly|error] [--band N] [--out DIR] [--figures svg|png|none]
 //! firepath plan --compare pvde-mojs,mojs,mopso --runs 10 [SCENARIO] ...
 //! ```
 //!
@@ -143,6 +143,9 @@ pub struct Args {
     /// `[terrain] nodata`, else `fill`).
     #[arg(long, value_name = "RULE", value_parser = parse_nodata)]
     pub nodata: Option<terrain::NodataRule>,
+    /// Which band of a multi-band DEM file (1-based; default 1).
+    #[arg(long, value_name = "N")]
+    pub band: Option<usize>,
     /// Output folder (default: firepath-out/<scenario>-<UTC timestamp>). Must not exist or be
     /// empty.
     #[arg(long, value_name = "DIR")]
@@ -173,6 +176,9 @@ pub struct Settings {
     /// `--nodata`, if given.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub nodata: Option<terrain::NodataRule>,
+    /// `--band`, if given.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub band: Option<usize>,
     /// Optimizer name.
     pub algorithm: String,
     /// Run seed.
@@ -200,6 +206,9 @@ impl Settings {
         }
         if let Some(r) = self.nodata {
             s += &format!(" --nodata {r}");
+        }
+        if let Some(b) = self.band {
+            s += &format!(" --band {b}");
         }
         s += &format!(" --algorithm {} --seed {}", self.algorithm, self.seed);
         if let Some(t) = self.threads {
@@ -258,12 +267,13 @@ pub struct PlannedFleet {
 fn load_scenario(
     name: &str,
     dem: Option<&Path>,
-    nodata: Option<terrain::NodataRule>,
+    (nodata, band): (Option<terrain::NodataRule>, Option<usize>),
     limits: &Limits,
 ) -> anyhow::Result<Scenario> {
     let mut options = LoadOptions::from_env();
     options.limits = limits.scenario;
     options.nodata = nodata;
+    options.band = band;
     if let Some(d) = dem {
         if !d.is_file() {
             bail!(
@@ -337,6 +347,7 @@ fn settings_of(args: &Args, scenario_name: &str, scenario: &Scenario) -> Setting
         scenario: scenario_name.to_string(),
         dem: args.dem.clone(),
         nodata: args.nodata,
+        band: args.band,
         algorithm: args
             .algorithm
             .map_or_else(|| o.algorithm.clone(), |a| a.as_str().to_string()),
@@ -403,7 +414,12 @@ pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
         return compare::run(&args, &scenario_name, algorithms, limits);
     }
     let t0 = Instant::now();
-    let mut scenario = load_scenario(&scenario_name, args.dem.as_deref(), args.nodata, limits)?;
+    let mut scenario = load_scenario(
+        &scenario_name,
+        args.dem.as_deref(),
+        (args.nodata, args.band),
+        limits,
+    )?;
     let settings = settings_of(&args, &scenario_name, &scenario);
     apply_settings(&mut scenario, &settings, limits)?;
     let load_time = t0.elapsed();

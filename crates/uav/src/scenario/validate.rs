@@ -79,6 +79,8 @@ pub struct LoadOptions {
     pub env_dem: Option<PathBuf>,
     /// `--nodata RULE`: replaces the scenario's `[terrain] nodata`.
     pub nodata: Option<terrain::NodataRule>,
+    /// `--band N`: the band of a multi-band DEM file (1-based; default 1).
+    pub band: Option<usize>,
     /// Size limits.
     pub limits: ScenarioLimits,
 }
@@ -914,7 +916,7 @@ impl Validator<'_> {
                 ))
             }
             (_, _, Some(over)) => (
-                self.open_dem(over, over, false)?,
+                self.open_dem(over, over, false, options.band)?,
                 TerrainSource::File(over.clone()),
             ),
             (Some(named), None, None) => {
@@ -931,7 +933,7 @@ impl Validator<'_> {
                 };
                 let from_env = options.env_dem.is_some();
                 (
-                    self.open_dem(Path::new(named), &path, from_env)?,
+                    self.open_dem(Path::new(named), &path, from_env, options.band)?,
                     TerrainSource::File(path),
                 )
             }
@@ -980,7 +982,13 @@ impl Validator<'_> {
         Ok((dem, source, (rule, voids)))
     }
 
-    fn open_dem(&self, named: &Path, path: &Path, from_env: bool) -> Result<Dem, ScenarioError> {
+    fn open_dem(
+        &self,
+        named: &Path,
+        path: &Path,
+        from_env: bool,
+        band: Option<usize>,
+    ) -> Result<Dem, ScenarioError> {
         // Only a missing path is "not found": a folder, device or FIFO exists, and the reader
         // refuses it as not a regular file (without opening it, so a FIFO cannot block).
         if !path.exists() {
@@ -1000,9 +1008,11 @@ impl Validator<'_> {
                 tried,
             });
         }
-        Dem::open_with_limits(path, &self.limits.raster).map_err(|source| ScenarioError::Dem {
-            file: self.label.to_string(),
-            error: source,
+        Dem::open_band(path, &self.limits.raster, band.unwrap_or(1)).map_err(|source| {
+            ScenarioError::Dem {
+                file: self.label.to_string(),
+                error: source,
+            }
         })
     }
 

@@ -73,7 +73,12 @@ pub fn run(
             algs.push(*a);
         }
     }
-    let base = load_scenario(scenario_name, args.dem.as_deref(), args.nodata, limits)?;
+    let base = load_scenario(
+        scenario_name,
+        args.dem.as_deref(),
+        (args.nodata, args.band),
+        limits,
+    )?;
     // Validate every algorithm's settings before anything runs.
     let mut scenarios = Vec::new();
     for a in &algs {

@@ -56,6 +56,9 @@ mod key {
 
 const USER_DEFINED: u16 = 32767;
 
+/// Most bands accepted in one file.
+const MAX_BANDS: u64 = 256;
+
 /// Relative tolerance for "zero" rotation terms and consistent scales.
 const AFFINE_TOL: f64 = 1e-9;
 
@@ -245,6 +248,18 @@ fn read_with_chunks<R: Read + Seek>(
 ) -> Result<Dem, DemError> {
     let tiff_err = |e: tiff::TiffError| tiff_error(path, e);
     let cells = limits.check(path, u64::from(height), u64::from(width))?;
+    if spp > MAX_BANDS {
+        return Err(DemError::Unsupported {
+            path: path.into(),
+            what: format!("{spp} bands (SamplesPerPixel = {spp})"),
+            supported: format!(
+                "at most {MAX_BANDS} bands; extract the elevation band with `gdal_translate -b \
+                 1 {} {}-band1.tif`",
+                path.display(),
+                path.with_extension("").display()
+            ),
+        });
+    }
     let bits_v = dec.get_tag_u64_vec(Tag::BitsPerSample).map_err(tiff_err)?;
     let bits = bits_v.first().copied().unwrap_or(1);
     if bits_v.iter().any(|&b| b != bits) || !matches!(bits, 8 | 16 | 32 | 64) {
@@ -269,11 +284,16 @@ fn read_with_chunks<R: Read + Seek>(
     let (tile, offsets, counts) = if tiled {
         let tw = tag_u(&mut dec, Tag::TileWidth)?.unwrap_or(0) as usize;
         let th = tag_u(&mut dec, Tag::TileLength)?.unwrap_or(0) as usize;
-        if tw == 0 || th == 0 || tw > 1 << 16 || th > 1 << 16 {
+        // Tiles are multiples of 16 pixels and never need to exceed the padded image.
+        let (pw, ph) = (
+            (width as usize).next_multiple_of(16),
+            (height as usize).next_multiple_of(16),
+        );
+        if tw == 0 || th == 0 || tw > pw || th > ph {
             return Err(DemError::format(
                 path,
                 format!("tile size {tw} x {th}"),
-                "tiles of 1 to 65536 pixels a side",
+                format!("tiles of at most {pw} x {ph} pixels (the image padded to 16)"),
             ));
         }
         (

@@ -151,9 +151,12 @@ impl Layout {
             5 => {
                 // Into a buffer of the declared size: a corrupt stream cannot grow it.
                 let mut d = weezl::decode::Decoder::with_tiff_size_switch(weezl::BitOrder::Msb, 8);
-                let mut out = vec![0u8; want];
+                // One 9-bit code yields at most 4094 bytes: never allocate beyond what the
+                // stored bytes can produce.
+                let room = want.min(src.len().saturating_mul(3641).saturating_add(64));
+                let mut out = vec![0u8; room];
                 let (mut inp, mut filled) = (src, 0usize);
-                while filled < want {
+                while filled < room {
                     let r = d.decode_bytes(inp, &mut out[filled..]);
                     inp = &inp[r.consumed_in..];
                     filled += r.consumed_out;
@@ -167,7 +170,8 @@ impl Layout {
                 Ok(out)
             }
             8 | 32946 => {
-                let mut out = Vec::with_capacity(want);
+                // Grown as data arrives (a corrupt header cannot reserve memory up front).
+                let mut out = Vec::new();
                 flate2::read::ZlibDecoder::new(src)
                     .take(cap)
                     .read_to_end(&mut out)
@@ -176,7 +180,7 @@ impl Layout {
             }
             32773 => packbits(src, want).ok_or_else(|| bad("PackBits run past the end".into())),
             50000 => {
-                let mut out = Vec::with_capacity(want);
+                let mut out = Vec::new();
                 let dec = ruzstd::decoding::StreamingDecoder::new(src)
                     .map_err(|e| bad(format!("ZSTD: {e}")))?;
                 dec.take(cap)

@@ -72,3 +72,71 @@ fn corrupt_and_missing_files_fail_with_one_line_and_code_2() {
         assert!(out.stdout.is_empty());
     }
 }
+
+#[test]
+fn info_says_which_model_frame_a_web_mercator_dem_gets() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../terrain/tests/data/gdal/webmerc_victoria.tif");
+    let out = command()
+        .args(["dem", "info", "--json"])
+        .arg(&path)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["epsg"], 3857);
+    assert_eq!(v["model_frame"], "local-affine");
+    // 10 Web Mercator metres at 37.5°S are 7.93 ground metres.
+    let w = v["cell_width_m"].as_f64().unwrap();
+    assert!((w - 7.9335).abs() < 1e-3, "{v}");
+    assert!(
+        v["frame_affine_error_m"].as_f64().unwrap() < 0.01 * w,
+        "{v}"
+    );
+    let south = v["wgs84_extent"]["south_deg"].as_f64().unwrap();
+    assert!((south + 37.501).abs() < 1e-3, "{v}");
+    let out = command().args(["dem", "info"]).arg(&path).output().unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("model frame: local transverse Mercator"),
+        "{text}"
+    );
+}
+
+#[test]
+fn info_reads_the_band_asked_for_and_counts_bands() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../terrain/tests/data/gdal/fmt_two_bands_band_zstd.tif");
+    let json = |band: &str| {
+        let out = command()
+            .args(["dem", "info", "--json", "--band", band])
+            .arg(&path)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_slice::<serde_json::Value>(&out.stdout).unwrap()
+    };
+    let (b1, b2) = (json("1"), json("2"));
+    assert_eq!(
+        (b1["bands"].clone(), b2["band"].clone()),
+        (2.into(), 2.into())
+    );
+    let (lo1, lo2) = (b1["min_m"].as_f64().unwrap(), b2["min_m"].as_f64().unwrap());
+    assert_eq!(lo2 - lo1, 1000.0);
+    let out = command()
+        .args(["dem", "info", "--band", "3"])
+        .arg(&path)
+        .output()
+        .unwrap();
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("the file has 2 band(s)"), "{err}");
+}

@@ -20,14 +20,22 @@ mod dem;
 mod error;
 pub mod exact_clearance;
 mod frames;
+#[cfg(feature = "gdal")]
+pub mod gdal_reader;
 pub mod georef;
 pub mod geotiff;
+mod geotiff_chunks;
 pub mod geotiff_write;
 pub mod hgt;
 mod limits;
+pub mod model_frame;
 mod open;
+mod prj;
+pub mod projection;
 pub mod synthetic;
 pub mod tm;
+pub mod voids;
+pub mod wkt;
 mod write;
 
 pub use dem::{Dem, DemStats, LocalExtent};
@@ -36,3 +44,4 @@ pub use frames::{LatLon, LocalPoint, RasterCell};
 pub use georef::{Crs, GeoReference, RasterType};
 pub use limits::ReadLimits;
 pub use tm::UtmZone;
+pub use voids::{NodataRule, VoidReport};

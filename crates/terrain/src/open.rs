@@ -16,9 +16,54 @@ impl Dem {
         Self::open_with_limits(path, &ReadLimits::default())
     }
 
-    /// [`Dem::open`] with explicit resource limits.
+    /// Band `band` (1-based) of a multi-band GeoTIFF, with explicit limits. Other formats have
+    /// one band; asking for another is an error naming the file.
+    pub fn open_band(
+        path: impl AsRef<Path>,
+        limits: &ReadLimits,
+        band: usize,
+    ) -> Result<Dem, DemError> {
+        let path = path.as_ref();
+        let native = Self::open_band_native(path, limits, band);
+        #[cfg(feature = "gdal")]
+        if let Err(DemError::Unsupported { .. }) = &native {
+            if path.is_file() {
+                return crate::gdal_reader::read_with_gdal(path, limits, band);
+            }
+        }
+        native
+    }
+
+    fn open_band_native(path: &Path, limits: &ReadLimits, band: usize) -> Result<Dem, DemError> {
+        if band == 1 {
+            return Self::open_native(path, limits);
+        }
+        let dem = Self::open_native(path, limits)?;
+        if dem.band_count() == 1 {
+            return Err(DemError::invalid(
+                format!("band of {}", path.display()),
+                band,
+                "1 (the file has 1 band)",
+            ));
+        }
+        geotiff::read_geotiff_band(path, limits, band)
+    }
+
+    /// [`Dem::open`] with explicit resource limits. With the `gdal` feature, a file the
+    /// pure-Rust readers refuse as unsupported (or do not recognise) is opened through GDAL.
     pub fn open_with_limits(path: impl AsRef<Path>, limits: &ReadLimits) -> Result<Dem, DemError> {
         let path = path.as_ref();
+        let native = Self::open_native(path, limits);
+        #[cfg(feature = "gdal")]
+        if let Err(DemError::Unsupported { .. }) = &native {
+            if path.is_file() {
+                return crate::gdal_reader::read_with_gdal(path, limits, 1);
+            }
+        }
+        native
+    }
+
+    fn open_native(path: &Path, limits: &ReadLimits) -> Result<Dem, DemError> {
         let mut head = [0u8; 8];
         let n = {
             let mut f = open_regular_file(path)?;

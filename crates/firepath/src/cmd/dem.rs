@@ -32,6 +32,9 @@ pub struct InfoArgs {
     /// Print one JSON object instead of text.
     #[arg(long)]
     pub json: bool,
+    /// Which band of a multi-band GeoTIFF (1-based).
+    #[arg(long, default_value_t = 1, value_name = "N")]
+    pub band: usize,
 }
 
 /// What `dem info` reports (also its JSON form).
@@ -40,6 +43,8 @@ struct Info {
     file: String,
     cols: usize,
     rows: usize,
+    bands: usize,
+    band: usize,
     cell_width_m: f64,
     cell_height_m: f64,
     width_m: f64,
@@ -49,6 +54,17 @@ struct Info {
     crs_user_defined: bool,
     datum_note: Option<String>,
     raster_type: Option<&'static str>,
+    /// The CRS as the PROJ string used to transform it (none: no lat/lon for this CRS).
+    proj_definition: Option<String>,
+    /// `native` (the CRS grid in metres) or `local-affine` (a local transverse Mercator
+    /// approximated over the raster): the model frame for this CRS.
+    model_frame: Option<terrain::model_frame::FrameKind>,
+    /// One-line description of the model frame and the figures behind the choice.
+    model_frame_note: Option<String>,
+    /// Largest error of the affine model frame over the map (m; 0 for native).
+    frame_affine_error_m: Option<f64>,
+    /// Angle from true north to the raster's up direction at the centre, degrees clockwise.
+    grid_north_deg: Option<f64>,
     map_extent: Option<MapExtent>,
     wgs84_extent: Option<GeoExtent>,
     min_m: Option<f64>,
@@ -88,8 +104,8 @@ fn finite(v: f64) -> Option<f64> {
 
 fn info(args: InfoArgs, limits: &Limits) -> anyhow::Result<()> {
     // The DemError message already names the file; keep it one line.
-    let dem =
-        Dem::open_with_limits(&args.file, &limits.raster).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let dem = Dem::open_band(&args.file, &limits.raster, args.band)
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
     let ext = dem.extent_m();
     let corners = [
         ext.min,
@@ -125,6 +141,8 @@ fn info(args: InfoArgs, limits: &Limits) -> anyhow::Result<()> {
         file: args.file.display().to_string(),
         cols: dem.cols(),
         rows: dem.rows(),
+        bands: dem.band_count(),
+        band: args.band,
         cell_width_m: dem.cell_width_m(),
         cell_height_m: dem.cell_height_m(),
         width_m: ext.width_m(),
@@ -135,11 +153,23 @@ fn info(args: InfoArgs, limits: &Limits) -> anyhow::Result<()> {
             g.map(|g| &g.crs),
             Some(terrain::Crs::UserDefinedProjected { .. })
         ),
-        datum_note: g.and_then(|g| g.crs.datum_note()).map(str::to_string),
+        datum_note: match dem.crs_transform() {
+            Some(t) if t.shifts_datum() => Some(
+                "lat/lon shifted to WGS84 with the EPSG definition's Helmert (+towgs84) \
+                 parameters; a few metres from PROJ's best transformation"
+                    .to_string(),
+            ),
+            _ => g.and_then(|g| g.crs.datum_note()).map(str::to_string),
+        },
         raster_type: g.map(|g| match g.raster_type {
             RasterType::PixelIsArea => "PixelIsArea",
             RasterType::PixelIsPoint => "PixelIsPoint",
         }),
+        proj_definition: dem.crs_transform().map(|t| t.definition().to_string()),
+        model_frame: dem.model_frame().map(|f| f.kind),
+        model_frame_note: dem.model_frame().map(|f| f.describe()),
+        frame_affine_error_m: dem.model_frame().map(|f| f.affine_error_m),
+        grid_north_deg: dem.model_frame().map(|f| f.convergence_deg),
         map_extent,
         wgs84_extent,
         min_m: finite(s.min_m),
@@ -174,6 +204,9 @@ fn text(i: &Info) -> String {
             i.cols * i.rows
         ),
     );
+    if i.bands > 1 {
+        line("bands:", format!("{} (reading band {})", i.bands, i.band));
+    }
     line(
         "cell size:",
         format!("{} m x {} m", i.cell_width_m, i.cell_height_m),
@@ -189,6 +222,16 @@ fn text(i: &Info) -> String {
     }
     if let Some(r) = i.raster_type {
         line("raster type:", r.to_string());
+    }
+    match (&i.model_frame_note, &i.crs) {
+        (Some(n), _) => line("model frame:", n.clone()),
+        (None, Some(_)) => line(
+            "model frame:",
+            "the CRS grid, its units taken as metres (CRS not in our EPSG definitions: no \
+             lat/lon)"
+                .into(),
+        ),
+        (None, None) => {}
     }
     line(
         "extent:",

@@ -77,6 +77,10 @@ pub struct LoadOptions {
     /// `FIREPATH_DEM`: replaces the DEM file of scenarios whose terrain is a file (a synthetic
     /// terrain is kept, so a global setting cannot silently change the `default` scenario).
     pub env_dem: Option<PathBuf>,
+    /// `--nodata RULE`: replaces the scenario's `[terrain] nodata`.
+    pub nodata: Option<terrain::NodataRule>,
+    /// `--band N`: the band of a multi-band DEM file (1-based; default 1).
+    pub band: Option<usize>,
     /// Size limits.
     pub limits: ScenarioLimits,
 }
@@ -193,7 +197,7 @@ pub(crate) fn from_text(
     let weights = v.weights(&file)?;
     let optimizer = v.optimizer(&file)?;
     v.uav_ids(&file.uavs)?;
-    let (dem, terrain_source) = v.terrain(&file, base_dir, options)?;
+    let (dem, terrain_source, nodata) = v.terrain(&file, base_dir, options)?;
     let cell = dem.cell_width_m();
 
     // Lengths in the file's units → metres and cells.
@@ -232,6 +236,7 @@ pub(crate) fn from_text(
         },
         coordinates: file.coordinates,
         terrain_source,
+        nodata,
         dem: Arc::new(dem),
         band,
         threats,
@@ -995,7 +1000,14 @@ impl Validator<'_> {
         file: &ScenarioFile,
         base_dir: &Path,
         options: &LoadOptions,
-    ) -> Result<(Dem, TerrainSource), ScenarioError> {
+    ) -> Result<
+        (
+            Dem,
+            TerrainSource,
+            (terrain::NodataRule, terrain::VoidReport),
+        ),
+        ScenarioError,
+    > {
         let t = &file.terrain;
         let dem_err = |source| ScenarioError::Dem {
             file: self.label.to_string(),
@@ -1017,7 +1029,7 @@ impl Validator<'_> {
                 ))
             }
             (_, _, Some(over)) => (
-                self.open_dem(over, over, DemFrom::Flag)?,
+                self.open_dem(over, over, DemFrom::Flag, options.band)?,
                 TerrainSource::File(over.clone()),
             ),
             (Some(named), None, None) => {
@@ -1038,12 +1050,36 @@ impl Validator<'_> {
                     DemFrom::Scenario
                 };
                 (
-                    self.open_dem(Path::new(named), &path, from)?,
+                    self.open_dem(Path::new(named), &path, from, options.band)?,
                     TerrainSource::File(path),
                 )
             }
             (None, Some(s), None) => (self.synthetic(s)?, TerrainSource::Synthetic(s.clone())),
         };
+        // NoData rule: `--nodata`, else the scenario's, else fill. Errors name the DEM file
+        // and where its path came from.
+        let (rule, rule_from) = match (options.nodata, t.nodata) {
+            (Some(r), _) => (r, "--nodata"),
+            (None, Some(r)) => (r, "[terrain] nodata"),
+            (None, None) => (terrain::NodataRule::default(), "the default NoData rule"),
+        };
+        let (dem_applied, voids) = dem.apply_nodata_rule(rule).map_err(|error| {
+            let dem_from = match (&options.dem_override, &options.env_dem, &source) {
+                (Some(p), _, _) => format!("DEM {} (from --dem)", p.display()),
+                (None, Some(p), TerrainSource::File(_)) => {
+                    format!("DEM {} (from {DEM_ENV_VAR})", p.display())
+                }
+                (None, _, TerrainSource::File(p)) => {
+                    format!("DEM {} (from [terrain] dem)", p.display())
+                }
+                (None, _, TerrainSource::Synthetic(_)) => "synthetic DEM".to_string(),
+            };
+            ScenarioError::Dem {
+                file: format!("{}: {dem_from}, NoData rule from {rule_from}", self.label),
+                error,
+            }
+        })?;
+        dem = dem_applied;
         if let Some(c) = t.cell_size_m {
             self.non_negative("terrain.cell_size_m", c, true)?;
             dem = dem.with_cell_size_m(c).map_err(dem_err)?;
@@ -1060,10 +1096,16 @@ impl Validator<'_> {
             )
             .map_err(dem_err)?;
         }
-        Ok((dem, source))
+        Ok((dem, source, (rule, voids)))
     }
 
-    fn open_dem(&self, named: &Path, path: &Path, from: DemFrom) -> Result<Dem, ScenarioError> {
+    fn open_dem(
+        &self,
+        named: &Path,
+        path: &Path,
+        from: DemFrom,
+        band: Option<usize>,
+    ) -> Result<Dem, ScenarioError> {
         let from_text = match from {
             DemFrom::Flag => "--dem".to_string(),
             DemFrom::Env => DEM_ENV_VAR.to_string(),
@@ -1092,9 +1134,11 @@ impl Validator<'_> {
                 expected: "a GeoTIFF, Esri ASCII grid or SRTM .hgt DEM file",
             });
         }
-        Dem::open_with_limits(path, &self.limits.raster).map_err(|source| ScenarioError::Dem {
-            file: self.label.to_string(),
-            error: source,
+        Dem::open_band(path, &self.limits.raster, band.unwrap_or(1)).map_err(|source| {
+            ScenarioError::Dem {
+                file: self.label.to_string(),
+                error: source,
+            }
         })
     }
 

@@ -344,6 +344,11 @@ fn scenario_json(scenario: &Scenario) -> Value {
             "rows": dem.rows(), "cols": dem.cols(),
             "cell_width_m": dem.cell_width_m(), "cell_height_m": dem.cell_height_m(),
             "georeference": dem.georef().map(|g| g.crs.describe()),
+            "model_frame": dem.model_frame().map(|f| json!({
+                "kind": f.kind, "note": f.describe(), "affine_error_m": f.affine_error_m,
+                "grid_north_deg": f.convergence_deg,
+            })),
+            "nodata": json!({"rule": scenario.nodata.0, "voids": scenario.nodata.1}),
         },
         "altitude_band_agl_m": [scenario.band.h_min_m, scenario.band.h_max_m],
         "vehicle": {
@@ -697,6 +702,13 @@ fn notes(
     geographic: bool,
 ) -> Vec<String> {
     let mut n = vec![format!("rerun: {}", settings.command_line())];
+    let (rule, voids) = &scenario.nodata;
+    if voids.void_cells > 0 {
+        n.push(format!(
+            "terrain NoData (rule {rule}): {}",
+            voids.describe()
+        ));
+    }
     if !geographic {
         n.push(format!(
             "scenario \"{}\" has no geographic reference (e.g. cell_size_m = 1 or \

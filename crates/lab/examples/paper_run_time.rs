@@ -51,7 +51,7 @@ fn real_main() -> Result<(), String> {
     let problem = benchmarks::lookup(problem_name, None).map_err(|e| e.to_string())?;
     let options = AlgorithmOptions {
         population: budget.population(),
-        archive_capacity: budget.archive_capacity(problem.n_obj()),
+        archive_capacity: Some(budget.archive_capacity(problem.n_obj())),
         ..AlgorithmOptions::default()
     };
     let mut times_ms = Vec::with_capacity(repetitions);

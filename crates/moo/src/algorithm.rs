@@ -71,8 +71,10 @@ pub trait Algorithm: Send {
     /// until then the executor keeps asking for initial batches.
     fn is_initialized(&self) -> bool;
 
-    /// Completed main-loop iterations (0 while initialising). Each
-    /// main-loop `tell` must advance it by one.
+    /// Completed main-loop iterations (0 while initialising). A main-loop
+    /// `tell` advances it by one, or by none when the batch was only part of
+    /// an iteration (MOEA/D's one-child batches); the executor records history
+    /// and calls observers when it advances.
     fn iteration(&self) -> usize;
 
     /// The current population (swarm, elite population).

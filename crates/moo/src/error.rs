@@ -68,6 +68,13 @@ pub enum MooError {
         group: String,
         value: f64,
     },
+    /// No catalogue algorithm has this name.
+    #[error("unknown algorithm `{name}`{}; expected one of {known}", .suggestion.as_ref().map(|s| format!(" (did you mean `{s}`?)")).unwrap_or_default())]
+    UnknownAlgorithm {
+        name: String,
+        suggestion: Option<String>,
+        known: String,
+    },
     /// The termination criterion cannot fix the iteration count before the run.
     #[error("termination: {0}")]
     InvalidTermination(String),

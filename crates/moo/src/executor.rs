@@ -173,7 +173,10 @@ impl<'a, A: Algorithm> Executor<'a, A> {
     fn run_in_pool(mut self, pool: Option<&rayon::ThreadPool>) -> Result<RunResult, MooError> {
         let problem = self.problem;
         let threads = pool.map_or_else(rayon::current_num_threads, |p| p.current_num_threads());
+        // A one-point batch (steady-state algorithms such as MOEA/D) is evaluated on this
+        // thread: handing it to a pool costs more than the evaluation, and the result is the same.
         let evaluate = |batch: Vec<Vec<f64>>| match pool {
+            _ if batch.len() == 1 => evaluate_batch_here(problem, batch),
             Some(p) => p.install(|| evaluate_batch(problem, batch)),
             None => evaluate_batch(problem, batch),
         };
@@ -246,6 +249,11 @@ impl<'a, A: Algorithm> Executor<'a, A> {
             evaluations += evaluated.len();
             self.algorithm.tell(&ctx, evaluated);
             let after = self.algorithm.iteration();
+            if after == iteration {
+                // A batch inside an iteration (one child of a MOEA/D generation): history and
+                // observers see completed iterations only.
+                continue;
+            }
             let pareto = self.algorithm.pareto_set();
             history.push(self.record(after, evaluations, start.elapsed(), &pareto));
             let elapsed = start.elapsed();
@@ -318,6 +326,22 @@ pub fn ideal_point(set: &[Solution], n_obj: usize) -> Vec<f64> {
         }
     }
     ideal
+}
+
+/// Evaluates a batch sequentially on the calling thread (same results as
+/// [`evaluate_batch`]).
+fn evaluate_batch_here(
+    problem: &dyn Problem,
+    batch: Vec<Vec<f64>>,
+) -> Result<Vec<Solution>, MooError> {
+    batch
+        .into_iter()
+        .map(|x| {
+            let mut out = Evaluation::for_problem(problem);
+            evaluate_checked(problem, &x, &mut out)?;
+            Ok(Solution::new(x, out))
+        })
+        .collect()
 }
 
 /// Evaluates a batch in parallel on the current rayon pool; results are in

@@ -145,9 +145,9 @@ fn main() -> Result<(), String> {
                         name,
                         &AlgorithmOptions {
                             population: 100,
-                            archive_capacity: 100,
+                            archive_capacity: Some(100),
                             leader_weights: Some(uav::spso_parity::WEIGHTS.to_vec()),
-                            velocity_clamp: None,
+                            ..AlgorithmOptions::default()
                         },
                     )
                     .map_err(|e| e.to_string())?;

@@ -11,6 +11,7 @@
 //! Seeds: UAV k runs with [`uav_seed`]`(run_seed, k)`, a fixed SplitMix64 derivation, so a fleet
 //! plan is reproducible from the run seed alone and independent of the thread count.
 
+use moo::algorithms::registry;
 use moo::observer::Observer;
 use moo::rng::splitmix64;
 use moo::{Algorithm, Executor, MooError, Problem, RunResult, Solution, Termination};
@@ -70,13 +71,13 @@ pub struct FleetOptions {
 
 impl FleetOptions {
     /// The scenario's own optimizer settings: its seed and budget, multi-objective unless the
-    /// algorithm is `js`.
+    /// algorithm is single-objective (`js`).
     pub fn from_scenario(scenario: &Scenario) -> Self {
         Self {
             seed: scenario.optimizer.seed,
             threads: None,
             termination: scenario.optimizer.budget.termination(),
-            scalar: scenario.optimizer.algorithm == "js",
+            scalar: is_single_objective(scenario),
         }
     }
 }
@@ -93,12 +94,12 @@ pub fn uav_seed(run_seed: u64, index: usize) -> u64 {
     splitmix64(splitmix64(run_seed) ^ (index as u64).wrapping_add(1))
 }
 
-/// The optimizer a scenario's `[optimizer]` settings name, sized by its `population`
-/// (`algorithms.md`): `pvde-mojs` (weighted-sum leader with the scenario's weights `b` in the
-/// firepath model), `mojs` (Chou & Truong as published), `mojs-tuned` (the paper's tuned
-/// baseline), `mopso`, `nsga2`, and `js` (single objective: plan with
-/// [`FleetOptions::scalar`], as [`FleetOptions::from_scenario`] does). Every other parameter
-/// is the algorithm's default.
+/// The optimizer a scenario's `[optimizer]` settings name, built from the engine's algorithm
+/// catalogue ([`moo::algorithms::registry`]) and sized by its `population`. The PVDE-MOJS
+/// family's weighted-sum leader uses the scenario's weights `b` (the SPSO parity weights under
+/// that cost model); archives keep each algorithm's default capacity. Single-objective
+/// algorithms (`js`) plan with [`FleetOptions::scalar`], as [`FleetOptions::from_scenario`] does.
+/// Every other parameter is the algorithm's default.
 ///
 /// ```
 /// use uav::fleet::algorithm_for;
@@ -109,49 +110,22 @@ pub fn uav_seed(run_seed: u64, index: usize) -> u64 {
 /// assert_eq!(a.population_size(), 100);
 /// ```
 pub fn algorithm_for(scenario: &Scenario) -> Result<Box<dyn Algorithm>, MooError> {
-    use moo::algorithms::{jellyfish, mojs, mopso, nsga2, pvde_mojs};
-    let settings = &scenario.optimizer;
-    let n = settings.population;
-    Ok(match settings.algorithm.as_str() {
-        "pvde-mojs" => Box::new(pvde_mojs::PvdeMojs::new(pvde_mojs::PvdeMojsParams {
-            population_size: n,
-            weights: match scenario.cost_model {
-                CostModel::Firepath => Some(scenario.weights.b.to_vec()),
-                CostModel::SpsoParity => Some(crate::spso_parity::WEIGHTS.to_vec()),
-            },
-            ..pvde_mojs::PvdeMojsParams::default()
-        })?),
-        "mojs" => Box::new(mojs::Mojs::new(mojs::MojsParams {
-            population_size: n,
-            ..mojs::MojsParams::untuned()
-        })?),
-        "mojs-tuned" => Box::new(mojs::Mojs::new(mojs::MojsParams {
-            population_size: n,
-            ..mojs::MojsParams::tuned()
-        })?),
-        "mopso" => Box::new(mopso::Mopso::new(mopso::MopsoParams {
-            swarm_size: n,
-            ..mopso::MopsoParams::default()
-        })),
-        "nsga2" => Box::new(nsga2::Nsga2::new(nsga2::Nsga2Params {
-            population_size: n,
-            ..nsga2::Nsga2Params::default()
-        })),
-        "js" => Box::new(jellyfish::JellyfishSearch::new(
-            jellyfish::JellyfishParams {
-                population_size: n,
-                ..jellyfish::JellyfishParams::default()
-            },
-        )?),
-        other => {
-            return Err(MooError::InvalidParameter {
-                algorithm: other.to_string(),
-                name: "algorithm".into(),
-                value: other.to_string(),
-                expected: format!("one of {}", crate::scenario::KNOWN_ALGORITHMS.join(", ")),
-            })
-        }
-    })
+    let options = registry::AlgorithmOptions {
+        population: scenario.optimizer.population,
+        archive_capacity: None,
+        leader_weights: Some(match scenario.cost_model {
+            CostModel::Firepath => scenario.weights.b.to_vec(),
+            CostModel::SpsoParity => crate::spso_parity::WEIGHTS.to_vec(),
+        }),
+        ..registry::AlgorithmOptions::default()
+    };
+    registry::by_name(&scenario.optimizer.algorithm, &options)
+}
+
+/// True when the scenario's algorithm optimizes one objective (the catalogue's kind), so the
+/// fleet plans on the scalar path cost.
+pub fn is_single_objective(scenario: &Scenario) -> bool {
+    registry::lookup(&scenario.optimizer.algorithm).is_ok_and(|d| d.is_single_objective())
 }
 
 /// The plan of one UAV.

@@ -198,9 +198,14 @@ fn unknown_algorithm_and_budget() {
         &[
             "optimizer.algorithm",
             "\"simplex\"",
-            "pvde-mojs, mojs, mojs-tuned, mopso, nsga2, js",
+            &moo::algorithms::registry::names().join(", "),
         ],
     );
+    let m = err(&format!("{BASE}\n[optimizer]\nalgorithm = \"nsga-2\"\n"));
+    assert_has(&m, &["optimizer.algorithm", "did you mean \"nsga2\"?"]);
+    // Names are case-insensitive and stored canonically.
+    let s = load(&format!("{BASE}\n[optimizer]\nalgorithm = \"NSGA2\"\n")).unwrap();
+    assert_eq!(s.optimizer.algorithm, "nsga2");
     let m = err(&format!(
         "{BASE}\n[optimizer]\niterations = 5\nevaluations = 500\n"
     ));
@@ -213,7 +218,7 @@ fn unknown_algorithm_and_budget() {
     );
     let m = err(&format!("{BASE}\n[optimizer]\npopulation = 0\n"));
     assert_has(&m, &["optimizer.population", "0"]);
-    for name in ["pvde-mojs", "mojs", "mojs-tuned", "mopso", "nsga2", "js"] {
+    for name in moo::algorithms::registry::names() {
         let s = load(&format!(
             "{BASE}\n[optimizer]\nalgorithm = \"{name}\"\nevaluations = 700\n"
         ))

@@ -23,8 +23,8 @@ use std::time::{Duration, Instant};
 use anyhow::{bail, Context};
 use lab::campaign::{AlgorithmSetup, CampaignProgress, CampaignSpec};
 use lab::{Budget, Campaign, Shard};
-use moo::algorithms::registry::{by_name, AlgorithmOptions, NAMES};
-use moo::Algorithm;
+use moo::algorithms::registry::{by_name, lookup, AlgorithmOptions};
+use moo::{Algorithm, MooError};
 
 use crate::limits::Limits;
 
@@ -59,21 +59,42 @@ pub struct Args {
     /// Base seed from which every run's seed is derived.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
+    /// Folder of MOEA/D weight-vector files `W{M}D_{N}.dat` (e.g. the CEC 2009 competition's
+    /// `../shared/data/moead-weights`), read at run time when one matches a run's M and N;
+    /// otherwise the decomposition algorithms generate their weights.
+    #[arg(long, value_name = "DIR")]
+    pub weights_dir: Option<PathBuf>,
 }
 
-/// Builds algorithms for the lab from the registry's names.
-fn factory(name: &str, setup: &AlgorithmSetup) -> Result<Box<dyn Algorithm>, String> {
+/// Builds algorithms for the lab from the algorithm catalogue; an unknown name is answered
+/// with the catalogue's names and, for a typo, the closest one.
+fn factory(
+    name: &str,
+    setup: &AlgorithmSetup,
+    evaluations: Option<usize>,
+    weights_dir: Option<&std::path::Path>,
+) -> Result<Box<dyn Algorithm>, String> {
+    // An algorithm may size its own population for the budget (MOEA/D-DRA: 600 / 1000 at
+    // 300,000 evaluations); otherwise the budget's population.
+    let population = lookup(name)
+        .ok()
+        .zip(evaluations)
+        .and_then(|(d, e)| (d.budget_population)(e, setup.n_obj))
+        .unwrap_or(setup.population);
     let options = AlgorithmOptions {
-        population: setup.population,
-        archive_capacity: setup.archive_capacity,
+        population,
+        archive_capacity: Some(setup.archive_capacity),
+        weights_dir: weights_dir.map(std::path::Path::to_path_buf),
         ..AlgorithmOptions::default()
     };
-    by_name(name, &options).map_err(|e| {
-        if NAMES.iter().any(|n| n.eq_ignore_ascii_case(name.trim())) {
-            e.to_string()
-        } else {
-            NAMES.join(", ")
-        }
+    by_name(name, &options).map_err(|e| match e {
+        MooError::UnknownAlgorithm {
+            suggestion, known, ..
+        } => match suggestion {
+            Some(s) => format!("{known} (did you mean `{s}`?)"),
+            None => known,
+        },
+        other => other.to_string(),
     })
 }
 
@@ -198,6 +219,14 @@ pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
         runs: args.runs,
         budget,
         base_seed: args.seed,
+    };
+    let evaluations = match budget.termination() {
+        moo::Termination::MaxEvaluations(e) => Some(e),
+        _ => None,
+    };
+    let weights_dir = args.weights_dir.clone();
+    let factory = move |name: &str, setup: &AlgorithmSetup| {
+        factory(name, setup, evaluations, weights_dir.as_deref())
     };
     let campaign =
         Campaign::with_limits(spec, &args.out, jobs, shard, &factory, limits.campaign())?;

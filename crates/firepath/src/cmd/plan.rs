@@ -2,7 +2,7 @@
 //! (issue #7; spec `uav-model.md` §6–§8, `architecture.md` data flow).
 //!
 //! ```text
-//! firepath plan [SCENARIO] [--algorithm pvde-mojs|mojs|mojs-tuned|mopso|nsga2|js] [--seed N]
+//! firepath plan [SCENARIO] [--algorithm NAME (any catalogue name; --help lists them)] [--seed N]
 //!               [--threads N] [--population N] [--iterations N | --evaluations N]
 //!               [--select weighted|topsis|knee] [--dem PATH] [--out DIR] [--figures svg|png|none]
 //! firepath plan --compare pvde-mojs,mojs,mopso --runs 10 [SCENARIO] ...
@@ -37,41 +37,22 @@ use uav::{PathEvaluation, PathProblem};
 
 use crate::limits::Limits;
 
-/// The optimizers `plan` offers (`algorithms.md`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum AlgorithmName {
-    /// PVDE-MOJS, the paper's algorithm.
-    #[value(name = "pvde-mojs")]
-    PvdeMojs,
-    /// MOJS as Chou & Truong publish it.
-    #[value(name = "mojs")]
-    Mojs,
-    /// The paper's grid-tuned MOJS baseline.
-    #[value(name = "mojs-tuned")]
-    MojsTuned,
-    /// MOPSO (paper-tuned W = 0.6, c1 = c2 = 1.2).
-    #[value(name = "mopso")]
-    Mopso,
-    /// NSGA-II.
-    #[value(name = "nsga2")]
-    Nsga2,
-    /// Single-objective Jellyfish Search on the scalar cost.
-    #[value(name = "js")]
-    Js,
+/// Parses `--algorithm` / `--compare` names against the engine's algorithm catalogue
+/// (case-insensitive) and returns the canonical name; an unknown name gets the catalogue's
+/// names and a "did you mean".
+fn parse_algorithm(text: &str) -> Result<String, String> {
+    moo::algorithms::registry::lookup(text)
+        .map(|d| d.name.to_string())
+        .map_err(|e| e.to_string())
 }
 
-impl AlgorithmName {
-    /// The name scenario files and the engine use.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            AlgorithmName::PvdeMojs => "pvde-mojs",
-            AlgorithmName::Mojs => "mojs",
-            AlgorithmName::MojsTuned => "mojs-tuned",
-            AlgorithmName::Mopso => "mopso",
-            AlgorithmName::Nsga2 => "nsga2",
-            AlgorithmName::Js => "js",
-        }
-    }
+/// `--algorithm`'s long help: the whole catalogue.
+fn algorithm_help() -> String {
+    format!(
+        "Optimizer (default: the scenario's). One of the catalogue (name, objectives, summary, \
+         [parameters = defaults]):\n\n{}",
+        moo::algorithms::registry::help_table()
+    )
 }
 
 /// How the path to fly is chosen from each Pareto set (spec §7).
@@ -113,9 +94,9 @@ pub struct Args {
     /// christmas-island, spso) or a scenario file. Default: the bundled "default".
     #[arg(value_name = "SCENARIO")]
     pub scenario: Option<String>,
-    /// Optimizer (default: the scenario's).
-    #[arg(long, value_enum)]
-    pub algorithm: Option<AlgorithmName>,
+    /// Optimizer (default: the scenario's); `--help` lists the catalogue.
+    #[arg(long, value_parser = parse_algorithm, long_help = algorithm_help())]
+    pub algorithm: Option<String>,
     /// Run seed (default: the scenario's). UAV k runs with a seed derived from it.
     #[arg(long)]
     pub seed: Option<u64>,
@@ -151,8 +132,8 @@ pub struct Args {
     #[arg(long, value_enum, default_value = "svg")]
     pub figures: Figures,
     /// Comparison mode: these algorithms (comma-separated), each run --runs times.
-    #[arg(long, value_enum, value_delimiter = ',', value_name = "ALGORITHMS")]
-    pub compare: Option<Vec<AlgorithmName>>,
+    #[arg(long, value_parser = parse_algorithm, value_delimiter = ',', value_name = "ALGORITHMS")]
+    pub compare: Option<Vec<String>>,
     /// Runs per algorithm in comparison mode (seeds seed, seed+1, …).
     #[arg(long, requires = "compare", default_value_t = 10)]
     pub runs: usize,
@@ -321,7 +302,8 @@ fn settings_of(args: &Args, scenario_name: &str, scenario: &Scenario) -> Setting
         dem: args.dem.clone(),
         algorithm: args
             .algorithm
-            .map_or_else(|| o.algorithm.clone(), |a| a.as_str().to_string()),
+            .clone()
+            .unwrap_or_else(|| o.algorithm.clone()),
         seed: args.seed.unwrap_or(o.seed),
         threads: args.threads,
         population: args.population.unwrap_or(o.population),

@@ -9,11 +9,14 @@
 //! - [`jellyfish`]: single-objective Jellyfish Search (`algorithms.md` §1).
 //! - [`mojs`]: MOJS (Chou & Truong 2020) and the tuned baseline (§2, §2.1).
 //! - [`pvde_mojs`]: PVDE-MOJS (Zeng, Luo, Liu 2025), §3.3–3.5 reconstruction.
-//! - [`registry`]: every algorithm by name.
+//! - [`moead`]: MOEA/D and MOEA/D-DRA (Zhang, Liu & Li, CEC 2009).
+//! - [`weights`]: weight vectors of decomposition (files or Das–Dennis + maximin).
+//! - [`registry`]: the algorithm catalogue (every algorithm by name).
 //! - [`operators`]: boundary, chaotic init, Lévy, DE shared by the family.
 
 pub mod grid;
 pub mod jellyfish;
+pub mod moead;
 pub mod mojs;
 pub mod mopso;
 pub mod nsga2;
@@ -21,3 +24,4 @@ pub mod operators;
 pub mod pvde_mojs;
 pub mod random_search;
 pub mod registry;
+pub mod weights;

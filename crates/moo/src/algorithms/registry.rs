@@ -1,22 +1,20 @@
-//! Algorithms by name, for the command line, the lab and scenario files.
+//! The algorithm catalogue: one descriptor per algorithm (name, one-line
+//! summary, single- or multi-objective, parameters with their defaults, build
+//! function), from which every list is derived — `firepath bench`,
+//! `firepath plan --algorithm` and its `--help`, scenario validation and the
+//! fleet's factory (issue 12 item 2). Adding an algorithm is one file plus one
+//! row of [`CATALOGUE`].
 //!
-//! | name | algorithm |
-//! |---|---|
-//! | `pvde-mojs` | PVDE-MOJS, the paper-faithful reconstruction (§3.3; `de_mode` ReplaceActive, leader WeightedSum) |
-//! | `pvde-mojs-grid` | PVDE-MOJS with MOJS's grid-roulette leader (§3.5 item 10 ablation) |
-//! | `pvde-mojs-off` | PVDE-MOJS with DE off (pure active motion; ablation of what DE buys) |
-//! | `pvde-mojs-clamp` | PVDE-MOJS with clamping instead of the periodic wrap (ablation) |
-//! | `pvde-mojs-plus` | firepath's improved PVDE-MOJS: clamping, and `H = 0` for trials the archive dominates (beyond the paper) |
-//! | `mojs` | MOJS as Chou & Truong define it (§2) |
-//! | `mojs-tuned` | the 2025 paper's grid-tuned MOJS baseline (§2.1) |
-//! | `mopso` | MOPSO with the paper's tuned W = 0.6, c1 = c2 = 1.2 (§4) |
-//! | `mopso-coello` | MOPSO with Coello 2004's W = 0.4, c1 = c2 = 1 |
-//! | `nsga2` | NSGA-II (Deb et al. 2002) |
-//! | `js` | single-objective Jellyfish Search (§1); the problem must have one objective |
-//! | `random-search` | uniform sampling (a floor) |
+//! Unknown names get [`MooError::UnknownAlgorithm`] with a "did you mean"
+//! suggestion: the catalogue name at the smallest case-insensitive
+//! Levenshtein distance, offered when that distance is at most a third of the
+//! longer name (at least 2), or when one name contains the other.
+
+use std::path::PathBuf;
 
 use crate::algorithm::Algorithm;
 use crate::algorithms::jellyfish::{JellyfishParams, JellyfishSearch};
+use crate::algorithms::moead::{Moead, MoeadParams};
 use crate::algorithms::mojs::{Mojs, MojsParams};
 use crate::algorithms::mopso::{Mopso, MopsoParams};
 use crate::algorithms::nsga2::{Nsga2, Nsga2Params};
@@ -26,33 +24,44 @@ use crate::algorithms::pvde_mojs::{
 use crate::algorithms::random_search::RandomSearch;
 use crate::error::MooError;
 
-/// Every name [`by_name`] knows.
-pub const NAMES: [&str; 12] = [
-    "pvde-mojs",
-    "pvde-mojs-grid",
-    "pvde-mojs-off",
-    "pvde-mojs-clamp",
-    "pvde-mojs-plus",
-    "mojs",
-    "mojs-tuned",
-    "mopso",
-    "mopso-coello",
-    "nsga2",
-    "js",
-    "random-search",
-];
+/// How many objectives an algorithm optimizes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Objectives {
+    /// One objective: a multi-objective problem must be scalarised first
+    /// (the fleet plans with the scalar path cost).
+    Single,
+    /// Any number of objectives.
+    Multi,
+}
+
+/// One parameter of an algorithm as the catalogue documents it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub struct ParameterInfo {
+    /// Name as the algorithm's parameter list reports it.
+    pub name: &'static str,
+    /// Default value (`N` is the population size, `n` the variable count).
+    pub default: &'static str,
+    /// What it does.
+    pub meaning: &'static str,
+}
 
 /// What a caller decides for every algorithm alike.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AlgorithmOptions {
     /// Population (swarm) size N.
     pub population: usize,
-    /// Archive (repository) capacity.
-    pub archive_capacity: usize,
+    /// Archive (repository) capacity (`None`: each algorithm's own default —
+    /// 100 for PVDE-MOJS and MOPSO, N for MOJS).
+    pub archive_capacity: Option<usize>,
     /// Weights of PVDE-MOJS's weighted-sum leader (`None`: 1/M each).
     pub leader_weights: Option<Vec<f64>>,
     /// MOPSO velocity clamp as a fraction of each range (`None`: off).
     pub velocity_clamp: Option<f64>,
+    /// Folder of MOEA/D weight-vector files `W{M}D_{N}.dat` (the CEC 2009
+    /// competition's, e.g. `../shared/data/moead-weights`); a file matching
+    /// the run's M and N is read at run time, otherwise weights are generated.
+    pub weights_dir: Option<PathBuf>,
 }
 
 impl Default for AlgorithmOptions {
@@ -60,11 +69,376 @@ impl Default for AlgorithmOptions {
     fn default() -> Self {
         Self {
             population: 100,
-            archive_capacity: 100,
+            archive_capacity: Some(100),
             leader_weights: None,
             velocity_clamp: None,
+            weights_dir: None,
         }
     }
+}
+
+/// Builds an algorithm from the common options.
+pub type BuildFn = fn(&AlgorithmOptions) -> Result<Box<dyn Algorithm>, MooError>;
+
+/// One row of the catalogue.
+#[derive(Debug, Clone, Copy)]
+pub struct AlgorithmDescriptor {
+    /// Canonical name (lower case, as scenario files and the CLI spell it).
+    pub name: &'static str,
+    /// One-line summary with its source.
+    pub summary: &'static str,
+    /// Single- or multi-objective.
+    pub objectives: Objectives,
+    /// Its parameters and their defaults.
+    pub parameters: &'static [ParameterInfo],
+    /// The population it wants for an evaluation budget and objective count,
+    /// when that differs from the caller's (MOEA/D-DRA's CEC 2009 N = 600 / 1000
+    /// at 300,000 evaluations); `None`: the caller's.
+    pub budget_population: fn(usize, usize) -> Option<usize>,
+    /// Builds it.
+    pub build: BuildFn,
+}
+
+impl AlgorithmDescriptor {
+    /// Builds the algorithm.
+    pub fn build(&self, options: &AlgorithmOptions) -> Result<Box<dyn Algorithm>, MooError> {
+        (self.build)(options)
+    }
+
+    /// True for single-objective algorithms.
+    pub fn is_single_objective(&self) -> bool {
+        self.objectives == Objectives::Single
+    }
+}
+
+const fn p(name: &'static str, default: &'static str, meaning: &'static str) -> ParameterInfo {
+    ParameterInfo {
+        name,
+        default,
+        meaning,
+    }
+}
+
+const PVDE_PARAMS: &[ParameterInfo] = &[
+    p("population_size", "100", "N"),
+    p("archive_size", "100", "external archive capacity"),
+    p("weights", "1/M each", "weighted-sum leader weights"),
+];
+const MOJS_PARAMS: &[ParameterInfo] = &[
+    p("population_size", "100", "N"),
+    p("archive_size", "N", "external archive capacity"),
+];
+const MOPSO_PARAMS: &[ParameterInfo] = &[
+    p("swarm_size", "100", "N"),
+    p("repository_size", "100", "repository capacity"),
+    p("velocity_clamp", "off", "fraction of each range"),
+];
+const NSGA2_PARAMS: &[ParameterInfo] = &[
+    p("population_size", "100", "N"),
+    p(
+        "crossover",
+        "SBX eta 20, p 0.9",
+        "Deb's simulated binary crossover",
+    ),
+    p(
+        "mutation",
+        "polynomial eta 20, p 1/n",
+        "Deb's polynomial mutation",
+    ),
+];
+const MOEAD_PARAMS: &[ParameterInfo] = &[
+    p(
+        "population_size",
+        "100 (600 / 1000 at 300,000 evaluations, M = 2 / 3)",
+        "N subproblems",
+    ),
+    p("T", "0.1 N", "neighbourhood size"),
+    p("delta", "0.9", "probability of mating in the neighbourhood"),
+    p("nr", "0.01 N (at least 1)", "most replacements per child"),
+    p("DE", "rand/1, F 0.5, CR 1.0", "variation"),
+    p("mutation", "polynomial eta 20, p 1/n", "after DE"),
+    p(
+        "weights",
+        "W{M}D_{N}.dat from the weights folder, else generated",
+        "Tchebycheff weights",
+    ),
+];
+const MOEAD_DRA_PARAMS: &[ParameterInfo] = &[
+    p(
+        "population_size",
+        "100 (600 / 1000 at 300,000 evaluations, M = 2 / 3)",
+        "N subproblems",
+    ),
+    p("T", "0.1 N", "neighbourhood size"),
+    p("delta", "0.9", "probability of mating in the neighbourhood"),
+    p("nr", "0.01 N (at least 1)", "most replacements per child"),
+    p("DE", "rand/1, F 0.5, CR 1.0", "variation"),
+    p("mutation", "polynomial eta 20, p 1/n", "after DE"),
+    p(
+        "utility_period",
+        "50",
+        "generations between utility updates",
+    ),
+    p("tournament_size", "10", "DRA selection of N/5 subproblems"),
+    p(
+        "weights",
+        "W{M}D_{N}.dat from the weights folder, else generated",
+        "Tchebycheff weights",
+    ),
+];
+const JS_PARAMS: &[ParameterInfo] = &[p("population_size", "100", "N")];
+const RANDOM_PARAMS: &[ParameterInfo] = &[p("population_size", "100", "points per iteration")];
+
+/// Every algorithm firepath offers, in the order lists show them.
+pub const CATALOGUE: &[AlgorithmDescriptor] = &[
+    AlgorithmDescriptor {
+        name: "pvde-mojs",
+        summary: "PVDE-MOJS, the paper-faithful reconstruction (algorithms.md §3.3)",
+        objectives: Objectives::Multi,
+        budget_population: caller_population,
+        parameters: PVDE_PARAMS,
+        build: |o| {
+            pvde(
+                o,
+                DeMode::ReplaceActive,
+                Leader::WeightedSum,
+                BoundaryMode::Periodic,
+                SelectionCrowding::Archive,
+            )
+        },
+    },
+    AlgorithmDescriptor {
+        name: "pvde-mojs-grid",
+        summary: "PVDE-MOJS with MOJS's grid-roulette leader (§3.5 item 10 ablation)",
+        objectives: Objectives::Multi,
+        budget_population: caller_population,
+        parameters: PVDE_PARAMS,
+        build: |o| {
+            pvde(
+                o,
+                DeMode::ReplaceActive,
+                Leader::Grid,
+                BoundaryMode::Periodic,
+                SelectionCrowding::Archive,
+            )
+        },
+    },
+    AlgorithmDescriptor {
+        name: "pvde-mojs-off",
+        summary: "PVDE-MOJS with DE off (ablation of what DE buys)",
+        objectives: Objectives::Multi,
+        budget_population: caller_population,
+        parameters: PVDE_PARAMS,
+        build: |o| {
+            pvde(
+                o,
+                DeMode::Off,
+                Leader::WeightedSum,
+                BoundaryMode::Periodic,
+                SelectionCrowding::Archive,
+            )
+        },
+    },
+    AlgorithmDescriptor {
+        name: "pvde-mojs-clamp",
+        summary: "PVDE-MOJS with clamping instead of the periodic wrap (ablation)",
+        objectives: Objectives::Multi,
+        budget_population: caller_population,
+        parameters: PVDE_PARAMS,
+        build: |o| {
+            pvde(
+                o,
+                DeMode::ReplaceActive,
+                Leader::WeightedSum,
+                BoundaryMode::Clamp,
+                SelectionCrowding::Archive,
+            )
+        },
+    },
+    AlgorithmDescriptor {
+        name: "pvde-mojs-plus",
+        summary: "firepath's PVDE-MOJS: clamping, H = 0 for archive-dominated trials",
+        objectives: Objectives::Multi,
+        budget_population: caller_population,
+        parameters: PVDE_PARAMS,
+        build: |o| {
+            pvde(
+                o,
+                DeMode::ReplaceActive,
+                Leader::WeightedSum,
+                BoundaryMode::Clamp,
+                SelectionCrowding::DominatedZero,
+            )
+        },
+    },
+    AlgorithmDescriptor {
+        name: "mojs",
+        summary: "MOJS as Chou & Truong define it (algorithms.md §2)",
+        objectives: Objectives::Multi,
+        budget_population: caller_population,
+        parameters: MOJS_PARAMS,
+        build: |o| mojs(o, MojsParams::untuned()),
+    },
+    AlgorithmDescriptor {
+        name: "mojs-tuned",
+        summary: "the 2025 paper's grid-tuned MOJS baseline (§2.1)",
+        objectives: Objectives::Multi,
+        budget_population: caller_population,
+        parameters: MOJS_PARAMS,
+        build: |o| mojs(o, MojsParams::tuned()),
+    },
+    AlgorithmDescriptor {
+        name: "mopso",
+        summary: "MOPSO with the paper's tuned W = 0.6, c1 = c2 = 1.2 (§4)",
+        objectives: Objectives::Multi,
+        budget_population: caller_population,
+        parameters: MOPSO_PARAMS,
+        build: |o| mopso(o, MopsoParams::default()),
+    },
+    AlgorithmDescriptor {
+        name: "mopso-coello",
+        summary: "MOPSO with Coello 2004's W = 0.4, c1 = c2 = 1",
+        objectives: Objectives::Multi,
+        budget_population: caller_population,
+        parameters: MOPSO_PARAMS,
+        build: |o| mopso(o, MopsoParams::coello2004()),
+    },
+    AlgorithmDescriptor {
+        name: "nsga2",
+        summary: "NSGA-II (Deb et al. 2002; algorithms.md §5)",
+        objectives: Objectives::Multi,
+        budget_population: caller_population,
+        parameters: NSGA2_PARAMS,
+        build: |o| {
+            Ok(Box::new(Nsga2::new(Nsga2Params {
+                population_size: o.population,
+                ..Nsga2Params::default()
+            })))
+        },
+    },
+    AlgorithmDescriptor {
+        name: "js",
+        summary: "single-objective Jellyfish Search (§1); plans on the scalar cost",
+        objectives: Objectives::Single,
+        budget_population: caller_population,
+        parameters: JS_PARAMS,
+        build: |o| {
+            Ok(Box::new(JellyfishSearch::new(JellyfishParams {
+                population_size: o.population,
+                ..JellyfishParams::default()
+            })?))
+        },
+    },
+    AlgorithmDescriptor {
+        name: "moead-dra",
+        summary: "MOEA/D-DRA, the CEC 2009 winner (Zhang, Liu & Li 2009), one child at a time",
+        objectives: Objectives::Multi,
+        budget_population: cec2009_population,
+        parameters: MOEAD_DRA_PARAMS,
+        build: |o| moead(o, MoeadParams::dra()),
+    },
+    AlgorithmDescriptor {
+        name: "moead",
+        summary: "MOEA/D with MOEA/D-DRA's settings but no DRA (its ablation)",
+        objectives: Objectives::Multi,
+        budget_population: cec2009_population,
+        parameters: MOEAD_PARAMS,
+        build: |o| moead(o, MoeadParams::plain()),
+    },
+    AlgorithmDescriptor {
+        name: "random-search",
+        summary: "uniform sampling with a non-dominated set (a floor)",
+        objectives: Objectives::Multi,
+        budget_population: caller_population,
+        parameters: RANDOM_PARAMS,
+        build: |o| Ok(Box::new(RandomSearch::new(o.population))),
+    },
+];
+
+/// The caller's population for every budget.
+fn caller_population(_evaluations: usize, _n_obj: usize) -> Option<usize> {
+    None
+}
+
+/// The CEC 2009 report's populations at its 300,000-evaluation budget:
+/// N = 600 (M = 2), 1000 (M = 3).
+fn cec2009_population(evaluations: usize, n_obj: usize) -> Option<usize> {
+    match n_obj {
+        2 if evaluations >= 300_000 => Some(600),
+        3 if evaluations >= 300_000 => Some(1000),
+        _ => None,
+    }
+}
+
+fn moead(o: &AlgorithmOptions, base: MoeadParams) -> Result<Box<dyn Algorithm>, MooError> {
+    Ok(Box::new(Moead::new(MoeadParams {
+        population_size: o.population,
+        weights_dir: o.weights_dir.clone(),
+        ..base
+    })?))
+}
+
+fn pvde(
+    o: &AlgorithmOptions,
+    de_mode: DeMode,
+    leader: Leader,
+    boundary: BoundaryMode,
+    selection_crowding: SelectionCrowding,
+) -> Result<Box<dyn Algorithm>, MooError> {
+    let d = PvdeMojsParams::default();
+    Ok(Box::new(PvdeMojs::new(PvdeMojsParams {
+        population_size: o.population,
+        archive_size: o.archive_capacity.unwrap_or(d.archive_size),
+        de_mode,
+        leader,
+        boundary,
+        selection_crowding,
+        weights: o.leader_weights.clone(),
+        ..d
+    })?))
+}
+
+fn mojs(o: &AlgorithmOptions, base: MojsParams) -> Result<Box<dyn Algorithm>, MooError> {
+    Ok(Box::new(Mojs::new(MojsParams {
+        population_size: o.population,
+        archive_size: o.archive_capacity.or(base.archive_size),
+        ..base
+    })?))
+}
+
+fn mopso(o: &AlgorithmOptions, base: MopsoParams) -> Result<Box<dyn Algorithm>, MooError> {
+    Ok(Box::new(Mopso::new(MopsoParams {
+        swarm_size: o.population,
+        repository_size: o.archive_capacity.unwrap_or(base.repository_size),
+        velocity_clamp: o.velocity_clamp,
+        ..base
+    })))
+}
+
+/// Every catalogue name, in catalogue order.
+pub fn names() -> Vec<&'static str> {
+    CATALOGUE.iter().map(|d| d.name).collect()
+}
+
+/// The descriptor of `name` (case-insensitive, surrounding spaces ignored),
+/// or [`MooError::UnknownAlgorithm`] with the closest name as a suggestion.
+///
+/// ```
+/// use moo::algorithms::registry::lookup;
+/// assert_eq!(lookup(" NSGA2 ").unwrap().name, "nsga2");
+/// let e = lookup("pvde-moj").unwrap_err().to_string();
+/// assert!(e.contains("did you mean `pvde-mojs`"), "{e}");
+/// ```
+pub fn lookup(name: &str) -> Result<&'static AlgorithmDescriptor, MooError> {
+    let wanted = name.trim().to_ascii_lowercase();
+    CATALOGUE
+        .iter()
+        .find(|d| d.name == wanted)
+        .ok_or_else(|| MooError::UnknownAlgorithm {
+            name: name.to_string(),
+            suggestion: suggest(&wanted).map(str::to_string),
+            known: names().join(", "),
+        })
 }
 
 /// Builds an algorithm by name (case-insensitive).
@@ -76,83 +450,70 @@ impl Default for AlgorithmOptions {
 /// assert!(by_name("simplex", &AlgorithmOptions::default()).is_err());
 /// ```
 pub fn by_name(name: &str, options: &AlgorithmOptions) -> Result<Box<dyn Algorithm>, MooError> {
-    let n = options.population;
-    let pvde = |de_mode: DeMode,
-                leader: Leader,
-                boundary: BoundaryMode,
-                selection_crowding: SelectionCrowding|
-     -> Result<Box<dyn Algorithm>, MooError> {
-        Ok(Box::new(PvdeMojs::new(PvdeMojsParams {
-            population_size: n,
-            archive_size: options.archive_capacity,
-            de_mode,
-            leader,
-            boundary,
-            selection_crowding,
-            weights: options.leader_weights.clone(),
-            ..PvdeMojsParams::default()
-        })?))
-    };
-    let (periodic, clamp) = (BoundaryMode::Periodic, BoundaryMode::Clamp);
-    let (archive_h, dominated_zero) =
-        (SelectionCrowding::Archive, SelectionCrowding::DominatedZero);
-    match name.trim().to_ascii_lowercase().as_str() {
-        "pvde-mojs" => pvde(
-            DeMode::ReplaceActive,
-            Leader::WeightedSum,
-            periodic,
-            archive_h,
-        ),
-        "pvde-mojs-grid" => pvde(DeMode::ReplaceActive, Leader::Grid, periodic, archive_h),
-        "pvde-mojs-off" => pvde(DeMode::Off, Leader::WeightedSum, periodic, archive_h),
-        "pvde-mojs-clamp" => pvde(DeMode::ReplaceActive, Leader::WeightedSum, clamp, archive_h),
-        "pvde-mojs-plus" => pvde(
-            DeMode::ReplaceActive,
-            Leader::WeightedSum,
-            clamp,
-            dominated_zero,
-        ),
-        "mojs" | "mojs-tuned" => {
-            let base = if name.trim().eq_ignore_ascii_case("mojs") {
-                MojsParams::untuned()
-            } else {
-                MojsParams::tuned()
-            };
-            Ok(Box::new(Mojs::new(MojsParams {
-                population_size: n,
-                archive_size: Some(options.archive_capacity),
-                ..base
-            })?))
-        }
-        "mopso" | "mopso-coello" => {
-            let base = if name.trim().eq_ignore_ascii_case("mopso") {
-                MopsoParams::default()
-            } else {
-                MopsoParams::coello2004()
-            };
-            Ok(Box::new(Mopso::new(MopsoParams {
-                swarm_size: n,
-                repository_size: options.archive_capacity,
-                velocity_clamp: options.velocity_clamp,
-                ..base
-            })))
-        }
-        "nsga2" => Ok(Box::new(Nsga2::new(Nsga2Params {
-            population_size: n,
-            ..Nsga2Params::default()
-        }))),
-        "js" => Ok(Box::new(JellyfishSearch::new(JellyfishParams {
-            population_size: n,
-            ..JellyfishParams::default()
-        })?)),
-        "random-search" => Ok(Box::new(RandomSearch::new(n))),
-        _ => Err(MooError::InvalidParameter {
-            algorithm: "registry".into(),
-            name: "algorithm".into(),
-            value: name.to_string(),
-            expected: format!("one of {}", NAMES.join(", ")),
-        }),
+    lookup(name)?.build(options)
+}
+
+/// The catalogue as a plain-text table (name, objectives, summary, then the
+/// parameters with defaults), for `--help` and documentation.
+pub fn help_table() -> String {
+    let width = CATALOGUE.iter().map(|d| d.name.len()).max().unwrap_or(0);
+    let mut out = String::new();
+    for d in CATALOGUE {
+        let kind = match d.objectives {
+            Objectives::Single => "single",
+            Objectives::Multi => "multi ",
+        };
+        out += &format!("{:width$}  {kind}  {}\n", d.name, d.summary);
+        let params: Vec<String> = d
+            .parameters
+            .iter()
+            .map(|p| format!("{} = {}", p.name, p.default))
+            .collect();
+        out += &format!("{:width$}          [{}]\n", "", params.join("; "));
     }
+    out
+}
+
+/// The catalogue name closest to `name` when it is a plausible typo of one
+/// (the "did you mean" of [`MooError::UnknownAlgorithm`]).
+pub fn suggestion(name: &str) -> Option<&'static str> {
+    suggest(&name.trim().to_ascii_lowercase())
+}
+
+/// The closest catalogue name to `wanted` (already lower case), if close
+/// enough to be a plausible typo.
+fn suggest(wanted: &str) -> Option<&'static str> {
+    if wanted.is_empty() {
+        return None;
+    }
+    let (best, distance) = CATALOGUE
+        .iter()
+        .map(|d| (d.name, levenshtein(wanted, d.name)))
+        .min_by_key(|&(_, dist)| dist)?;
+    let longer = wanted.chars().count().max(best.len());
+    if distance <= (longer / 3).max(2) {
+        return Some(best);
+    }
+    CATALOGUE
+        .iter()
+        .map(|d| d.name)
+        .find(|n| n.contains(wanted) || wanted.contains(n))
+}
+
+/// Levenshtein edit distance over characters.
+fn levenshtein(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut previous = row[0];
+        row[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let substitute = previous + usize::from(ca != cb);
+            previous = row[j + 1];
+            row[j + 1] = substitute.min(row[j] + 1).min(previous + 1);
+        }
+    }
+    row[b.len()]
 }
 
 #[cfg(test)]
@@ -161,18 +522,69 @@ mod tests {
 
     #[test]
     fn every_name_builds_and_reports_itself() {
-        for name in NAMES {
-            let a = by_name(name, &AlgorithmOptions::default()).unwrap();
-            assert_eq!(a.population_size(), 100, "{name}");
+        for d in CATALOGUE {
+            let a = d.build(&AlgorithmOptions::default()).unwrap();
+            assert_eq!(a.population_size(), 100, "{}", d.name);
+            assert!(!a.name().is_empty(), "{}", d.name);
+            assert_eq!(lookup(&d.name.to_uppercase()).unwrap().name, d.name);
         }
-        let Err(e) = by_name("nsga3", &AlgorithmOptions::default()) else {
-            panic!("nsga3 is not a known algorithm")
-        };
-        assert!(e.to_string().contains("pvde-mojs"));
         let small = AlgorithmOptions {
             population: 3,
             ..AlgorithmOptions::default()
         };
         assert!(by_name("pvde-mojs", &small).is_err(), "DE needs N >= 4");
+    }
+
+    #[test]
+    fn names_are_unique_lower_case_and_listed_in_help() {
+        let all = names();
+        let unique: std::collections::BTreeSet<_> = all.iter().collect();
+        assert_eq!(unique.len(), all.len());
+        let help = help_table();
+        for d in CATALOGUE {
+            assert_eq!(d.name, d.name.to_ascii_lowercase());
+            assert!(
+                !d.summary.is_empty() && !d.parameters.is_empty(),
+                "{}",
+                d.name
+            );
+            assert!(help.contains(d.name) && help.contains(d.summary));
+        }
+    }
+
+    #[test]
+    fn unknown_names_suggest_the_closest() {
+        let cases = [
+            ("NSGA-2", Some("nsga2")),
+            ("mopsoo", Some("mopso")),
+            ("pvde_mojs_plus", Some("pvde-mojs-plus")),
+            ("Random", Some("random-search")),
+            ("simplex-downhill-method", None),
+        ];
+        for (given, expected) in cases {
+            let Err(MooError::UnknownAlgorithm {
+                name,
+                suggestion,
+                known,
+            }) = lookup(given)
+            else {
+                panic!("{given} is not an algorithm");
+            };
+            assert_eq!(name, given);
+            assert_eq!(suggestion.as_deref(), expected, "{given}");
+            assert!(known.contains("pvde-mojs") && known.contains("nsga2"));
+        }
+        let text = lookup("mopsoo").unwrap_err().to_string();
+        assert!(
+            text.contains("`mopsoo`") && text.contains("did you mean `mopso`"),
+            "{text}"
+        );
+    }
+
+    #[test]
+    fn edit_distance() {
+        assert_eq!(levenshtein("", "abc"), 3);
+        assert_eq!(levenshtein("kitten", "sitting"), 3);
+        assert_eq!(levenshtein("nsga2", "nsga2"), 0);
     }
 }

@@ -40,9 +40,6 @@ use crate::config::{
 /// (`--dem PATH` takes precedence).
 pub const DEM_ENV_VAR: &str = "FIREPATH_DEM";
 
-/// The optimizer names a scenario may ask for (`algorithms.md`).
-pub const KNOWN_ALGORITHMS: [&str; 6] = ["pvde-mojs", "mojs", "mojs-tuned", "mopso", "nsga2", "js"];
-
 /// A horizontal position in SPSO's raster frame: 1-based column and row of pixel centres,
 /// row 1 at the north edge (fractional values allowed).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -145,7 +142,8 @@ impl OptimizerBudget {
 /// Validated optimizer settings.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct OptimizerSettings {
-    /// One of [`KNOWN_ALGORITHMS`].
+    /// A name of the engine's algorithm catalogue ([`moo::algorithms::registry`]), canonical
+    /// (lower case).
     pub algorithm: String,
     /// Population size N.
     pub population: usize,

@@ -20,7 +20,7 @@ use super::schema::{
 };
 use super::{
     OptimizerBudget, OptimizerSettings, RasterPos, Scenario, ScenarioOrigin, ScenarioPoint,
-    ScenarioThreat, TerrainSource, UavSpec, DEM_ENV_VAR, KNOWN_ALGORITHMS,
+    ScenarioThreat, TerrainSource, UavSpec, DEM_ENV_VAR,
 };
 use crate::config::{AltitudeBand, CostModel, ObjectiveWeights, UavParams, WindField, WindVector};
 use crate::reachability::{Disk, Reachability, ThreatMap};
@@ -546,13 +546,20 @@ impl Validator<'_> {
             .algorithm
             .clone()
             .unwrap_or_else(|| "pvde-mojs".to_string());
-        if !KNOWN_ALGORITHMS.contains(&algorithm.as_str()) {
-            return Err(self.err(
-                "optimizer.algorithm",
-                format!("\"{algorithm}\""),
-                format!("one of {}", KNOWN_ALGORITHMS.join(", ")),
-            ));
-        }
+        let algorithm = match moo::algorithms::registry::lookup(&algorithm) {
+            Ok(d) => d.name.to_string(),
+            Err(_) => {
+                let known = moo::algorithms::registry::names().join(", ");
+                let hint = moo::algorithms::registry::suggestion(&algorithm)
+                    .map(|s| format!(" (did you mean \"{s}\"?)"))
+                    .unwrap_or_default();
+                return Err(self.err(
+                    "optimizer.algorithm",
+                    format!("\"{algorithm}\""),
+                    format!("one of {known}{hint}"),
+                ));
+            }
+        };
         let population = o.population.unwrap_or(100);
         if population == 0 {
             return Err(self.err("optimizer.population", 0, "at least 1"));

@@ -25,7 +25,7 @@ use serde_json::json;
 
 use super::output::{OutFile, OutputDir};
 use super::progress::{normalize, normalized_hv, FleetProgress};
-use super::{apply_settings, load_scenario, plan_scenario, settings_of, AlgorithmName, Args};
+use super::{apply_settings, load_scenario, plan_scenario, settings_of, Args};
 use crate::limits::Limits;
 
 /// Per UAV, per algorithm, per run: the feasible objective vectors of the final Pareto set.
@@ -60,17 +60,17 @@ struct Row {
 pub fn run(
     args: &Args,
     scenario_name: &str,
-    algorithms: &[AlgorithmName],
+    algorithms: &[String],
     limits: &Limits,
 ) -> anyhow::Result<()> {
     if args.runs == 0 {
         bail!("--runs 0: expected at least 1 run per algorithm");
     }
     limits.check("--runs", args.runs, "runs")?;
-    let mut algs: Vec<AlgorithmName> = Vec::new();
+    let mut algs: Vec<&str> = Vec::new();
     for a in algorithms {
-        if !algs.contains(a) {
-            algs.push(*a);
+        if !algs.contains(&a.as_str()) {
+            algs.push(a);
         }
     }
     let base = load_scenario(scenario_name, args.dem.as_deref(), limits)?;
@@ -79,7 +79,7 @@ pub fn run(
     for a in &algs {
         let mut s = base.clone();
         let mut settings = settings_of(args, scenario_name, &base);
-        settings.algorithm = a.as_str().to_string();
+        settings.algorithm = a.to_string();
         apply_settings(&mut s, &settings, limits)?;
         scenarios.push((s, settings));
     }

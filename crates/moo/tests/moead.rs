@@ -75,7 +75,7 @@ fn bad_parameters_are_typed_errors_naming_the_parameter() {
 #[test]
 fn budgets_are_exact_and_sets_hold_distinct_vectors() {
     let problem = benchmarks::by_name("UF1", None).unwrap();
-    for name in ["moead", "moead-dra"] {
+    for name in ["moead", "moead-dra", "js-moead", "js-moead-uniform"] {
         for budget in [100, 137, 1_000, 2_345] {
             let a = by_name(
                 name,
@@ -125,7 +125,15 @@ fn dra_generations_spend_a_fifth_of_the_population() {
 #[test]
 fn one_and_four_threads_give_identical_bits() {
     let problem = benchmarks::by_name("UF8", None).unwrap();
-    for name in ["moead", "moead-dra"] {
+    for name in [
+        "moead",
+        "moead-dra",
+        "js-moead",
+        "js-moead-fast",
+        "js-moead-uniform",
+        "js-moead-de",
+        "js-moead-nodra",
+    ] {
         let run = |threads| {
             let a = by_name(name, &AlgorithmOptions::default()).unwrap();
             Executor::new(&*problem, a)
@@ -254,4 +262,56 @@ fn competition_weight_files_are_read_when_named() {
         vec![0.500004, 0.499996],
         "the file's third row"
     );
+}
+
+#[test]
+fn js_moead_bad_parameters_are_typed_errors() {
+    use moo::algorithms::js_moead::{js_moead, JsMoeadParams};
+    let bad = [
+        (
+            JsMoeadParams {
+                operators: vec![],
+                ..JsMoeadParams::default()
+            },
+            "operators",
+        ),
+        (
+            JsMoeadParams {
+                f: -1.0,
+                ..JsMoeadParams::default()
+            },
+            "F",
+        ),
+        (
+            JsMoeadParams {
+                decay: 1.5,
+                ..JsMoeadParams::default()
+            },
+            "D",
+        ),
+        (
+            JsMoeadParams {
+                frame: MoeadParams {
+                    neighbourhood_probability: -0.1,
+                    ..MoeadParams::dra()
+                },
+                ..JsMoeadParams::default()
+            },
+            "delta",
+        ),
+    ];
+    for (p, name) in bad {
+        match js_moead("js-moead", p) {
+            Err(MooError::InvalidParameter { name: n, .. }) => assert_eq!(n, name),
+            other => panic!("{name}: {other:?}"),
+        }
+    }
+    let small = JsMoeadParams {
+        frame: params(5, true),
+        ..JsMoeadParams::default()
+    };
+    assert!(matches!(
+        js_moead("js-moead", small),
+        Err(MooError::PopulationTooSmall { needed: 6, .. })
+    ));
 }

@@ -10,12 +10,14 @@
 //! - [`mojs`]: MOJS (Chou & Truong 2020) and the tuned baseline (§2, §2.1).
 //! - [`pvde_mojs`]: PVDE-MOJS (Zeng, Luo, Liu 2025), §3.3–3.5 reconstruction.
 //! - [`moead`]: MOEA/D and MOEA/D-DRA (Zhang, Liu & Li, CEC 2009).
+//! - [`js_moead`]: firepath's flagship, jellyfish + DE operators by FRRMAB in MOEA/D-DRA.
 //! - [`weights`]: weight vectors of decomposition (files or Das–Dennis + maximin).
 //! - [`registry`]: the algorithm catalogue (every algorithm by name).
 //! - [`operators`]: boundary, chaotic init, Lévy, DE shared by the family.
 
 pub mod grid;
 pub mod jellyfish;
+pub mod js_moead;
 pub mod moead;
 pub mod mojs;
 pub mod mopso;

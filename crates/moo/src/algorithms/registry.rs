@@ -14,6 +14,7 @@ use std::path::PathBuf;
 
 use crate::algorithm::Algorithm;
 use crate::algorithms::jellyfish::{JellyfishParams, JellyfishSearch};
+use crate::algorithms::js_moead::{js_moead, JsMoeadParams, Operator, Selection};
 use crate::algorithms::moead::{Moead, MoeadParams};
 use crate::algorithms::mojs::{Mojs, MojsParams};
 use crate::algorithms::mopso::{Mopso, MopsoParams};
@@ -186,6 +187,34 @@ const MOEAD_DRA_PARAMS: &[ParameterInfo] = &[
         "Tchebycheff weights",
     ),
 ];
+const JS_MOEAD_PARAMS: &[ParameterInfo] = &[
+    p(
+        "population_size",
+        "100 (600 / 1000 at 300,000 evaluations, M = 2 / 3)",
+        "N subproblems",
+    ),
+    p(
+        "frame",
+        "MOEA/D-DRA: T 0.1 N, delta 0.9, nr 0.01 N",
+        "decomposition frame",
+    ),
+    p(
+        "operators",
+        "DE/rand/1, DE/rand/2, DE/current-to-rand/1, JS ocean current, passive, active",
+        "pool",
+    ),
+    p(
+        "selection",
+        "FRRMAB C 5, D 1, window 0.5 N",
+        "operator choice per child",
+    ),
+    p("F / beta / gamma", "0.5 / 3 / 0.1", "operator constants"),
+    p(
+        "mutation",
+        "polynomial eta 20, p 1/n; clamp at the bounds",
+        "after each operator",
+    ),
+];
 const JS_PARAMS: &[ParameterInfo] = &[p("population_size", "100", "N")];
 const RANDOM_PARAMS: &[ParameterInfo] = &[p("population_size", "100", "points per iteration")];
 
@@ -346,6 +375,89 @@ pub const CATALOGUE: &[AlgorithmDescriptor] = &[
         build: |o| moead(o, MoeadParams::plain()),
     },
     AlgorithmDescriptor {
+        name: "js-moead",
+        summary: "firepath's flagship: MOEA/D-DRA frame, DE + jellyfish operators picked by FRRMAB",
+        objectives: Objectives::Multi,
+        budget_population: cec2009_population,
+        parameters: JS_MOEAD_PARAMS,
+        build: |o| js(o, "js-moead", JsMoeadParams::default()),
+    },
+    AlgorithmDescriptor {
+        name: "js-moead-fast",
+        summary: "js-moead for short budgets: T = 0.2 N, nr = 0.1 N, no DRA (measured best at 5,100 evaluations)",
+        objectives: Objectives::Multi,
+        budget_population: cec2009_population,
+        parameters: JS_MOEAD_PARAMS,
+        build: |o| {
+            let n = o.population as f64;
+            js(
+                o,
+                "js-moead-fast",
+                JsMoeadParams {
+                    frame: MoeadParams {
+                        neighbourhood_size: Some(
+                            ((0.2 * n).round() as usize).clamp(2, o.population.saturating_sub(1).max(2)),
+                        ),
+                        max_replacements: Some(((0.1 * n).round() as usize).max(1)),
+                        ..MoeadParams::plain()
+                    },
+                    ..JsMoeadParams::default()
+                },
+            )
+        },
+    },
+    AlgorithmDescriptor {
+        name: "js-moead-uniform",
+        summary: "js-moead without the bandit: operators chosen uniformly (ablation)",
+        objectives: Objectives::Multi,
+        budget_population: cec2009_population,
+        parameters: JS_MOEAD_PARAMS,
+        build: |o| {
+            js(
+                o,
+                "js-moead-uniform",
+                JsMoeadParams {
+                    selection: Selection::Uniform,
+                    ..JsMoeadParams::default()
+                },
+            )
+        },
+    },
+    AlgorithmDescriptor {
+        name: "js-moead-de",
+        summary: "js-moead with the DE operators only, no jellyfish moves (ablation)",
+        objectives: Objectives::Multi,
+        budget_population: cec2009_population,
+        parameters: JS_MOEAD_PARAMS,
+        build: |o| {
+            js(
+                o,
+                "js-moead-de",
+                JsMoeadParams {
+                    operators: Operator::DE.to_vec(),
+                    ..JsMoeadParams::default()
+                },
+            )
+        },
+    },
+    AlgorithmDescriptor {
+        name: "js-moead-nodra",
+        summary: "js-moead without DRA: every subproblem every generation (ablation)",
+        objectives: Objectives::Multi,
+        budget_population: cec2009_population,
+        parameters: JS_MOEAD_PARAMS,
+        build: |o| {
+            js(
+                o,
+                "js-moead-nodra",
+                JsMoeadParams {
+                    frame: MoeadParams::plain(),
+                    ..JsMoeadParams::default()
+                },
+            )
+        },
+    },
+    AlgorithmDescriptor {
         name: "random-search",
         summary: "uniform sampling with a non-dominated set (a floor)",
         objectives: Objectives::Multi,
@@ -376,6 +488,24 @@ fn moead(o: &AlgorithmOptions, base: MoeadParams) -> Result<Box<dyn Algorithm>, 
         weights_dir: o.weights_dir.clone(),
         ..base
     })?))
+}
+
+fn js(
+    o: &AlgorithmOptions,
+    name: &str,
+    base: JsMoeadParams,
+) -> Result<Box<dyn Algorithm>, MooError> {
+    Ok(Box::new(js_moead(
+        name,
+        JsMoeadParams {
+            frame: MoeadParams {
+                population_size: o.population,
+                weights_dir: o.weights_dir.clone(),
+                ..base.frame.clone()
+            },
+            ..base
+        },
+    )?))
 }
 
 fn pvde(

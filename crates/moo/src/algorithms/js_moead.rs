@@ -20,7 +20,9 @@
 //!   here with `r⃗ ∈ U(−1, 1)` per coordinate (a symmetric local step; JS's
 //!   scalar `r ∈ [0, 1)` only moves up);
 //! - jellyfish active motion (JS Eqs. 13–16): towards a partner that is
-//!   better on this subproblem, away from one that is worse, `x + r⃗ ⊙ dir`.
+//!   better on this subproblem, away from one that is worse, `x + r⃗ ⊙ dir`;
+//! - SBX (Deb & Agrawal 1995; η = 20, per-variable probability 0.5) with one
+//!   partner, first child — added because measurements showed it (see below).
 //!
 //! Every child then gets polynomial mutation (η = 20, p = 1/n) and is
 //! clamped into the box.
@@ -32,8 +34,16 @@
 //! (uniformly among such), otherwise the largest
 //! `FRR_k + C √(2 ln Σn / n_k)` with C = 5 (the paper's settings).
 //!
+//! **Design changed by measurement** (issue 13 allows it; `docs/results.md`):
+//! the report's frame settings (T = 0.1·N, nr = 0.01·N) and the pool without
+//! SBX were clearly worse at the paper budget (N = 100, 5,100 evaluations;
+//! `examples/js_moead_tune.rs`), so `js-moead` uses T = nr = 0.2·N (every
+//! neighbour the child improves is replaced, up to 0.2·N) and adds SBX.
+//!
 //! Ablations in the catalogue: `js-moead-uniform` (no bandit: uniform
-//! choice), `js-moead-de` (DE operators only), `js-moead-nodra` (no DRA).
+//! choice), `js-moead-de` (DE operators only), `js-moead-nodra` (no DRA),
+//! `js-moead-nosbx` (the issue's pool, no SBX), `js-moead-report` (the
+//! report's T = 0.1·N, nr = 0.01·N).
 
 use std::collections::VecDeque;
 
@@ -43,6 +53,7 @@ use rand_chacha::ChaCha8Rng;
 use crate::algorithms::moead::{tchebycheff, Mating, Moead, MoeadParams, Reproduction};
 use crate::algorithms::operators::boundary::uniform_in;
 use crate::algorithms::operators::mutation::polynomial_mutation;
+use crate::algorithms::operators::sbx::sbx;
 use crate::error::MooError;
 
 /// One variation operator of the pool.
@@ -60,11 +71,24 @@ pub enum Operator {
     Passive,
     /// Active motion relative to a partner.
     Active,
+    /// Deb's SBX (η = 20, per-variable probability 0.5) with one partner,
+    /// first child.
+    Sbx,
 }
 
 impl Operator {
     /// The whole pool.
-    pub const ALL: [Operator; 6] = [
+    pub const ALL: [Operator; 7] = [
+        Operator::DeRand1,
+        Operator::DeRand2,
+        Operator::DeCurrentToRand1,
+        Operator::OceanCurrent,
+        Operator::Passive,
+        Operator::Active,
+        Operator::Sbx,
+    ];
+    /// The pool without SBX (ablation: the issue's original pool).
+    pub const NO_SBX: [Operator; 6] = [
         Operator::DeRand1,
         Operator::DeRand2,
         Operator::DeCurrentToRand1,
@@ -88,6 +112,7 @@ impl Operator {
             Operator::OceanCurrent => "js-ocean-current",
             Operator::Passive => "js-passive",
             Operator::Active => "js-active",
+            Operator::Sbx => "sbx",
         }
     }
 }
@@ -129,7 +154,11 @@ pub struct JsMoeadParams {
 impl Default for JsMoeadParams {
     fn default() -> Self {
         Self {
-            frame: MoeadParams::dra(),
+            frame: MoeadParams {
+                neighbourhood_fraction: 0.2,
+                replacement_fraction: 0.2,
+                ..MoeadParams::dra()
+            },
             operators: Operator::ALL.to_vec(),
             selection: Selection::Frrmab,
             f: 0.5,
@@ -331,6 +360,10 @@ impl Reproduction for Pool {
                     x[d] + self.params.gamma * r * bounds.width(d)
                 })
                 .collect(),
+            Operator::Sbx => {
+                let j = mate.partners(1, rng)[0];
+                sbx(x, &pop[j].x, bounds, 20.0, 0.5, rng).0
+            }
             Operator::Active => {
                 let j = mate.partners(1, rng)[0];
                 let better = mate.scalar(j) < mate.scalar(mate.subproblem);

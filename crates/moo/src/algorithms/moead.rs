@@ -65,12 +65,18 @@ const ZERO_WEIGHT: f64 = 1e-4;
 pub struct MoeadParams {
     /// Population size N = number of subproblems.
     pub population_size: usize,
-    /// Neighbourhood size T (`None`: 0.1·N rounded, at least 2, at most N − 1).
+    /// Neighbourhood size T (`None`: `neighbourhood_fraction`·N rounded, at
+    /// least 2, at most N − 1).
     pub neighbourhood_size: Option<usize>,
+    /// T as a fraction of N when `neighbourhood_size` is `None` (0.1).
+    pub neighbourhood_fraction: f64,
     /// δ: probability of mating within the neighbourhood.
     pub neighbourhood_probability: f64,
-    /// nr: most replacements per child (`None`: 0.01·N rounded, at least 1).
+    /// nr: most replacements per child (`None`: `replacement_fraction`·N
+    /// rounded, at least 1).
     pub max_replacements: Option<usize>,
+    /// nr as a fraction of N when `max_replacements` is `None` (0.01).
+    pub replacement_fraction: f64,
     /// Dynamic resource allocation on (MOEA/D-DRA).
     pub dra: bool,
     /// Generations between utility updates (DRA).
@@ -87,8 +93,10 @@ impl MoeadParams {
         Self {
             population_size: 100,
             neighbourhood_size: None,
+            neighbourhood_fraction: 0.1,
             neighbourhood_probability: 0.9,
             max_replacements: None,
+            replacement_fraction: 0.01,
             dra: true,
             utility_period: 50,
             tournament_size: 10,
@@ -108,7 +116,7 @@ impl MoeadParams {
     pub fn resolved_neighbourhood(&self) -> usize {
         let n = self.population_size;
         self.neighbourhood_size.unwrap_or_else(|| {
-            ((0.1 * n as f64).round() as usize)
+            ((self.neighbourhood_fraction * n as f64).round() as usize)
                 .max(2)
                 .min(n.saturating_sub(1))
         })
@@ -116,8 +124,9 @@ impl MoeadParams {
 
     /// The replacement limit nr this parameter set resolves to.
     pub fn resolved_replacements(&self) -> usize {
-        self.max_replacements
-            .unwrap_or_else(|| ((0.01 * self.population_size as f64).round() as usize).max(1))
+        self.max_replacements.unwrap_or_else(|| {
+            ((self.replacement_fraction * self.population_size as f64).round() as usize).max(1)
+        })
     }
 
     fn check(&self, name: &str) -> Result<(), MooError> {

@@ -383,24 +383,34 @@ pub const CATALOGUE: &[AlgorithmDescriptor] = &[
         build: |o| js(o, "js-moead", JsMoeadParams::default()),
     },
     AlgorithmDescriptor {
-        name: "js-moead-fast",
-        summary: "js-moead for short budgets: T = 0.2 N, nr = 0.1 N, no DRA (measured best at 5,100 evaluations)",
+        name: "js-moead-nosbx",
+        summary: "js-moead without SBX in the pool (ablation: the issue's original pool)",
         objectives: Objectives::Multi,
         budget_population: cec2009_population,
         parameters: JS_MOEAD_PARAMS,
         build: |o| {
-            let n = o.population as f64;
             js(
                 o,
-                "js-moead-fast",
+                "js-moead-nosbx",
                 JsMoeadParams {
-                    frame: MoeadParams {
-                        neighbourhood_size: Some(
-                            ((0.2 * n).round() as usize).clamp(2, o.population.saturating_sub(1).max(2)),
-                        ),
-                        max_replacements: Some(((0.1 * n).round() as usize).max(1)),
-                        ..MoeadParams::plain()
-                    },
+                    operators: Operator::NO_SBX.to_vec(),
+                    ..JsMoeadParams::default()
+                },
+            )
+        },
+    },
+    AlgorithmDescriptor {
+        name: "js-moead-report",
+        summary: "js-moead with the CEC 2009 report's T = 0.1 N, nr = 0.01 N (ablation)",
+        objectives: Objectives::Multi,
+        budget_population: cec2009_population,
+        parameters: JS_MOEAD_PARAMS,
+        build: |o| {
+            js(
+                o,
+                "js-moead-report",
+                JsMoeadParams {
+                    frame: MoeadParams::dra(),
                     ..JsMoeadParams::default()
                 },
             )
@@ -451,7 +461,10 @@ pub const CATALOGUE: &[AlgorithmDescriptor] = &[
                 o,
                 "js-moead-nodra",
                 JsMoeadParams {
-                    frame: MoeadParams::plain(),
+                    frame: MoeadParams {
+                        dra: false,
+                        ..JsMoeadParams::default().frame
+                    },
                     ..JsMoeadParams::default()
                 },
             )

@@ -8,23 +8,23 @@ use std::sync::Mutex;
 use lab::campaign::{AlgorithmSetup, CampaignSpec};
 use lab::{Budget, Campaign, Shard};
 use moo::algorithms::random_search::RandomSearch;
-use moo::algorithms::registry::{by_name, AlgorithmOptions, NAMES};
+use moo::algorithms::registry::{by_name, lookup, names, AlgorithmOptions};
 use moo::Algorithm;
 
 fn registry(name: &str, setup: &AlgorithmSetup) -> Result<Box<dyn Algorithm>, String> {
     let options = AlgorithmOptions {
         population: setup.population,
-        archive_capacity: setup.archive_capacity,
+        archive_capacity: Some(setup.archive_capacity),
         ..AlgorithmOptions::default()
     };
     by_name(name, &options).map_err(|e| e.to_string())
 }
 
 fn multi_objective_names() -> Vec<String> {
-    // `js` is single-objective; campaigns run multi-objective benchmarks
-    NAMES
-        .iter()
-        .filter(|&&n| n != "js")
+    // Single-objective algorithms (`js`) do not run multi-objective benchmarks.
+    names()
+        .into_iter()
+        .filter(|n| lookup(n).is_ok_and(|d| !d.is_single_objective()))
         .map(|n| n.to_string())
         .collect()
 }
@@ -50,7 +50,7 @@ fn paper_budget_is_exactly_5100_evaluations_for_every_algorithm() {
     let c = Campaign::new(spec, dir.path(), 2, Shard::ALL, &registry).unwrap();
     c.run(&|_| {}).unwrap();
     let records = evaluations_of(&c);
-    assert_eq!(records.len(), 2 * (NAMES.len() - 1));
+    assert_eq!(records.len(), 2 * multi_objective_names().len());
     for (a, p, e) in records {
         assert_eq!(e, 5_100, "{a} on {p}");
     }

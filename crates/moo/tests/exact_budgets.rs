@@ -4,7 +4,7 @@
 //! and no Pareto set handed back holds two members with the same objective
 //! vector, on a problem whose objectives are step functions (many ties).
 
-use moo::algorithms::registry::{by_name, AlgorithmOptions, NAMES};
+use moo::algorithms::registry::{by_name, names, AlgorithmOptions};
 use moo::testing::BinhKorn;
 use moo::{Bounds, Evaluation, Executor, Problem, StopReason, Termination};
 
@@ -74,7 +74,7 @@ impl Problem for BinhKornSum {
 fn options(n: usize) -> AlgorithmOptions {
     AlgorithmOptions {
         population: n,
-        archive_capacity: n,
+        archive_capacity: Some(n),
         ..AlgorithmOptions::default()
     }
 }
@@ -82,7 +82,7 @@ fn options(n: usize) -> AlgorithmOptions {
 #[test]
 fn every_registry_algorithm_spends_exactly_its_evaluation_budget() {
     let (two, one) = (BinhKorn::new(), BinhKornSum(BinhKorn::new()));
-    for name in NAMES {
+    for name in names() {
         let problem: &dyn Problem = if name == "js" { &one } else { &two };
         // 20 individuals: budgets inside the initialisation, one past it,
         // and neither N + k·N nor a multiple of N.
@@ -126,7 +126,7 @@ fn pvde_mojs_initial_replacements_count_against_the_budget() {
 #[test]
 fn no_registry_pareto_set_holds_two_equal_objective_vectors() {
     let (two, one) = (Steps::new(2), Steps::new(1));
-    for name in NAMES {
+    for name in names() {
         let problem: &dyn Problem = if name == "js" { &one } else { &two };
         for seed in [1, 2] {
             let algorithm = by_name(name, &options(30)).unwrap();

@@ -195,12 +195,12 @@ const JS_MOEAD_PARAMS: &[ParameterInfo] = &[
     ),
     p(
         "frame",
-        "MOEA/D-DRA: T 0.1 N, delta 0.9, nr 0.01 N",
-        "decomposition frame",
+        "MOEA/D-DRA: T 0.2 N, delta 0.9, nr 0.2 N",
+        "decomposition frame (js-moead's; ablations differ as their summary says)",
     ),
     p(
         "operators",
-        "DE/rand/1, DE/rand/2, DE/current-to-rand/1, JS ocean current, passive, active",
+        "DE/rand/1, DE/rand/2, DE/current-to-rand/1, JS ocean current, passive, active, SBX",
         "pool",
     ),
     p(
@@ -376,7 +376,8 @@ pub const CATALOGUE: &[AlgorithmDescriptor] = &[
     },
     AlgorithmDescriptor {
         name: "js-moead",
-        summary: "firepath's flagship: MOEA/D-DRA frame, DE + jellyfish operators picked by FRRMAB",
+        summary:
+            "firepath's flagship: MOEA/D-DRA frame, DE + jellyfish + SBX operators picked by FRRMAB",
         objectives: Objectives::Multi,
         budget_population: cec2009_population,
         parameters: JS_MOEAD_PARAMS,

@@ -303,6 +303,16 @@ impl<'a, A: Algorithm> Executor<'a, A> {
                 o.on_iteration(&progress);
             }
         };
+        // A budget that ends inside an iteration (one child of a MOEA/D generation, a cut
+        // batch) still gets its last history row, so the history ends at the evaluations spent.
+        if history
+            .last()
+            .is_some_and(|h: &IterationRecord| h.evaluations != evaluations)
+        {
+            let pareto = self.pareto_set();
+            let iteration = self.algorithm.iteration();
+            history.push(self.record(iteration, evaluations, start.elapsed(), &pareto));
+        }
         let result = RunResult {
             algorithm: self.algorithm.name().to_string(),
             problem: problem.name().to_string(),

@@ -8,7 +8,7 @@ use std::time::Instant;
 
 use moo::crowding::truncate_by_crowding;
 use moo::{Algorithm, Executor, Problem, Solution};
-use pareto::indicators::{hypervolume, igd, igd_plus, spacing};
+use pareto::indicators::{igd, igd_plus, normalized_hypervolume, spacing};
 use serde::{Deserialize, Serialize};
 
 use crate::budget::Budget;
@@ -604,41 +604,6 @@ fn final_set(mut set: Vec<Solution>, size: Option<usize>) -> Vec<Solution> {
         }
     }
     set
-}
-
-/// HV after normalising by the reference front's ideal and nadir points,
-/// with the reference point 1.1 in every objective (`algorithms.md` §6).
-pub fn normalized_hypervolume<P: AsRef<[f64]>>(set: &[P], reference_front: &[Vec<f64>]) -> f64 {
-    let m = match reference_front.first() {
-        Some(r) => r.len(),
-        None => return 0.0,
-    };
-    let mut ideal = vec![f64::INFINITY; m];
-    let mut nadir = vec![f64::NEG_INFINITY; m];
-    for r in reference_front {
-        for k in 0..m {
-            ideal[k] = ideal[k].min(r[k]);
-            nadir[k] = nadir[k].max(r[k]);
-        }
-    }
-    let scaled: Vec<Vec<f64>> = set
-        .iter()
-        .map(|p| {
-            p.as_ref()
-                .iter()
-                .enumerate()
-                .map(|(k, v)| {
-                    let range = nadir[k] - ideal[k];
-                    if range > 0.0 {
-                        (v - ideal[k]) / range
-                    } else {
-                        v - ideal[k]
-                    }
-                })
-                .collect()
-        })
-        .collect();
-    hypervolume(&scaled, &vec![1.1; m])
 }
 
 /// Writes rows as CSV with the shortest round-trip decimals.

@@ -172,6 +172,10 @@ pub struct UavPlan {
     pub evaluation: PathEvaluation,
     /// The chosen path as flown (start at t = 0, at airspeed): what later UAVs keep away from.
     pub path: TimedPath,
+    /// The UAV's multi-objective problem (with the earlier UAVs' chosen paths), the one its
+    /// run optimized (through the scalar view for single-objective runs): front ends evaluate
+    /// Pareto-set members on it instead of building it again.
+    pub problem: PathProblem,
 }
 
 impl UavPlan {
@@ -287,13 +291,13 @@ where
             let run = run_one(&problem, algorithm, seed, options, observers).map_err(run_err)?;
             (Holder::Multi(problem), run)
         };
-        let problem = holder.problem();
+        let problem = holder.into_problem();
         if run.pareto_set.is_empty() {
             return Err(FleetError::NoSolution {
                 uav: uav.id.clone(),
             });
         }
-        let index = choose(problem, &run).ok_or_else(|| FleetError::NoSolution {
+        let index = choose(&problem, &run).ok_or_else(|| FleetError::NoSolution {
             uav: uav.id.clone(),
         })?;
         let chosen = run
@@ -315,6 +319,7 @@ where
             chosen,
             evaluation,
             path,
+            problem,
         });
     }
     let required = if scenario.cost_model == CostModel::SpsoParity {
@@ -344,10 +349,10 @@ enum Holder {
 }
 
 impl Holder {
-    fn problem(&self) -> &PathProblem {
+    fn into_problem(self) -> PathProblem {
         match self {
             Holder::Multi(p) => p,
-            Holder::Scalar(s) => s.inner(),
+            Holder::Scalar(s) => s.into_inner(),
         }
     }
 }

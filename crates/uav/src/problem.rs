@@ -759,6 +759,10 @@ impl ScalarPathProblem {
     pub fn inner(&self) -> &PathProblem {
         &self.inner
     }
+    /// The wrapped multi-objective problem, by value.
+    pub fn into_inner(self) -> PathProblem {
+        self.inner
+    }
 }
 
 impl Problem for ScalarPathProblem {

@@ -10,30 +10,30 @@
 //!
 //! SCENARIO is a bundled name or a scenario file (default: the bundled `default`, synthetic
 //! terrain, no file needed). Command-line settings override the scenario's `[optimizer]`.
-//! The fleet is planned in priority order ([`uav::fleet::plan_fleet`]); the single-objective
-//! `js` optimizes the scenario's scalar cost ([`uav::ScalarPathProblem`], spec §7 / §5).
+//! The work is the `planner` library's: the flags become a [`planner::PlanRequest`], which
+//! resolves against the scenario, runs (the fleet in priority order; the single-objective `js`
+//! optimizes the scenario's scalar cost, spec §7 / §5) and produces every file in memory
+//! ([`planner::PlanOutcome::artefacts`]). This command parses flags, shows progress and prints
+//! the summary.
 //!
-//! Everything is computed in memory first; the output folder (default
-//! `firepath-out/<scenario>-<UTC timestamp>`) is created up front so an unwritable place fails
-//! before the optimization, and is removed again if anything fails later, so an error never
-//! leaves a half-written result. Every file goes through `outfile` (temp file + rename).
+//! The output folder (default `firepath-out/<scenario>-<UTC timestamp>`) is created up front
+//! so an unwritable place fails before the optimization, and is removed again if anything fails
+//! later, so an error never leaves a half-written result. Every file goes through `outfile`
+//! (temp file + rename).
 //!
-//! - [`progress`]: progress bars / log lines and the convergence recorder (observers);
-//! - [`output`]: the files of one plan (run.json, per-UAV CSV/JSON, mission files, figures);
+//! - [`progress`]: progress bars / log lines (a [`planner::PlanObserver`]);
+//! - [`output`]: the output folder;
 //! - [`compare`]: `--compare`, the HV / spacing table of several algorithms over several runs.
 
 mod compare;
 mod output;
 mod progress;
 
-use std::path::{Path, PathBuf};
-use std::time::{Duration, Instant};
+use std::path::PathBuf;
+use std::time::Instant;
 
-use anyhow::{bail, Context as _};
 use pareto::decision::DecisionRule;
-use uav::fleet::{algorithm_for, choose_by_rule, plan_fleet, FleetOptions, FleetPlan};
-use uav::scenario::{LoadOptions, OptimizerBudget, Scenario};
-use uav::{PathEvaluation, PathProblem};
+use planner::{PlanRequest, ResolvedPlan};
 
 use crate::limits::Limits;
 
@@ -86,7 +86,8 @@ pub enum Select {
 }
 
 impl Select {
-    fn rule(self) -> DecisionRule {
+    /// The choice rule.
+    pub fn rule(self) -> DecisionRule {
         match self {
             Select::Weighted => DecisionRule::Weighted,
             Select::Topsis => DecisionRule::Topsis,
@@ -104,6 +105,16 @@ pub enum Figures {
     Png,
     /// No figures and no report.
     None,
+}
+
+impl Figures {
+    fn planner(self) -> planner::Figures {
+        match self {
+            Figures::Svg => planner::Figures::Svg,
+            Figures::Png => planner::Figures::Png,
+            Figures::None => planner::Figures::None,
+        }
+    }
 }
 
 /// Plan the flight paths of a scenario's fleet.
@@ -158,221 +169,22 @@ pub struct Args {
     pub runs: usize,
 }
 
-/// Validated settings of one plan (what run.json records to rerun it).
-#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct Settings {
-    /// Scenario name or file, as given.
-    pub scenario: String,
-    /// `--dem`, if given.
-    pub dem: Option<PathBuf>,
-    /// Optimizer name.
-    pub algorithm: String,
-    /// Run seed.
-    pub seed: u64,
-    /// `--threads` (None: all cores).
-    pub threads: Option<usize>,
-    /// Population size.
-    pub population: usize,
-    /// Iterations per UAV (exclusive with `evaluations`).
-    pub iterations: Option<usize>,
-    /// Evaluations per UAV.
-    pub evaluations: Option<usize>,
-    /// Choice rule name.
-    pub select: String,
-    /// `--allow-infeasible`: flight-plan files even for infeasible chosen paths.
-    pub allow_infeasible: bool,
-}
-
-impl Settings {
-    /// The command line that reruns these settings (output folder left to the default).
-    pub fn command_line(&self) -> String {
-        let mut s = format!("firepath plan {}", shell_word(&self.scenario));
-        if let Some(d) = &self.dem {
-            s += &format!(" --dem {}", shell_word(&d.display().to_string()));
-        }
-        s += &format!(" --algorithm {} --seed {}", self.algorithm, self.seed);
-        if let Some(t) = self.threads {
-            s += &format!(" --threads {t}");
-        }
-        s += &format!(" --population {}", self.population);
-        if let Some(t) = self.iterations {
-            s += &format!(" --iterations {t}");
-        }
-        if let Some(e) = self.evaluations {
-            s += &format!(" --evaluations {e}");
-        }
-        s += &format!(" --select {}", self.select);
-        if self.allow_infeasible {
-            s += " --allow-infeasible";
-        }
-        s
-    }
-}
-
-fn shell_word(s: &str) -> String {
-    if !s.is_empty()
-        && s.chars()
-            .all(|c| c.is_ascii_alphanumeric() || "-_./:=+".contains(c))
-    {
-        s.to_string()
-    } else {
-        format!("'{}'", s.replace('\'', "'\\''"))
-    }
-}
-
-/// One UAV's results beyond [`uav::fleet::UavPlan`]: its problem (with the earlier UAVs'
-/// chosen paths) and the detailed evaluation of every Pareto-set member.
-#[derive(Debug)]
-pub struct UavResult {
-    /// The UAV's multi-objective problem.
-    pub problem: PathProblem,
-    /// Detailed evaluation of each member of the final Pareto set, in archive order.
-    pub members: Vec<PathEvaluation>,
-}
-
-/// A planned fleet with everything the outputs need.
-#[derive(Debug)]
-pub struct PlannedFleet {
-    /// The fleet plan (runs, choices, pair separations).
-    pub plan: FleetPlan,
-    /// Per UAV, in priority order.
-    pub uavs: Vec<UavResult>,
-    /// Per UAV, the recorded archive snapshots.
-    pub snapshots: Vec<Vec<progress::Snapshot>>,
-    /// Wall time of `plan_fleet` (problem building included).
-    pub plan_time: Duration,
-}
-
-/// Loads the scenario of `args` (DEM override from `--dem`, else `FIREPATH_DEM`).
-fn load_scenario(name: &str, dem: Option<&Path>, limits: &Limits) -> anyhow::Result<Scenario> {
-    let mut options = LoadOptions::from_env();
-    options.limits = limits.scenario;
-    if let Some(d) = dem {
-        if !d.is_file() {
-            bail!(
-                "--dem {}: no such file (expected a GeoTIFF, Esri ASCII grid or SRTM .hgt DEM)",
-                d.display()
-            );
-        }
-        options = options.with_dem(d);
-    }
-    Ok(Scenario::resolve_with(name, &options)?)
-}
-
-/// Applies the settings to the scenario's optimizer section and checks the algorithm accepts
-/// them (population size), so a bad value fails before anything runs.
-fn apply_settings(scenario: &mut Scenario, s: &Settings, limits: &Limits) -> anyhow::Result<()> {
-    // Zero and oversized values of the flags are refused here, naming the flag; the scenario
-    // file's own values were checked (naming its fields) when it was loaded.
-    match (s.iterations, s.evaluations) {
-        (Some(0), _) => bail!("--iterations 0: expected at least 1 iteration"),
-        (_, Some(0)) => bail!("--evaluations 0: expected at least 1 evaluation"),
-        _ => {}
-    }
-    if s.population == 0 {
-        bail!("--population 0: expected at least 1 individual");
-    }
-    limits.check("--population", s.population, "population")?;
-    if let Some(t) = s.threads {
-        limits.check("--threads", t, "threads")?;
-    }
-    let o = &mut scenario.optimizer;
-    o.algorithm = s.algorithm.clone();
-    o.population = s.population;
-    o.seed = s.seed;
-    o.budget = match (s.iterations, s.evaluations) {
-        (_, Some(e)) => OptimizerBudget::Evaluations(e),
-        (Some(t), None) => OptimizerBudget::Iterations(t),
-        (None, None) => o.budget,
-    };
-    if let Some(0) = s.threads {
-        bail!("--threads 0: expected at least 1 evaluation thread");
-    }
-    if let OptimizerBudget::Evaluations(e) = scenario.optimizer.budget {
-        if e < s.population {
-            bail!(
-                "--evaluations {e}: expected at least the population size {} (the initial \
-                 population alone needs that many)",
-                s.population
-            );
-        }
-    }
-    algorithm_for(scenario).map_err(|e| {
-        anyhow::anyhow!(
-            "--population {} is not accepted by {}: {e}",
-            s.population,
-            s.algorithm
-        )
-    })?;
-    Ok(())
-}
-
-/// Resolves the command line into settings, given the loaded scenario's defaults.
-fn settings_of(args: &Args, scenario_name: &str, scenario: &Scenario) -> Settings {
-    let o = &scenario.optimizer;
-    let (iterations, evaluations) = match (args.iterations, args.evaluations, o.budget) {
-        (Some(t), _, _) => (Some(t), None),
-        (None, Some(e), _) => (None, Some(e)),
-        (None, None, OptimizerBudget::Iterations(t)) => (Some(t), None),
-        (None, None, OptimizerBudget::Evaluations(e)) => (None, Some(e)),
-    };
-    Settings {
+/// The request the flags make (`--compare` sets the algorithm per comparison arm).
+fn request_of(args: &Args, scenario_name: &str, limits: &Limits) -> PlanRequest {
+    PlanRequest {
         scenario: scenario_name.to_string(),
         dem: args.dem.clone(),
-        algorithm: args
-            .algorithm
-            .map_or_else(|| o.algorithm.clone(), |a| a.as_str().to_string()),
-        seed: args.seed.unwrap_or(o.seed),
+        algorithm: args.algorithm.map(|a| a.as_str().to_string()),
+        seed: args.seed,
         threads: args.threads,
-        population: args.population.unwrap_or(o.population),
-        iterations,
-        evaluations,
-        select: args.select.rule().name().to_string(),
+        population: args.population,
+        iterations: args.iterations,
+        evaluations: args.evaluations,
+        select: args.select.rule(),
         allow_infeasible: args.allow_infeasible,
+        limits: limits.scenario,
+        max_threads: limits.max_threads,
     }
-}
-
-/// Plans the fleet of `scenario` (whose optimizer section holds the settings) and evaluates
-/// every Pareto-set member in detail.
-fn plan_scenario(
-    scenario: &Scenario,
-    threads: Option<usize>,
-    rule: DecisionRule,
-    progress: &mut progress::FleetProgress,
-) -> anyhow::Result<PlannedFleet> {
-    let options = FleetOptions {
-        threads,
-        ..FleetOptions::from_scenario(scenario)
-    };
-    let mut recorder = progress::Recorder::default();
-    let started = Instant::now();
-    let plan = plan_fleet(
-        scenario,
-        |_, _| algorithm_for(scenario),
-        choose_by_rule(rule),
-        &options,
-        &mut [progress, &mut recorder],
-    )?;
-    let plan_time = started.elapsed();
-    let mut uavs = Vec::with_capacity(plan.uavs.len());
-    for (k, (spec, planned)) in scenario.uavs.iter().zip(&plan.uavs).enumerate() {
-        let earlier = plan.uavs[..k].iter().map(|p| p.path.clone()).collect();
-        let problem = PathProblem::new(scenario.path_config(spec, earlier), scenario.dem.clone())
-            .with_context(|| format!("UAV `{}`", spec.id))?;
-        let members = planned
-            .run
-            .pareto_set
-            .iter()
-            .map(|s| problem.evaluate_detailed(&s.x))
-            .collect();
-        uavs.push(UavResult { problem, members });
-    }
-    Ok(PlannedFleet {
-        plan,
-        uavs,
-        snapshots: recorder.runs,
-        plan_time,
-    })
 }
 
 /// Runs the subcommand.
@@ -381,37 +193,28 @@ pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
         .scenario
         .clone()
         .unwrap_or_else(|| "default".to_string());
+    let request = request_of(&args, &scenario_name, limits);
     if let Some(algorithms) = &args.compare {
-        return compare::run(&args, &scenario_name, algorithms, limits);
+        return compare::run(&args, &request, algorithms, limits);
     }
     let t0 = Instant::now();
-    let mut scenario = load_scenario(&scenario_name, args.dem.as_deref(), limits)?;
-    let settings = settings_of(&args, &scenario_name, &scenario);
-    apply_settings(&mut scenario, &settings, limits)?;
+    let resolved: ResolvedPlan = request.resolve()?;
     let load_time = t0.elapsed();
-    let out = output::OutputDir::create(args.out.clone(), &scenario.name)?;
+    let out = output::OutputDir::create(args.out.clone(), &resolved.scenario.name)?;
     let result = (|| -> anyhow::Result<()> {
-        let ids = scenario.uavs.iter().map(|u| u.id.clone()).collect();
-        let mut bar = progress::FleetProgress::new(ids, "");
-        let fleet = plan_scenario(&scenario, settings.threads, args.select.rule(), &mut bar)?;
+        let mut bars = progress::FleetProgress::new();
+        let mut outcome = resolved.run(&mut bars)?;
+        outcome.timings.load_scenario = load_time;
         let t1 = Instant::now();
-        let files = output::plan_files(&scenario, &settings, &fleet, args.figures, load_time)?;
+        let files = outcome.artefacts(args.figures.planner())?;
         let build_time = t1.elapsed();
         out.write_all(&files)?;
-        output::print_summary(&scenario, &settings, &fleet, out.path(), build_time);
+        print!("{}", outcome.summary(build_time));
+        println!("wrote {}", out.path().display());
         Ok(())
     })();
     if result.is_err() {
         out.discard();
     }
     result
-}
-
-/// The shared objective names of a problem, as the figures label them.
-fn objective_labels(problem: &PathProblem) -> Vec<String> {
-    problem
-        .objective_names()
-        .iter()
-        .map(|n| n.to_string())
-        .collect()
 }

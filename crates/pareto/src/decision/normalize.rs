@@ -1,6 +1,7 @@
 //! Normalisation of a front by its own ideal and nadir points
 //! (`algorithms.md` §6.7): `F̂_ik = (f_ik − z*_k) / (z^nad_k − z*_k)`, and
-//! `F̂_ik = 0` where the range is zero, so every value lies in `[0, 1]`.
+//! `F̂_ik = 0` where the range is zero (every value of such a column is its minimum; the rule
+//! is [`crate::indicators::Normalization`]'s), so every value lies in `[0, 1]`.
 //! Time and memory `O(n · M)`.
 
 use crate::error::DecisionError;
@@ -37,24 +38,9 @@ pub fn ideal_nadir<P: AsRef<[f64]>>(points: &[P]) -> (Vec<f64>, Vec<f64>) {
 /// assert_eq!(f, vec![vec![0.0, 0.0], vec![1.0, 0.0], vec![0.5, 0.0]]);
 /// ```
 pub fn normalize_front<P: AsRef<[f64]>>(points: &[P]) -> Vec<Vec<f64>> {
-    let (ideal, nadir) = ideal_nadir(points);
-    points
-        .iter()
-        .map(|p| {
-            p.as_ref()
-                .iter()
-                .zip(ideal.iter().zip(&nadir))
-                .map(|(&v, (&lo, &hi))| {
-                    let range = hi - lo;
-                    if range > 0.0 {
-                        (v - lo) / range
-                    } else {
-                        0.0
-                    }
-                })
-                .collect()
-        })
-        .collect()
+    // The workspace's one rule (`indicators::Normalization`): a zero range is taken as 1,
+    // which gives 0 here since every value of a degenerate column equals its minimum.
+    crate::indicators::Normalization::of(points).map_or_else(Vec::new, |n| n.apply_all(points))
 }
 
 /// [`normalize_front`] after checking that rows are non-empty, finite and of

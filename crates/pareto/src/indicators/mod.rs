@@ -24,6 +24,7 @@ mod gd_plus;
 pub mod hypervolume;
 mod igd;
 mod igd_plus;
+mod normalized_hv;
 mod quality;
 mod spacing;
 
@@ -33,5 +34,6 @@ pub use gd_plus::{gd_plus, try_gd_plus};
 pub use hypervolume::{hypervolume, try_hypervolume};
 pub use igd::{igd, try_igd};
 pub use igd_plus::{igd_plus, try_igd_plus};
+pub use normalized_hv::{normalized_hypervolume, Normalization, REFERENCE_POINT};
 pub use quality::{Gd, GdP2, GdPlus, Hypervolume, Igd, IgdPlus, QualityIndicator, Spacing};
 pub use spacing::{spacing, spacing_n, try_spacing, try_spacing_n};

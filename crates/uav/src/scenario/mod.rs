@@ -315,9 +315,20 @@ impl Scenario {
         self
     }
 
-    /// True when exports can give WGS84 positions for this scenario's terrain.
+    /// True when exports can give WGS84 positions for this scenario's terrain: the DEM has a
+    /// georeference **and** it converts the terrain's centre to WGS84 (a georeference whose
+    /// map projection cannot be inverted does not place the scenario on the globe). The one
+    /// definition every output (CSV columns, mission files, notes) asks.
     pub fn is_geographic(&self) -> bool {
+        let extent = self.dem.extent_m();
         self.dem.georef().is_some()
+            && self
+                .dem
+                .to_wgs84(terrain::LocalPoint::new(
+                    extent.width_m() / 2.0,
+                    extent.height_m() / 2.0,
+                ))
+                .is_some()
     }
 
     /// The model configuration of one UAV, in the frame its cost model needs (model frame for

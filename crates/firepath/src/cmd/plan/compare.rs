@@ -5,8 +5,9 @@
 //! (same population and budget for all). UAV k of a run is planned against the chosen paths
 //! of UAVs 1..k−1 **of that same run**, as a real mission would be. For each UAV, the final
 //! Pareto sets' **feasible** members of every run of every algorithm form one union; its
-//! component-wise minimum and maximum normalise every front to `[0, 1]` (a zero range is taken
-//! as 1), and each run's front gets
+//! component-wise minimum and maximum normalise every front
+//! (`pareto::indicators::Normalization`, the workspace's one rule: a zero range is taken as 1),
+//! and each run's front gets
 //! - HV: `pareto::indicators::hypervolume` with the reference point 1.1 in every objective
 //!   (a run without a feasible member has HV 0);
 //! - spacing: Schott's spacing (`pareto::indicators::spacing`) of the normalised front
@@ -23,9 +24,11 @@ use std::time::Instant;
 use anyhow::bail;
 use serde_json::json;
 
-use super::output::{OutFile, OutputDir};
-use super::progress::{normalize, normalized_hv, FleetProgress};
-use super::{apply_settings, load_scenario, plan_scenario, settings_of, AlgorithmName, Args};
+use pareto::indicators::Normalization;
+use planner::{Artefact, NoObserver, PlanRequest, ResolvedPlan};
+
+use super::output::OutputDir;
+use super::{AlgorithmName, Args};
 use crate::limits::Limits;
 
 /// Per UAV, per algorithm, per run: the feasible objective vectors of the final Pareto set.
@@ -59,7 +62,7 @@ struct Row {
 /// Runs the comparison.
 pub fn run(
     args: &Args,
-    scenario_name: &str,
+    request: &PlanRequest,
     algorithms: &[AlgorithmName],
     limits: &Limits,
 ) -> anyhow::Result<()> {
@@ -73,22 +76,21 @@ pub fn run(
             algs.push(*a);
         }
     }
-    let base = load_scenario(scenario_name, args.dem.as_deref(), limits)?;
+    let base = request.load()?;
     // Validate every algorithm's settings before anything runs.
     let mut scenarios = Vec::new();
     for a in &algs {
-        let mut s = base.clone();
-        let mut settings = settings_of(args, scenario_name, &base);
-        settings.algorithm = a.as_str().to_string();
-        apply_settings(&mut s, &settings, limits)?;
-        scenarios.push((s, settings));
+        let mut req = request.clone();
+        req.algorithm = Some(a.as_str().to_string());
+        let settings = req.settings_on(&base);
+        scenarios.push(ResolvedPlan::new(base.clone(), settings, &req)?);
     }
     let out = OutputDir::create(args.out.clone(), &format!("{}-compare", base.name))?;
     let result = (|| -> anyhow::Result<()> {
         let files = compare_files(args, &base, &scenarios)?;
         out.write_all(&files)?;
-        if let Some((_, md)) = files.iter().find(|(p, _)| p.as_os_str() == "comparison.md") {
-            print!("{}", String::from_utf8_lossy(md));
+        if let Some(md) = files.iter().find(|f| f.path.as_os_str() == "comparison.md") {
+            print!("{}", String::from_utf8_lossy(&md.bytes));
         }
         println!("wrote {}", out.path().display());
         Ok(())
@@ -102,20 +104,20 @@ pub fn run(
 fn compare_files(
     args: &Args,
     base: &uav::scenario::Scenario,
-    scenarios: &[(uav::scenario::Scenario, super::Settings)],
-) -> anyhow::Result<Vec<OutFile>> {
+    scenarios: &[ResolvedPlan],
+) -> anyhow::Result<Vec<Artefact>> {
     let ids: Vec<String> = base.uavs.iter().map(|u| u.id.clone()).collect();
     let mut fronts: Fronts = vec![vec![Vec::new(); scenarios.len()]; ids.len()];
     let mut objective_names: Vec<String> = Vec::new();
     let mut run_log = Vec::new();
-    for (a, (scenario, settings)) in scenarios.iter().enumerate() {
+    for (a, resolved) in scenarios.iter().enumerate() {
+        let settings = &resolved.settings;
         for r in 0..args.runs {
-            let mut s = scenario.clone();
+            let mut plan = resolved.clone();
             let seed = settings.seed.wrapping_add(r as u64);
-            s.optimizer.seed = seed;
+            plan.scenario.optimizer.seed = seed;
             let started = Instant::now();
-            let mut quiet = FleetProgress::new(ids.clone(), "").quiet();
-            let fleet = plan_scenario(&s, settings.threads, args.select.rule(), &mut quiet)?;
+            let fleet = plan.run(&mut NoObserver)?;
             eprintln!(
                 "{} run {}/{} (seed {seed}): {:.2} s",
                 settings.algorithm,
@@ -124,10 +126,15 @@ fn compare_files(
                 started.elapsed().as_secs_f64()
             );
             run_log.push(json!({"algorithm": settings.algorithm, "run": r + 1, "seed": seed,
-                "optimization_s": fleet.plan.uavs.iter().map(|p| p.run.elapsed.as_secs_f64()).collect::<Vec<_>>()}));
+                "optimization_s": fleet.uavs.iter().map(|u| u.run.elapsed.as_secs_f64()).collect::<Vec<_>>()}));
             for (k, u) in fleet.uavs.iter().enumerate() {
                 if objective_names.is_empty() {
-                    objective_names = super::objective_labels(&u.problem);
+                    objective_names = u
+                        .problem
+                        .objective_names()
+                        .iter()
+                        .map(|n| n.to_string())
+                        .collect();
                 }
                 let feasible: Vec<Vec<f64>> = u
                     .members
@@ -142,45 +149,31 @@ fn compare_files(
     let mut rows = Vec::new();
     for (k, id) in ids.iter().enumerate() {
         let union: Vec<&Vec<f64>> = fronts[k].iter().flatten().flatten().collect();
-        let (ideal, nadir) = if union.is_empty() {
-            (Vec::new(), Vec::new())
-        } else {
-            pareto::decision::ideal_nadir(&union)
-        };
-        for (a, (_, settings)) in scenarios.iter().enumerate() {
+        let norm = Normalization::of(&union);
+        for (a, resolved) in scenarios.iter().enumerate() {
             let runs = &fronts[k][a];
             rows.push(Row {
                 uav: id.clone(),
-                algorithm: settings.algorithm.clone(),
+                algorithm: resolved.settings.algorithm.clone(),
                 hv: runs
                     .iter()
-                    .map(|f| normalized_hv(f, &ideal, &nadir))
+                    .map(|f| norm.as_ref().map_or(0.0, |n| n.hypervolume(f)))
                     .collect(),
                 spacing: runs
                     .iter()
                     .map(|f| {
-                        let norm: Vec<Vec<f64>> =
-                            f.iter().map(|p| normalize(p, &ideal, &nadir)).collect();
-                        pareto::indicators::spacing(&norm).filter(|v| v.is_finite())
+                        let scaled = norm.as_ref().map_or_else(Vec::new, |n| n.apply_all(f));
+                        pareto::indicators::spacing(&scaled).filter(|v| v.is_finite())
                     })
                     .collect(),
                 sizes: runs.iter().map(Vec::len).collect(),
             });
         }
     }
-    let mut files: Vec<OutFile> = vec![
-        (
-            PathBuf::from("comparison.md"),
-            markdown(args, base, scenarios, &rows).into_bytes(),
-        ),
-        (
-            PathBuf::from("comparison.csv"),
-            summary_csv(&rows).into_bytes(),
-        ),
-        (
-            PathBuf::from("comparison-runs.csv"),
-            runs_csv(&rows, scenarios, args.runs).into_bytes(),
-        ),
+    let mut files: Vec<Artefact> = vec![
+        Artefact::new("comparison.md", markdown(args, base, scenarios, &rows)),
+        Artefact::new("comparison.csv", summary_csv(&rows)),
+        Artefact::new("comparison-runs.csv", runs_csv(&rows, scenarios, args.runs)),
     ];
     let format = match args.figures {
         super::Figures::Svg => Some(viz::Format::Svg),
@@ -195,11 +188,11 @@ fn compare_files(
                 algorithms: scenarios
                     .iter()
                     .enumerate()
-                    .map(|(a, (_, s))| (s.algorithm.clone(), fronts[k][a][0].clone()))
+                    .map(|(a, p)| (p.settings.algorithm.clone(), fronts[k][a][0].clone()))
                     .collect(),
             };
             let bytes = viz::render(&viz::figure_front_comparison(&cmp), format, viz::PAPER_SIZE)?;
-            files.push((
+            files.push(Artefact::new(
                 PathBuf::from(format!("figures/comparison-{id}.{}", format.extension())),
                 bytes,
             ));
@@ -208,16 +201,16 @@ fn compare_files(
     let manifest = json!({
         "firepath_version": env!("CARGO_PKG_VERSION"),
         "command": "plan --compare",
-        "created_utc": super::output::utc_timestamp(),
+        "created_utc": planner::artefacts::utc_timestamp(),
         "scenario": base.name,
-        "algorithms": scenarios.iter().map(|(_, s)| s.clone()).collect::<Vec<_>>(),
+        "algorithms": scenarios.iter().map(|p| p.settings.clone()).collect::<Vec<_>>(),
         "runs": args.runs,
-        "seeds": (0..args.runs).map(|r| scenarios[0].1.seed.wrapping_add(r as u64)).collect::<Vec<_>>(),
+        "seeds": (0..args.runs).map(|r| scenarios[0].settings.seed.wrapping_add(r as u64)).collect::<Vec<_>>(),
         "indicators": "HV of range-normalised feasible fronts (union of all fronts per UAV), reference point 1.1; Schott spacing of the normalised fronts",
         "run_log": run_log,
     });
-    files.push((
-        PathBuf::from("run.json"),
+    files.push(Artefact::new(
+        "run.json",
         serde_json::to_vec_pretty(&manifest)?,
     ));
     Ok(files)
@@ -234,10 +227,10 @@ fn stats(row: &Row) -> (MeanSd, MeanSd, usize) {
 fn markdown(
     args: &Args,
     base: &uav::scenario::Scenario,
-    scenarios: &[(uav::scenario::Scenario, super::Settings)],
+    scenarios: &[ResolvedPlan],
     rows: &[Row],
 ) -> String {
-    let s0 = &scenarios[0].1;
+    let s0 = &scenarios[0].settings;
     let mut s = format!(
         "# Algorithm comparison on scenario \"{}\"\n\n{} runs per algorithm (seeds {}..{}), \
          N = {}, {} per UAV, choice rule {}.\n\
@@ -307,17 +300,13 @@ fn summary_csv(rows: &[Row]) -> String {
     s
 }
 
-fn runs_csv(
-    rows: &[Row],
-    scenarios: &[(uav::scenario::Scenario, super::Settings)],
-    runs: usize,
-) -> String {
+fn runs_csv(rows: &[Row], scenarios: &[ResolvedPlan], runs: usize) -> String {
     let mut s = String::from("uav,algorithm,run,seed,hv,spacing,feasible_front_size\n");
     for r in rows {
         let seed0 = scenarios
             .iter()
-            .find(|(_, st)| st.algorithm == r.algorithm)
-            .map_or(0, |(_, st)| st.seed);
+            .find(|p| p.settings.algorithm == r.algorithm)
+            .map_or(0, |p| p.settings.seed);
         for i in 0..runs.min(r.hv.len()) {
             let _ = writeln!(
                 s,

@@ -1,0 +1,97 @@
+//! Why a plan could not be resolved, run or written (`architecture.md`: `thiserror` in
+//! libraries, every message naming the field, the value and what was expected).
+
+use std::path::PathBuf;
+
+/// Why a plan failed. Settings are named by the `firepath plan` flag that sets them (the
+/// request's fields carry the same names).
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum PlanError {
+    /// The scenario could not be loaded or validated.
+    #[error(transparent)]
+    Scenario(#[from] uav::scenario::ScenarioError),
+    /// The DEM file replacing the scenario's terrain does not exist.
+    #[error(
+        "--dem {}: no such file (expected a GeoTIFF, Esri ASCII grid or SRTM .hgt DEM)",
+        path.display()
+    )]
+    DemMissing {
+        /// The path given.
+        path: PathBuf,
+    },
+    /// A setting is out of its domain.
+    #[error("{flag} {value}: expected {expected}")]
+    InvalidSetting {
+        /// The flag / request field (e.g. `--population`).
+        flag: &'static str,
+        /// The value given.
+        value: String,
+        /// What would have been accepted.
+        expected: String,
+    },
+    /// A setting exceeds a resource limit.
+    #[error("{flag} {value}: exceeds the limit `{limit_name}` = {limit}; raise it with `--limit {limit_name}=N`")]
+    LimitExceeded {
+        /// The flag / request field.
+        flag: &'static str,
+        /// The value given.
+        value: usize,
+        /// The limit's name (`firepath limits`).
+        limit_name: &'static str,
+        /// The limit.
+        limit: usize,
+    },
+    /// The algorithm refused the population size (or is unknown).
+    #[error("--population {population} is not accepted by {algorithm}: {source}")]
+    Algorithm {
+        /// The population size.
+        population: usize,
+        /// The algorithm's name.
+        algorithm: String,
+        /// The engine's reason.
+        #[source]
+        source: moo::MooError,
+    },
+    /// The fleet could not be planned.
+    #[error(transparent)]
+    Fleet(#[from] uav::fleet::FleetError),
+    /// A chosen path point has no WGS84 position although the scenario is geographic.
+    #[error("{uav}: a path point has no WGS84 position")]
+    NoWgs84 {
+        /// The UAV.
+        uav: String,
+    },
+    /// A mission file could not be written.
+    #[error(transparent)]
+    Mission(#[from] mission::MissionError),
+    /// A figure or the report could not be drawn.
+    #[error("figure {name}: {source}")]
+    Figure {
+        /// The file (relative to the output folder).
+        name: String,
+        /// The drawing error.
+        #[source]
+        source: viz::VizError,
+    },
+    /// A manifest could not be serialised.
+    #[error("{name}: cannot serialise: {source}")]
+    Json {
+        /// The file.
+        name: String,
+        /// The serialiser's error.
+        #[source]
+        source: serde_json::Error,
+    },
+    /// A file or folder could not be written.
+    #[error("{}: {what}: {source}", path.display())]
+    Io {
+        /// The path.
+        path: PathBuf,
+        /// What was attempted.
+        what: &'static str,
+        /// The system's error.
+        #[source]
+        source: std::io::Error,
+    },
+}

@@ -1,0 +1,45 @@
+//! `planner`: the front door of firepath — plan a scenario's fleet and get every result and
+//! output file back (issue #12; spec `uav-model.md` §6–§8, `architecture.md` data flow). The
+//! CLI (`firepath plan`), a Python binding or a server are thin layers over it.
+//!
+//! ```text
+//! PlanRequest ──resolve()──▶ ResolvedPlan { scenario, settings }
+//!             ──run(&mut dyn PlanObserver)──▶ PlanOutcome { uavs, pairs, timings }
+//!             ──artefacts(figures)──▶ Vec<Artefact> ──write_artefacts(dir)
+//! ```
+//!
+//! - [`request`]: settings resolution against the scenario's `[optimizer]` defaults;
+//! - [`outcome`]: the run (UAVs in priority order with [`uav::fleet::plan_fleet`]; every
+//!   Pareto-set member evaluated in detail on the fleet's own problem), the summary;
+//! - [`observe`]: per-UAV progress; [`convergence`]: the archive recorder and its curve;
+//! - [`artefacts`]: run.json / chosen.json (serde structs), the CSV tables, mission and
+//!   figure adapters, atomic writing; [`georef`]: model frame ⇄ WGS84.
+//!
+//! The fleet orchestration itself stays in `uav::fleet` for now (see the crate README entry
+//! in the CHANGELOG): it is generic over the algorithm and the choice rule already, and the
+//! algorithm factory it holds is being replaced by the engine's catalogue.
+//!
+//! ```
+//! let mut request = planner::PlanRequest::new("default");
+//! request.population = Some(10);
+//! request.evaluations = Some(20);
+//! let outcome = request.resolve().unwrap().run(&mut planner::NoObserver).unwrap();
+//! let files = outcome.artefacts(planner::Figures::None).unwrap();
+//! assert!(files.iter().any(|f| f.path.ends_with("uav1/chosen.json")));
+//! assert_eq!(files.last().unwrap().path, std::path::Path::new("run.json"));
+//! ```
+
+pub mod artefacts;
+pub mod convergence;
+mod error;
+pub mod georef;
+pub mod observe;
+pub mod outcome;
+pub mod request;
+
+pub use artefacts::{write_artefacts, Artefact, Figures};
+pub use convergence::{convergence_curve, Curve, Recorder, Snapshot};
+pub use error::PlanError;
+pub use observe::{NoObserver, PlanObserver};
+pub use outcome::{PlanOutcome, SummaryTable, Timings, UavOutcome};
+pub use request::{PlanRequest, PlanSettings, ResolvedPlan};

@@ -83,6 +83,14 @@ pub enum PlanError {
         #[source]
         source: serde_json::Error,
     },
+    /// A plan folder read back is not what was expected.
+    #[error("{}: {problem}", path.display())]
+    PlanFolder {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong and what was expected.
+        problem: String,
+    },
     /// A file or folder could not be written.
     #[error("{}: {what}: {source}", path.display())]
     Io {

@@ -13,7 +13,8 @@
 //!   Pareto-set member evaluated in detail on the fleet's own problem), the summary;
 //! - [`observe`]: per-UAV progress; [`convergence`]: the archive recorder and its curve;
 //! - [`artefacts`]: run.json / chosen.json (serde structs), the CSV tables, mission and
-//!   figure adapters, atomic writing; [`georef`]: model frame ⇄ WGS84.
+//!   figure adapters, atomic writing; [`georef`]: model frame ⇄ WGS84;
+//! - [`plan_folder`]: earlier UAVs' chosen paths read back from a plan folder.
 //!
 //! The fleet orchestration itself stays in `uav::fleet` for now (see the crate README entry
 //! in the CHANGELOG): it is generic over the algorithm and the choice rule already, and the
@@ -35,6 +36,7 @@ mod error;
 pub mod georef;
 pub mod observe;
 pub mod outcome;
+pub mod plan_folder;
 pub mod request;
 
 pub use artefacts::{write_artefacts, Artefact, Figures};
@@ -42,4 +44,5 @@ pub use convergence::{convergence_curve, Curve, Recorder, Snapshot};
 pub use error::PlanError;
 pub use observe::{NoObserver, PlanObserver};
 pub use outcome::{PlanOutcome, SummaryTable, Timings, UavOutcome};
+pub use plan_folder::earlier_paths;
 pub use request::{PlanRequest, PlanSettings, ResolvedPlan};

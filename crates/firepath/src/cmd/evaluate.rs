@@ -22,6 +22,12 @@
 //! the objectives, the violation and its breakdown, the decoded nodes and, in
 //! the parity cost model, SPSO's `cost`, `J1`–`J4` (`"inf"` where infinite).
 //! `--dem` (or the environment variable `FIREPATH_DEM`) supplies the DEM file.
+//!
+//! A later UAV of a fleet keeps `separation_m` away from the chosen paths of the UAVs before it
+//! (spec §6). `--plan DIR` reads those paths from a `firepath plan` output folder of the same
+//! scenario (`<uav>/chosen.json`, [`planner::earlier_paths`]), so the `separation` constraint is
+//! evaluated; without it, evaluating a UAV other than the first prints one `note:` line on
+//! stderr saying that separation is not evaluated (stdout stays pure JSON/CSV).
 
 use std::path::PathBuf;
 
@@ -66,6 +72,10 @@ pub struct Args {
     /// input coordinates, z in metres above ground) instead of decision vectors.
     #[arg(long, requires = "scenario")]
     pub waypoints: bool,
+    /// A `firepath plan` output folder of the same scenario: the earlier UAVs' chosen paths
+    /// are read from it, so separation against them is evaluated.
+    #[arg(long, value_name = "DIR", requires = "scenario")]
+    pub plan: Option<PathBuf>,
     /// Output format (default: csv for --problem, json for --scenario).
     #[arg(long, value_enum)]
     pub format: Option<Format>,
@@ -178,7 +188,7 @@ fn emit(path: Option<&std::path::Path>, text: &str) -> anyhow::Result<()> {
 /// `evaluate --scenario`: rows on one UAV of a scenario, reported by
 /// `uav::scenario::report`.
 fn run_scenario(args: &Args, name: &str, limits: &Limits) -> anyhow::Result<()> {
-    use uav::scenario::report::{evaluate_rows_at, to_csv, to_json, RowKind};
+    use uav::scenario::report::{evaluate_rows_against, to_csv, to_json, RowKind};
     use uav::scenario::{LoadOptions, Scenario};
 
     let mut options = LoadOptions::from_env();
@@ -206,7 +216,34 @@ fn run_scenario(args: &Args, name: &str, limits: &Limits) -> anyhow::Result<()> 
         RowKind::DecisionVector
     };
     let source = input.path.display().to_string();
-    let reports = evaluate_rows_at(&scenario, uav, &input.rows, &input.lines, kind, &source)?;
+    let earlier = match &args.plan {
+        Some(dir) => planner::earlier_paths(&scenario, &uav.id, dir)?,
+        None => {
+            let before: Vec<&str> = scenario
+                .uavs
+                .iter()
+                .take_while(|u| u.id != uav.id)
+                .map(|u| u.id.as_str())
+                .collect();
+            if !before.is_empty() {
+                eprintln!(
+                    "note: separation against the earlier UAVs ({}) is not evaluated; pass \
+                     --plan DIR (a `firepath plan` output folder of this scenario) to evaluate it",
+                    before.join(", ")
+                );
+            }
+            Vec::new()
+        }
+    };
+    let reports = evaluate_rows_against(
+        &scenario,
+        uav,
+        earlier,
+        &input.rows,
+        &input.lines,
+        kind,
+        &source,
+    )?;
     let text = match args.format.unwrap_or(Format::Json) {
         Format::Json => to_json(&reports) + "\n",
         Format::Csv => to_csv(&reports),

@@ -136,7 +136,17 @@ pub struct RowReport {
 
 /// Builds the path problem of one UAV of the scenario (no earlier paths).
 pub fn problem_for(scenario: &Scenario, uav: &UavSpec) -> Result<PathProblem, ScenarioError> {
-    PathProblem::new(scenario.path_config(uav, Vec::new()), scenario.dem.clone()).map_err(|e| {
+    problem_against(scenario, uav, Vec::new())
+}
+
+/// Builds the path problem of one UAV of the scenario, kept `separation_m` away from the
+/// given chosen paths of earlier UAVs (spec §6).
+pub fn problem_against(
+    scenario: &Scenario,
+    uav: &UavSpec,
+    earlier: Vec<crate::TimedPath>,
+) -> Result<PathProblem, ScenarioError> {
+    PathProblem::new(scenario.path_config(uav, earlier), scenario.dem.clone()).map_err(|e| {
         ScenarioError::Model {
             file: scenario.label.clone(),
             uav: uav.id.clone(),
@@ -169,7 +179,21 @@ pub fn evaluate_rows_at(
     kind: RowKind,
     source_name: &str,
 ) -> Result<Vec<RowReport>, ScenarioError> {
-    let problem = problem_for(scenario, uav)?;
+    evaluate_rows_against(scenario, uav, Vec::new(), rows, lines, kind, source_name)
+}
+
+/// [`evaluate_rows_at`] with the chosen paths of earlier UAVs, so the `separation` constraint
+/// is evaluated (spec §6); with no earlier paths it is not.
+pub fn evaluate_rows_against(
+    scenario: &Scenario,
+    uav: &UavSpec,
+    earlier: Vec<crate::TimedPath>,
+    rows: &[Vec<f64>],
+    lines: &[usize],
+    kind: RowKind,
+    source_name: &str,
+) -> Result<Vec<RowReport>, ScenarioError> {
+    let problem = problem_against(scenario, uav, earlier)?;
     let mut out = Vec::with_capacity(rows.len());
     for (i, row) in rows.iter().enumerate() {
         let line = lines.get(i).copied().unwrap_or(i + 1);

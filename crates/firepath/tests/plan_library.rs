@@ -139,14 +139,8 @@ fn library_and_cli_write_the_same_files_for_the_synthetic_default() {
 #[test]
 fn library_and_cli_write_the_same_files_for_every_bundled_scenario_on_the_dem() {
     let dem = testkit::require_shared!("data/ChrismasTerrain.tif");
-    for scenario in [
-        "default",
-        "paper-run-1",
-        "paper-run-2",
-        "paper-run-3",
-        "christmas-island",
-        "spso",
-    ] {
+    assert!(uav::scenario::bundled::NAMES.len() >= 6);
+    for scenario in uav::scenario::bundled::NAMES {
         same_files(scenario, Some(&dem), "none");
     }
 }

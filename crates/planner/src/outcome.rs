@@ -103,7 +103,7 @@ impl ResolvedPlan {
         let plan = plan_fleet(
             scenario,
             |_, _| uav::fleet::algorithm_for(scenario),
-            choose_by_rule(self.settings.rule()),
+            choose_by_rule(self.settings.rule()?),
             &options,
             &mut [&mut per_uav, &mut recorder],
         )?;

@@ -143,9 +143,13 @@ pub struct PlanSettings {
 }
 
 impl PlanSettings {
-    /// The choice rule.
-    pub fn rule(&self) -> DecisionRule {
-        self.select.parse().unwrap_or(DecisionRule::Weighted)
+    /// The choice rule; an unknown name (settings read back from a file) is an error.
+    pub fn rule(&self) -> Result<DecisionRule, PlanError> {
+        self.select.parse().map_err(|_| PlanError::InvalidSetting {
+            flag: "--select",
+            value: self.select.clone(),
+            expected: "weighted, topsis or knee".to_string(),
+        })
     }
 
     /// The `firepath plan` command line that reruns these settings (output folder left to

@@ -82,6 +82,14 @@ fn bad_settings_are_typed_errors_naming_the_flag() {
         "{e}"
     );
 
+    let mut resolved = small("default").resolve().unwrap();
+    resolved.settings.select = "bogus".into();
+    let e = resolved.run(&mut NoObserver).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "--select bogus: expected weighted, topsis or knee"
+    );
+
     let e = small("no-such-scenario").resolve().unwrap_err();
     assert!(matches!(e, PlanError::Scenario(_)), "{e}");
 }

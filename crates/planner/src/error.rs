@@ -49,9 +49,9 @@ pub enum PlanError {
         population: usize,
         /// The algorithm's name.
         algorithm: String,
-        /// The engine's reason.
+        /// The engine's reason (boxed: it is large).
         #[source]
-        source: moo::MooError,
+        source: Box<moo::MooError>,
     },
     /// The fleet could not be planned.
     #[error(transparent)]

@@ -271,7 +271,7 @@ impl ResolvedPlan {
         algorithm_for(&scenario).map_err(|source| PlanError::Algorithm {
             population: s.population,
             algorithm: s.algorithm.clone(),
-            source,
+            source: Box::new(source),
         })?;
         Ok(Self { scenario, settings })
     }

@@ -72,7 +72,7 @@ impl Normalization {
     }
 
     /// Hypervolume of the rescaled `points` with the reference point 1.1 in every objective
-    /// (0 for no point; `NaN` for invalid input, as [`hypervolume`] documents).
+    /// (0 for no point; `NaN` for invalid input, as [`hypervolume()`] documents).
     pub fn hypervolume<P: AsRef<[f64]>>(&self, points: &[P]) -> f64 {
         if points.is_empty() {
             return 0.0;

@@ -22,7 +22,7 @@ fn inf_or_f64<S: serde::Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
     }
 }
 
-/// A number spelt by [`json_f64`].
+/// A number as JSON: finite values as numbers, `inf`/`NaN` as strings.
 #[derive(Debug, Clone, Copy, Serialize)]
 #[serde(transparent)]
 pub struct Num(#[serde(serialize_with = "json_f64")] pub f64);

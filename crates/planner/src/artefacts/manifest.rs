@@ -322,7 +322,7 @@ impl PlanOutcome {
             uav::fleet::algorithm_for(&self.scenario).map_err(|source| PlanError::Algorithm {
                 population: self.settings.population,
                 algorithm: self.settings.algorithm.clone(),
-                source,
+                source: Box::new(source),
             })?;
         let per_uav: Vec<f64> = self
             .uavs

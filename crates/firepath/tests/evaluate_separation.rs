@@ -94,7 +94,12 @@ fn plan_folder_makes_a_later_uav_keep_its_separation() {
     ];
 
     let with = ok(firepath(&[&args[..], &["--plan", p(&out)]].concat()));
-    assert_eq!(with.stderr, "", "no note when separation is evaluated");
+    // (The twin UAVs share start and goal, which the loader warns about.)
+    assert!(
+        !with.stderr.contains("note:"),
+        "no note when separation is evaluated: {}",
+        with.stderr
+    );
     let report: Value = serde_json::from_str(&with.stdout).unwrap();
     let raw = separation_raw(&report[0]).expect("a separation group");
     assert!(
@@ -106,16 +111,14 @@ fn plan_folder_makes_a_later_uav_keep_its_separation() {
     let without = ok(firepath(&args));
     let report: Value = serde_json::from_str(&without.stdout).expect("stdout is pure JSON");
     assert!(separation_raw(&report[0]).unwrap_or(0.0) == 0.0);
-    assert_eq!(
-        without.stderr.lines().count(),
-        1,
-        "one note line: {}",
-        without.stderr
-    );
+    let notes: Vec<&str> = without
+        .stderr
+        .lines()
+        .filter(|l| !l.starts_with("warning: "))
+        .collect();
+    assert_eq!(notes.len(), 1, "one note line: {}", without.stderr);
     assert!(
-        without
-            .stderr
-            .starts_with("note: separation against the earlier UAVs (uav1) is not evaluated"),
+        notes[0].starts_with("note: separation against the earlier UAVs (uav1) is not evaluated"),
         "{}",
         without.stderr
     );

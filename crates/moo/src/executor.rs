@@ -214,6 +214,10 @@ impl<'a, A: Algorithm> Executor<'a, A> {
                 return Ok(self.cancelled_before_start(threads, max_iterations, start));
             }
             if self.termination.remaining_evaluations(evaluations) == Some(0) {
+                // The budget ran out exactly at the end of an initial batch while the
+                // algorithm wanted more (PVDE-MOJS's replacements): an empty batch is the short
+                // batch that tells it so, and it finishes with what it has.
+                self.algorithm.tell(&ctx, Vec::new());
                 break;
             }
             let mut batch = self.algorithm.ask(&ctx);

@@ -78,7 +78,7 @@ fn bad_settings_are_typed_errors_naming_the_flag() {
     let e = r.resolve().unwrap_err();
     assert!(
         e.to_string()
-            .starts_with("--dem /nonexistent/dem.tif: no such file"),
+            .starts_with("--dem /nonexistent/dem.tif does not exist"),
         "{e}"
     );
 

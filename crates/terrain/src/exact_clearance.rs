@@ -39,6 +39,18 @@ pub struct MinAgl {
     pub exact: bool,
 }
 
+/// What the walk does at an interpolation cell with a NoData corner.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum VoidCells {
+    /// The DEM's own NoData error, naming the cell (the default).
+    #[default]
+    Error,
+    /// Left out: no clearance is measured there (for a model where voids are no-fly zones of
+    /// their own, `uav-model.md` §3a "terrain void"). A segment wholly over voids has an
+    /// infinite minimum.
+    Skip,
+}
+
 /// Slack (m) for rounding in the pyramid's skip test.
 const SKIP_MARGIN_M: f64 = 1e-6;
 /// A sub-range spanning at most this many cells in each direction is walked exactly.
@@ -165,6 +177,7 @@ fn walk_exact(
     f: &Frac,
     (t0, start_is_cut): (f64, bool),
     (t1, end_is_cut): (f64, bool),
+    voids: VoidCells,
 ) -> Result<f64, DemError> {
     let (cols, rows) = (dem.cols(), dem.rows());
     let h = dem.heights();
@@ -222,6 +235,14 @@ fn walk_exact(
                 h[r1 * cols + c1],
             ];
             if cell.iter().any(|&v| dem.is_nodata_value(v)) {
+                if voids == VoidCells::Skip {
+                    first = false;
+                    if th >= t1 {
+                        break;
+                    }
+                    tl = th;
+                    continue;
+                }
                 // The DEM's own sampler names the void cell.
                 let p = point_at(a, b, tm);
                 dem.sample_bilinear(LocalPoint::new(p.x_m, p.y_m))?;
@@ -268,10 +289,20 @@ fn walk_exact(
 /// assert_eq!(m.unwrap().min_agl_m, 5.0); // exactly over the ridge's pixel centre
 /// ```
 pub fn segment_min_agl_exact(dem: &Dem, a: Point3, b: Point3) -> Result<MinAgl, DemError> {
+    segment_min_agl_exact_with(dem, a, b, VoidCells::Error)
+}
+
+/// [`segment_min_agl_exact`] with a choice of what NoData cells do ([`VoidCells`]).
+pub fn segment_min_agl_exact_with(
+    dem: &Dem,
+    a: Point3,
+    b: Point3,
+    voids: VoidCells,
+) -> Result<MinAgl, DemError> {
     check_points(a, b)?;
     let f = Frac::new(dem, a, b);
     Ok(MinAgl {
-        min_agl_m: walk_exact(dem, a, b, &f, (0.0, true), (1.0, true))?,
+        min_agl_m: walk_exact(dem, a, b, &f, (0.0, true), (1.0, true), voids)?,
         exact: true,
     })
 }
@@ -284,6 +315,18 @@ pub fn segment_min_agl_pyramid(
     a: Point3,
     b: Point3,
     required_m: f64,
+) -> Result<MinAgl, DemError> {
+    segment_min_agl_pyramid_with(pyramid, dem, a, b, required_m, VoidCells::Error)
+}
+
+/// [`segment_min_agl_pyramid`] with a choice of what NoData cells do ([`VoidCells`]).
+pub fn segment_min_agl_pyramid_with(
+    pyramid: &MaxPyramid,
+    dem: &Dem,
+    a: Point3,
+    b: Point3,
+    required_m: f64,
+    voids: VoidCells,
 ) -> Result<MinAgl, DemError> {
     check_points(a, b)?;
     if !required_m.is_finite() {
@@ -302,6 +345,7 @@ pub fn segment_min_agl_pyramid(
         b,
         f,
         required_m,
+        voids,
         min_exact: f64::INFINITY,
         min_bound: f64::INFINITY,
     };
@@ -319,6 +363,7 @@ struct PyramidWalk<'a> {
     b: Point3,
     f: Frac,
     required_m: f64,
+    voids: VoidCells,
     min_exact: f64,
     min_bound: f64,
 }
@@ -367,6 +412,7 @@ impl PyramidWalk<'_> {
                 &self.f,
                 (t0, t0 == 0.0),
                 (t1, t1 == 1.0),
+                self.voids,
             )?;
             self.min_exact = self.min_exact.min(m);
             return Ok(());
@@ -489,6 +535,31 @@ mod tests {
                 .min(segment_min_agl_exact(&dem, m, b).unwrap().min_agl_m);
             assert!((whole - parts).abs() <= 1e-9 * whole.abs().max(1.0));
         }
+    }
+
+    #[test]
+    fn void_cells_error_or_are_skipped() {
+        // 1 x 4 cells of 10 m: heights 0, void, 0, 0; a level segment at 20 m across all.
+        let dem = Dem::new(
+            1,
+            4,
+            10.0,
+            10.0,
+            vec![0.0, -9999.0, 0.0, 0.0],
+            Some(-9999.0),
+        )
+        .unwrap();
+        let (a, b) = (Point3::new(5.0, 5.0, 20.0), Point3::new(35.0, 5.0, 20.0));
+        assert!(segment_min_agl_exact(&dem, a, b).is_err());
+        let m = segment_min_agl_exact_with(&dem, a, b, VoidCells::Skip).unwrap();
+        assert_eq!(m.min_agl_m, 20.0);
+        let pyr = MaxPyramid::new(&dem);
+        let p = segment_min_agl_pyramid_with(&pyr, &dem, a, b, 10.0, VoidCells::Skip).unwrap();
+        assert_eq!(p.min_agl_m, 20.0);
+        // Wholly over the void's cells: no measured ground.
+        let (c, d) = (Point3::new(12.0, 5.0, 20.0), Point3::new(14.0, 5.0, 20.0));
+        let w = segment_min_agl_exact_with(&dem, c, d, VoidCells::Skip).unwrap();
+        assert_eq!(w.min_agl_m, f64::INFINITY);
     }
 
     #[test]

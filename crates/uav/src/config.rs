@@ -509,7 +509,11 @@ impl PathConfig {
                 prev_t = t;
             }
         }
-        // The path may need the ground height anywhere on the map: no voids allowed.
+        // The path may need the ground height anywhere on the map: the paper and parity models
+        // allow no voids; revision 2 treats them as no-fly cells (the `void` group, §3a).
+        if self.cost_model == CostModel::Firepath {
+            return Ok(());
+        }
         if let Some(cell) = dem.first_nodata_cell() {
             let c = dem.cell_centre(cell);
             return Err(E::TerrainNoData {

@@ -12,6 +12,7 @@
 //! | `turn` | Σ max(0, θ_j − θ_max) (rad) | raw / θ_max |
 //! | `climb` | Σ max(0, \|γ_j\| − γ_max) (rad) | raw / γ_max |
 //! | `wind` | Σ max(0, \|Δφ_k\| − Δφ_max) (rad) | raw / Δφ_max |
+//! | `void` | horizontal length over DEM void cells (m; revision 2, voids left no-fly) | raw / cell size |
 //! | `separation` | Σ over earlier UAVs max(0, `separation_m` − closest approach) (m) | raw / `separation_m` |
 //!
 //! The SPSO parity model has the single group `threat` with the raw amount `Σ (R + D − d)` in
@@ -28,15 +29,21 @@ pub const TURN: &str = "turn";
 pub const CLIMB: &str = "climb";
 /// Group name of wind heading-deviation limits.
 pub const WIND: &str = "wind";
+/// Group name of flight over DEM voids (revision 2 with `nodata = "no-fly"` voids, §3a).
+pub const VOID: &str = "void";
 /// Group name of separation from earlier UAVs.
 pub const SEPARATION: &str = "separation";
 
-/// The group names of a firepath problem, `separation` last and only with earlier paths.
-pub fn firepath_groups(with_separation: bool) -> Vec<String> {
+/// The group names of a firepath problem: the five model groups, `void` when the DEM has
+/// no-fly voids (revision 2 only), `separation` last and only with earlier paths.
+pub fn firepath_groups(with_void: bool, with_separation: bool) -> Vec<String> {
     let mut v: Vec<String> = [THREAT, CLEARANCE, TURN, CLIMB, WIND]
         .iter()
         .map(|s| s.to_string())
         .collect();
+    if with_void {
+        v.push(VOID.to_string());
+    }
     if with_separation {
         v.push(SEPARATION.to_string());
     }

@@ -25,7 +25,9 @@
 //! `Σ max(0, θ_j − θ_max)/θ_max`; climb `Σ (ℓ_k/L)·max(0, |γ_k| − γ_max)/γ_max`; wind
 //! `Σ (ℓ_p^h/L^h)·max(0, |Δφ_p| − Δφ_max)/Δφ_max`. Raw amounts keep metres / radians: threat
 //! `Σ max(0, R + D − d_min)`, clearance `max(0, c − min agl)`, turn `Σ max(0, θ − θ_max)`,
-//! climb and wind the same weighted sums before the division by the limit.
+//! climb and wind the same weighted sums before the division by the limit. Over a DEM whose
+//! voids stay no-fly (spec §1 `nodata`), the `void` group is the horizontal length over void
+//! cells divided by the cell size; the clearance walk leaves cells with a void corner out.
 
 use crate::config::{PlanPoint, UavParams};
 use crate::constraints::normalize;
@@ -33,7 +35,9 @@ use crate::objectives::{ground_m, ClearanceMethod, SegmentData};
 use crate::threat::{beyond_reach, point_segment_distance};
 use crate::wind::{heading_deviation_rad, WindMap};
 use terrain::clearance::{FastBilinear, MaxPyramid, Point3};
-use terrain::exact_clearance::{segment_min_agl_exact, segment_min_agl_pyramid};
+use terrain::exact_clearance::{
+    segment_min_agl_exact_with, segment_min_agl_pyramid_with, VoidCells,
+};
 use terrain::Dem;
 
 /// Points closer than this (m, 3-D) are merged before evaluation (spec §3a).
@@ -86,6 +90,8 @@ pub(crate) struct FlownTotals {
     pub raw: [f64; 5],
     /// The same, dimensionless.
     pub amounts: [f64; 5],
+    /// Horizontal length over DEM void cells (m; the `void` group's raw amount).
+    pub void_m: f64,
 }
 
 impl FlownModel<'_> {
@@ -140,6 +146,18 @@ impl FlownModel<'_> {
         }
         let length = *s.cum.last().unwrap_or(&0.0);
         t.f[0] = length;
+        if self.dem.first_nodata_cell().is_some() {
+            t.void_m = s
+                .flown
+                .windows(2)
+                .map(|w| {
+                    self.dem.void_length_m(
+                        terrain::LocalPoint::new(w[0][0], w[0][1]),
+                        terrain::LocalPoint::new(w[1][0], w[1][1]),
+                    )
+                })
+                .sum();
+        }
 
         // F2 and the threat group: each threat's distance to the whole path.
         let (dd, ss) = (u.diameter_m, u.safety_distance_m);
@@ -261,15 +279,21 @@ impl FlownModel<'_> {
     }
 
     /// Lowest AGL of one segment: exact below the requirement (the pyramid may only skip parts
-    /// proven higher). Unreachable failures (non-finite points, NoData) count as AGL 0.
+    /// proven higher). Cells with a NoData corner are left out: flying over voids is the `void`
+    /// group's business. Unreachable failures (non-finite points) count as AGL 0.
     fn segment_min_agl(&self, a: [f64; 3], b: [f64; 3]) -> f64 {
         let pa = Point3::new(a[0], a[1], a[2]);
         let pb = Point3::new(b[0], b[1], b[2]);
         let r = match (self.clearance, self.pyramid) {
-            (ClearanceMethod::Pyramid, Some(p)) => {
-                segment_min_agl_pyramid(p, self.dem, pa, pb, self.uav.min_clearance_m)
-            }
-            _ => segment_min_agl_exact(self.dem, pa, pb),
+            (ClearanceMethod::Pyramid, Some(p)) => segment_min_agl_pyramid_with(
+                p,
+                self.dem,
+                pa,
+                pb,
+                self.uav.min_clearance_m,
+                VoidCells::Skip,
+            ),
+            _ => segment_min_agl_exact_with(self.dem, pa, pb, VoidCells::Skip),
         };
         r.map_or(0.0, |m| m.min_agl_m)
     }

@@ -41,8 +41,8 @@ pub const PARITY_OBJECTIVES: [&str; 4] = [
     "J4_smoothness_deg",
 ];
 
-/// Most constraint groups a problem declares (five + separation).
-const MAX_GROUPS: usize = 6;
+/// Most constraint groups a problem declares (five + void + separation).
+const MAX_GROUPS: usize = 7;
 
 #[derive(Debug, Default)]
 struct Scratch {
@@ -149,6 +149,8 @@ pub struct PathProblem {
     wind: WindMap,
     /// Denominators of F̂1..F̂5 (spec §7).
     scales: [f64; 5],
+    /// Revision 2 over a DEM with no-fly voids: the `void` group exists.
+    has_voids: bool,
 }
 
 impl PathProblem {
@@ -216,7 +218,10 @@ impl PathProblem {
         let constraint_names = if parity {
             parity_groups(with_sep)
         } else {
-            firepath_groups(with_sep)
+            firepath_groups(
+                config.cost_model == CostModel::Firepath && terrain.first_nodata_cell().is_some(),
+                with_sep,
+            )
         };
         let threats = config
             .threats
@@ -253,6 +258,8 @@ impl PathProblem {
             ],
         };
         let (pyramid, dem_max_m) = terrain_aux(&terrain, !parity);
+        let config_has_voids =
+            config.cost_model == CostModel::Firepath && terrain.first_nodata_cell().is_some();
         Ok(Self {
             config,
             dem: terrain,
@@ -265,6 +272,7 @@ impl PathProblem {
             threats,
             wind,
             scales,
+            has_voids: config_has_voids,
         })
     }
 
@@ -384,6 +392,10 @@ impl PathProblem {
                 c.objectives = t.f;
                 c.raw[..5].copy_from_slice(&t.raw);
                 c.amounts[..5].copy_from_slice(&t.amounts);
+                if self.has_voids {
+                    c.raw[5] = t.void_m;
+                    c.amounts[5] = t.void_m / self.dem.cell_width_m().min(self.dem.cell_height_m());
+                }
                 c.scalar_cost = self.scalar_cost(&t.f);
                 &s.flown.flown
             }

@@ -10,6 +10,7 @@
 //!   hand-built polylines over flat and planar ground), which a node-based implementation that
 //!   only dropped collinear nodes would fail.
 
+use moo::Problem;
 use proptest::prelude::*;
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::sync::Arc;
@@ -460,4 +461,52 @@ fn clearance_between_nodes_is_exact() {
     assert!(close(e.min_clearance_m, -50.0), "{}", e.min_clearance_m);
     let c = e.breakdown.get("clearance").unwrap();
     assert!(close(c.raw, 60.0) && close(c.amount, 6.0), "{c:?}");
+}
+
+/// Over a DEM whose voids stay no-fly, revision 2 adds the `void` group: the horizontal length
+/// flown over void cells divided by the cell size; the clearance walk leaves void cells out.
+/// The paper model still refuses a DEM with voids.
+#[test]
+fn void_cells_are_a_no_fly_group_under_revision_2() {
+    // 40 × 40 cells of 10 m at 50 m; a void block of columns 18..=21 (x 180–220 m), rows
+    // 10..=29 from the north (y 100–300 m).
+    let n = 40;
+    let mut h = vec![50.0f32; n * n];
+    for r in 10..30 {
+        for c in 18..22 {
+            h[r * n + c] = -9999.0;
+        }
+    }
+    let dem = Arc::new(Dem::new(n, n, 10.0, 10.0, h, Some(-9999.0)).unwrap());
+    let start = PlanPoint::new(50.0, 200.0, 150.0);
+    let goal = PlanPoint::new(350.0, 200.0, 150.0);
+    let cfg = PathConfig {
+        n_nodes: 1,
+        ..PathConfig::new(start, goal)
+    };
+    let p = PathProblem::new(cfg.clone(), dem.clone()).unwrap();
+    let groups: Vec<&str> = p.constraint_names().iter().map(String::as_str).collect();
+    assert_eq!(
+        groups,
+        ["threat", "clearance", "turn", "climb", "wind", "void"]
+    );
+    // Straight across: 40 m over the void (x 180–220) → 4 cells.
+    let across = p
+        .evaluate_polyline(&[PlanPoint::new(200.0, 200.0, 150.0)])
+        .unwrap();
+    let v = across.breakdown.get("void").unwrap();
+    assert!(close(v.raw, 40.0) && close(v.amount, 4.0), "{v:?}");
+    assert!(!across.is_feasible());
+    // Around it to the north (y 330 m): no void, and the clearance is measured on real ground.
+    let around = p
+        .evaluate_polyline(&[PlanPoint::new(200.0, 330.0, 150.0)])
+        .unwrap();
+    assert_eq!(around.breakdown.get("void").unwrap().amount, 0.0);
+    assert_eq!(around.breakdown.get("clearance").unwrap().amount, 0.0);
+    // The paper model keeps refusing voids.
+    let paper = PathConfig {
+        cost_model: CostModel::Paper,
+        ..cfg
+    };
+    assert!(PathProblem::new(paper, dem).is_err());
 }

@@ -42,6 +42,16 @@ impl std::fmt::Debug for Context<'_> {
 /// main-loop iterations ([`Algorithm::iteration`]); batches told before
 /// [`Algorithm::is_initialized`] turns true belong to the initialisation
 /// (e.g. PVDE-MOJS's constraint-driven replacements).
+///
+/// Seeds ([`Problem::seeds`], issue 14): the executor overwrites the **last** `k ≤ ⌊fraction·N⌋`
+/// vectors of the first initial batch before evaluating it, so `tell` must take positions from
+/// the evaluated solutions, never from what it asked. Per algorithm: PVDE-MOJS, MOJS and JS —
+/// the seeds replace the last chaotic (logistic-map) members and the map's sequence is
+/// drawn in full, so the other members are unchanged; PVDE-MOJS's constraint-driven elimination
+/// judges seeds like any member; NSGA-II, NSGA-III, MOPSO (velocity 0, pbest = the seed),
+/// random search — the last uniform members; MOEA/D, MOEA/D-DRA, JS-MOEA/D — the seeds become the incumbents of
+/// the last subproblems (the population index is the subproblem index) and update the ideal
+/// point. Later batches are never touched.
 pub trait Algorithm: Send {
     /// Short identifier, e.g. `"pvde-mojs"`.
     fn name(&self) -> &str;

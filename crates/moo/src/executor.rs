@@ -65,6 +65,18 @@ pub struct RunResult {
     pub stopped_by: StopReason,
     /// False when a wall-time limit cut the run short.
     pub reproducible: bool,
+    /// How many of the problem's [`Problem::seeds`] entered the initial population.
+    pub seeded: usize,
+    /// Wall time of the [`Problem::seeds`] call (part of [`RunResult::elapsed`]).
+    pub seeding_elapsed: Duration,
+}
+
+/// Default share of the population N that problem seeds may take (10 %).
+pub const DEFAULT_SEED_FRACTION: f64 = 0.1;
+
+/// How many seeds enter a population of `n`: at most `⌊fraction · n⌋`, at most `offered`.
+pub fn seed_count(fraction: f64, n: usize, offered: usize) -> usize {
+    ((fraction * n as f64).floor() as usize).min(offered).min(n)
 }
 
 /// Runs an algorithm on a problem.
@@ -92,6 +104,7 @@ pub struct Executor<'a, A: Algorithm> {
     threads: Option<usize>,
     observers: Vec<&'a mut dyn Observer>,
     cancel: Option<crate::CancelToken>,
+    seed_fraction: f64,
 }
 
 impl<A: Algorithm> std::fmt::Debug for Executor<'_, A> {
@@ -117,6 +130,7 @@ impl<'a, A: Algorithm> Executor<'a, A> {
             threads: None,
             observers: Vec::new(),
             cancel: None,
+            seed_fraction: DEFAULT_SEED_FRACTION,
         }
     }
 
@@ -146,6 +160,17 @@ impl<'a, A: Algorithm> Executor<'a, A> {
         self
     }
 
+    /// The largest share of the population N that the problem's [`Problem::seeds`] may take
+    /// (default [`DEFAULT_SEED_FRACTION`]; 0 turns seeding off). Seeds overwrite the **last**
+    /// `k = ⌊fraction · N⌋` (at most as many as offered) decision vectors of the algorithm's first
+    /// initial batch, clamped into the bounds, before that batch is evaluated; the rest of the
+    /// batch is the algorithm's own initialisation, drawn exactly as without seeds. A fraction
+    /// outside `[0, 1]` is rejected by [`Executor::run`].
+    pub fn seed_fraction(mut self, fraction: f64) -> Self {
+        self.seed_fraction = fraction;
+        self
+    }
+
     /// Adds an observer.
     pub fn observe(mut self, observer: &'a mut dyn Observer) -> Self {
         self.observers.push(observer);
@@ -154,6 +179,14 @@ impl<'a, A: Algorithm> Executor<'a, A> {
 
     /// Runs to termination and returns the result.
     pub fn run(self) -> Result<RunResult, MooError> {
+        if !(0.0..=1.0).contains(&self.seed_fraction) {
+            return Err(MooError::InvalidParameter {
+                algorithm: "executor".into(),
+                name: "seed_fraction".into(),
+                value: self.seed_fraction.to_string(),
+                expected: "a share of the population in [0, 1]".into(),
+            });
+        }
         let pool = match self.threads {
             Some(0) => {
                 return Err(MooError::InvalidParameter {
@@ -200,6 +233,14 @@ impl<'a, A: Algorithm> Executor<'a, A> {
             max_iterations,
         };
         let start = Instant::now();
+        let mut seeds = if self.seed_fraction > 0.0 {
+            checked_seeds(problem)?
+        } else {
+            Vec::new()
+        };
+        let seeding_elapsed = start.elapsed();
+        seeds.truncate(seed_count(self.seed_fraction, n, seeds.len()));
+        let mut seeded = 0usize;
         let mut evaluations = 0usize;
         let mut history = Vec::new();
         // Initialisation: one or more batches (PVDE-MOJS replaces eliminated
@@ -217,6 +258,21 @@ impl<'a, A: Algorithm> Executor<'a, A> {
                 break;
             }
             let mut batch = self.algorithm.ask(&ctx);
+            if !seeds.is_empty() {
+                // The first initial batch only: the seeds replace its last members.
+                let k = seeds.len().min(batch.len());
+                let from = batch.len() - k;
+                for (slot, seed) in batch[from..].iter_mut().zip(seeds.drain(..)) {
+                    *slot = seed;
+                }
+                seeds.clear();
+                // Under a budget smaller than the batch, only the seeds in the kept prefix count.
+                let kept = self
+                    .termination
+                    .remaining_evaluations(evaluations)
+                    .map_or(batch.len(), |left| left.min(batch.len()));
+                seeded = kept.saturating_sub(from);
+            }
             if let Some(left) = self.termination.remaining_evaluations(evaluations) {
                 batch.truncate(left);
             }
@@ -317,6 +373,8 @@ impl<'a, A: Algorithm> Executor<'a, A> {
             elapsed: start.elapsed(),
             stopped_by,
             reproducible: !matches!(stopped_by, StopReason::WallTime | StopReason::Cancelled),
+            seeded,
+            seeding_elapsed,
         };
         for o in self.observers.iter_mut() {
             o.on_finish(&result);
@@ -351,6 +409,8 @@ impl<'a, A: Algorithm> Executor<'a, A> {
             elapsed: start.elapsed(),
             stopped_by: StopReason::Cancelled,
             reproducible: false,
+            seeded: 0,
+            seeding_elapsed: Duration::ZERO,
         }
     }
 
@@ -431,6 +491,34 @@ pub fn ideal_point(set: &[Solution], n_obj: usize) -> Vec<f64> {
         }
     }
     ideal
+}
+
+/// The problem's seeds, checked (one value per variable, finite) and clamped into its bounds.
+fn checked_seeds(problem: &dyn Problem) -> Result<Vec<Vec<f64>>, MooError> {
+    let bounds = problem.bounds();
+    let mut seeds = problem.seeds();
+    for (i, x) in seeds.iter_mut().enumerate() {
+        if x.len() != bounds.len() {
+            return Err(MooError::InvalidParameter {
+                algorithm: "executor".into(),
+                name: format!("{}.seeds[{i}]", problem.name()),
+                value: format!("{} values", x.len()),
+                expected: format!("one value per variable ({})", bounds.len()),
+            });
+        }
+        for (d, v) in x.iter_mut().enumerate() {
+            if !v.is_finite() {
+                return Err(MooError::InvalidParameter {
+                    algorithm: "executor".into(),
+                    name: format!("{}.seeds[{i}][{d}]", problem.name()),
+                    value: v.to_string(),
+                    expected: "a finite value".into(),
+                });
+            }
+            *v = v.max(bounds.lower()[d]).min(bounds.upper()[d]);
+        }
+    }
+    Ok(seeds)
 }
 
 /// Evaluates a batch sequentially on the calling thread (same results as

@@ -172,6 +172,14 @@ pub trait Problem: Sync {
     fn n_constraints(&self) -> usize {
         self.constraint_names().len()
     }
+    /// Initial solutions the problem offers (e.g. a graph-search path over a map), best first;
+    /// default none. The [`Executor`](crate::executor::Executor) places at most a fraction of
+    /// them (default 10 % of N) in the first initial batch of every algorithm, clamped into
+    /// [`Problem::bounds`]; they are evaluated and counted like any other point. Called once per
+    /// run, on the calling thread; must be deterministic.
+    fn seeds(&self) -> Vec<Vec<f64>> {
+        Vec::new()
+    }
     /// `n` points of the true Pareto front, when known analytically.
     fn reference_front(&self, _n: usize) -> Option<Vec<Vec<f64>>> {
         None

@@ -156,6 +156,8 @@ pub struct UavPlan {
     pub evaluation: PathEvaluation,
     /// The chosen path as flown (start at t = 0, at airspeed): what later UAVs keep away from.
     pub path: TimedPath,
+    /// What seeding did for this UAV (`None` when the optimizer did not ask for seeds).
+    pub seeding: Option<crate::SeedReport>,
 }
 
 impl UavPlan {
@@ -250,12 +252,13 @@ where
     for (k, uav) in scenario.uavs.iter().enumerate() {
         let earlier: Vec<TimedPath> = plans.iter().map(|p| p.path.clone()).collect();
         let config = scenario.path_config(uav, earlier);
-        let problem =
-            PathProblem::new(config, scenario.dem.clone()).map_err(|e| ScenarioError::Model {
+        let problem = PathProblem::new(config, scenario.dem.clone())
+            .map_err(|e| ScenarioError::Model {
                 file: scenario.label.clone(),
                 uav: uav.id.clone(),
                 message: e.to_string(),
-            })?;
+            })?
+            .with_seeding(scenario.optimizer.seeding);
         let run_err = |source| FleetError::Run {
             uav: uav.id.clone(),
             source,
@@ -296,7 +299,12 @@ where
             })?;
         let evaluation = problem.evaluate_detailed(&chosen.x);
         let path = problem.timed_path(&uav.id, &chosen.x);
+        let seeding = problem.seed_report();
+        if let Some(w) = seeding.as_ref().and_then(|r| r.warning.as_ref()) {
+            eprintln!("warning: {w}");
+        }
         plans.push(UavPlan {
+            seeding,
             uav_id: uav.id.clone(),
             seed,
             run,

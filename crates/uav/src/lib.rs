@@ -9,6 +9,7 @@
 //! - [`objectives`]: F1–F5 and raw constraint amounts of the paper model (§3–§4, revision 1);
 //! - [`constraints`]: the named constraint groups and their breakdown (§4);
 //! - [`separation`]: exact closest approach of timed polylines (§6);
+//! - [`seeding`]: straight-line and Theta* graph-search seeds that avoid the threats (issue 14);
 //! - [`spso_parity`]: SPSO's `MyCost.m` reproduced bit for bit (§5);
 //! - [`problem`]: [`PathProblem`] (multi-objective) and [`ScalarPathProblem`] (scalar cost, §7)
 //!   implementing [`moo::Problem`], and [`PathEvaluation`] for reports.
@@ -38,6 +39,7 @@ pub mod objectives;
 pub mod problem;
 pub mod reachability;
 pub mod scenario;
+pub mod seeding;
 pub mod separation;
 pub mod spso_parity;
 pub mod threat;
@@ -55,4 +57,5 @@ pub use problem::{
     PathEvaluation, PathNode, PathProblem, ScalarPathProblem, SeparationReport,
     FIREPATH_OBJECTIVES, PARITY_OBJECTIVES,
 };
+pub use seeding::{SeedReport, SeedingMode};
 pub use spso_parity::SpsoTerms;

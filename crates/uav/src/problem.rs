@@ -14,6 +14,7 @@ use crate::constraints::{
 use crate::encoding::{AzimuthCentre, ClampBox, SphericalEncoding};
 use crate::flown_path::{FlownModel, FlownScratch};
 use crate::objectives::{ClearanceMethod, FirepathModel, FirepathScratch, SegmentData};
+use crate::seeding::{seeds_for, SeedReport, SeedingMode};
 use crate::separation::closest_approach;
 use crate::spso_parity::{ParityModel, ParityScratch, SpsoTerms};
 use crate::wind::WindMap;
@@ -149,6 +150,10 @@ pub struct PathProblem {
     wind: WindMap,
     /// Denominators of F̂1..F̂5 (spec §7).
     scales: [f64; 5],
+    /// Which seeds [`Problem::seeds`] offers (issue 14).
+    seeding: SeedingMode,
+    /// What the last [`Problem::seeds`] call did.
+    seed_report: Arc<Mutex<Option<SeedReport>>>,
 }
 
 impl PathProblem {
@@ -265,6 +270,8 @@ impl PathProblem {
             threats,
             wind,
             scales,
+            seeding: SeedingMode::None,
+            seed_report: Arc::new(Mutex::new(None)),
         })
     }
 
@@ -273,6 +280,23 @@ impl PathProblem {
     pub fn with_clearance_method(mut self, method: ClearanceMethod) -> Self {
         self.clearance = method;
         self
+    }
+
+    /// Chooses the seeds the problem offers the optimizer ([`crate::seeding`]; default
+    /// [`SeedingMode::None`], the unseeded run).
+    pub fn with_seeding(mut self, mode: SeedingMode) -> Self {
+        self.seeding = mode;
+        self
+    }
+
+    /// The seeding mode.
+    pub fn seeding(&self) -> SeedingMode {
+        self.seeding
+    }
+
+    /// What the last [`Problem::seeds`] call did (graph paths, seeds kept, time, warning).
+    pub fn seed_report(&self) -> Option<SeedReport> {
+        self.seed_report.lock().map(|r| r.clone()).unwrap_or(None)
     }
 
     /// The validated configuration.
@@ -665,6 +689,13 @@ impl Problem for PathProblem {
     fn constraint_names(&self) -> &[String] {
         &self.constraint_names
     }
+    fn seeds(&self) -> Vec<Vec<f64>> {
+        let (seeds, report) = seeds_for(self, self.seeding);
+        if let Ok(mut slot) = self.seed_report.lock() {
+            *slot = Some(report);
+        }
+        seeds
+    }
 }
 
 /// One point of an evaluated path.
@@ -770,6 +801,9 @@ impl Problem for ScalarPathProblem {
     }
     fn bounds(&self) -> &Bounds {
         &self.inner.bounds
+    }
+    fn seeds(&self) -> Vec<Vec<f64>> {
+        self.inner.seeds()
     }
     fn evaluate(&self, x: &[f64], out: &mut Evaluation) {
         let mut objectives = [0.0; 5];

@@ -156,7 +156,9 @@ fn fleet_plans_are_reproducible_and_thread_independent() {
     }
     assert_eq!(one.pairs, two.pairs);
     let other = plan(&s, 6, Some(1));
-    assert_ne!(one.uavs[0].chosen.x, other.uavs[0].chosen.x);
+    // With graph seeding (the default) the deterministic seed paths can dominate a short random
+    // search for both run seeds (same front); the populations drawn still differ.
+    assert_ne!(one.uavs[0].run.population, other.uavs[0].run.population);
 }
 
 #[test]

@@ -151,6 +151,8 @@ pub struct OptimizerSettings {
     pub budget: OptimizerBudget,
     /// Run seed.
     pub seed: u64,
+    /// Seeds offered to the optimizer (issue 14; default [`crate::SeedingMode::Graph`]).
+    pub seeding: crate::SeedingMode,
 }
 
 /// Where the terrain came from.

@@ -25,7 +25,7 @@
 //! | `[[uav]]` | `id` (unique), `start`/`goal` = `{ x, y, agl_m }`, `nodes` (12), `airspeed_mps` (vehicle's); priority = file order |
 //! | `[weights]` | `length` (0.25), `threat` (0.25), `altitude` (0.15), `smoothness` (0.15), `wind` (0.20) |
 //! | `[smoothness]` | `turn` a1 (1), `climb` a2 (1) |
-//! | `[optimizer]` | `algorithm` (`pvde-mojs`) (`mojs`, `mojs-tuned`, `mopso`, `nsga2`, `js`), `population` (100), `iterations` (50) or `evaluations`, `seed` (1) |
+//! | `[optimizer]` | `algorithm` (`pvde-mojs`) (`mojs`, `mojs-tuned`, `mopso`, `nsga2`, `js`), `population` (100), `iterations` (50) or `evaluations`, `seed` (1), `seeding` (`graph`; `line`, `none`) |
 
 use serde::{Deserialize, Serialize};
 pub use terrain::synthetic::SyntheticParams;
@@ -248,4 +248,6 @@ pub struct OptimizerSpec {
     pub evaluations: Option<usize>,
     /// Run seed (1).
     pub seed: Option<u64>,
+    /// Initial seeds offered to the optimizer: `none`, `line` or `graph` (default `graph`).
+    pub seeding: Option<String>,
 }

@@ -672,11 +672,22 @@ impl Validator<'_> {
             (None, Some(e)) => OptimizerBudget::Evaluations(e),
             (None, None) => OptimizerBudget::Iterations(50),
         };
+        let seeding = match o.seeding.as_deref() {
+            None => crate::SeedingMode::Graph,
+            Some(name) => crate::SeedingMode::parse(name).ok_or_else(|| {
+                self.err(
+                    "optimizer.seeding",
+                    format!("\"{}\"", name.chars().take(80).collect::<String>()),
+                    format!("one of {}", crate::SeedingMode::NAMES.join(", ")),
+                )
+            })?,
+        };
         Ok(OptimizerSettings {
             algorithm,
             population,
             budget,
             seed: o.seed.unwrap_or(1),
+            seeding,
         })
     }
 

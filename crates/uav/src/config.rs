@@ -323,6 +323,9 @@ pub struct PathConfig {
     /// Chosen paths of UAVs planned earlier (priority order); the `separation` constraint group
     /// exists only when this is non-empty.
     pub earlier_paths: Vec<TimedPath>,
+    /// Half-width of the azimuth cone `φ ∈ [φ0 − w, φ0 + w]`, degrees (spec §2: 45; scenario
+    /// `[encoding] azimuth_half_width_deg`, in `(0, 90]`).
+    pub azimuth_half_width_deg: f64,
 }
 
 impl PathConfig {
@@ -341,9 +344,15 @@ impl PathConfig {
             weights: ObjectiveWeights::default(),
             separation_m: 30.0,
             earlier_paths: Vec::new(),
+            azimuth_half_width_deg: DEFAULT_AZIMUTH_HALF_WIDTH_DEG,
         }
     }
 }
+
+/// The paper's azimuth cone half-width `φ0 ± 45°` (spec §2).
+pub const DEFAULT_AZIMUTH_HALF_WIDTH_DEG: f64 = 45.0;
+/// The widest azimuth cone half-width a scenario may ask for.
+pub const MAX_AZIMUTH_HALF_WIDTH_DEG: f64 = 90.0;
 
 /// `Err` naming `field` unless `v` is finite.
 fn finite(field: &str, v: f64) -> Result<f64, crate::ModelError> {
@@ -388,6 +397,14 @@ impl PathConfig {
     pub fn validate(&self, dem: &Dem) -> Result<(), crate::ModelError> {
         use crate::ModelError as E;
         let parity = self.cost_model == CostModel::SpsoParity;
+        let w = self.azimuth_half_width_deg;
+        if !(w > 0.0 && w <= MAX_AZIMUTH_HALF_WIDTH_DEG) {
+            return Err(E::field(
+                "encoding.azimuth_half_width_deg",
+                w,
+                format!("a half-width in (0, {MAX_AZIMUTH_HALF_WIDTH_DEG}] degrees"),
+            ));
+        }
         // Horizontal box of the problem frame: pixel centres.
         let (x_lo, x_hi, y_lo, y_hi, unit) = if parity {
             (1.0, dem.cols() as f64, 1.0, dem.rows() as f64, "cells")

@@ -48,6 +48,7 @@ pub struct SphericalEncoding {
     phi0_rad: f64,
     clamp: ClampBox,
     band: AltitudeBand,
+    half_width_rad: f64,
 }
 
 impl SphericalEncoding {
@@ -78,7 +79,20 @@ impl SphericalEncoding {
             phi0_rad,
             clamp,
             band,
+            half_width_rad: FRAC_PI_4,
         }
+    }
+
+    /// The same encoding with the azimuth cone `φ0 ± half_width_rad` instead of the paper's
+    /// `± π/4` (scenario `[encoding] azimuth_half_width_deg`; callers validate the range).
+    pub fn with_azimuth_half_width(mut self, half_width_rad: f64) -> Self {
+        self.half_width_rad = half_width_rad;
+        self
+    }
+
+    /// Half-width of the azimuth cone, radians.
+    pub fn azimuth_half_width_rad(&self) -> f64 {
+        self.half_width_rad
     }
 
     /// Number of free nodes n.
@@ -116,8 +130,8 @@ impl SphericalEncoding {
         let mut lo = Vec::with_capacity(3 * self.n_nodes);
         let mut hi = Vec::with_capacity(3 * self.n_nodes);
         for _ in 0..self.n_nodes {
-            lo.extend([0.0, -FRAC_PI_4, self.phi0_rad - FRAC_PI_4]);
-            hi.extend([self.rho_max, FRAC_PI_4, self.phi0_rad + FRAC_PI_4]);
+            lo.extend([0.0, -FRAC_PI_4, self.phi0_rad - self.half_width_rad]);
+            hi.extend([self.rho_max, FRAC_PI_4, self.phi0_rad + self.half_width_rad]);
         }
         Bounds::new(lo, hi).map_err(|e| ModelError::field("bounds", e, "a valid decision box"))
     }

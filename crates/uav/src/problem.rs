@@ -215,7 +215,8 @@ impl PathProblem {
             clamp,
             config.band,
             centre,
-        );
+        )
+        .with_azimuth_half_width(config.azimuth_half_width_deg.to_radians());
         let bounds = encoding.bounds()?;
         let with_sep = !config.earlier_paths.is_empty();
         let constraint_names = if parity {

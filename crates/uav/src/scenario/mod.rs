@@ -213,6 +213,8 @@ pub struct Scenario {
     pub weights: ObjectiveWeights,
     /// Optimizer settings.
     pub optimizer: OptimizerSettings,
+    /// Azimuth cone half-width of the encoding, degrees (`[encoding]`, default 45).
+    pub azimuth_half_width_deg: f64,
     /// The file as parsed.
     pub file: ScenarioFile,
     /// Physically implausible but legal settings, one sentence each naming the file and the
@@ -384,6 +386,7 @@ impl Scenario {
                 self.separation_m
             },
             earlier_paths,
+            azimuth_half_width_deg: self.azimuth_half_width_deg,
         }
     }
 }

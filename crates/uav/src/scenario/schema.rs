@@ -26,6 +26,7 @@
 //! | `[weights]` | `length` (0.25), `threat` (0.25), `altitude` (0.15), `smoothness` (0.15), `wind` (0.20) |
 //! | `[smoothness]` | `turn` a1 (1), `climb` a2 (1) |
 //! | `[optimizer]` | `algorithm` (`pvde-mojs`) (`mojs`, `mojs-tuned`, `mopso`, `nsga2`, `js`), `population` (100), `iterations` (50) or `evaluations`, `seed` (1), `seeding` (`graph`; `line`, `none`) |
+//! | `[encoding]` | `azimuth_half_width_deg` (45, at most 90) |
 
 use serde::{Deserialize, Serialize};
 pub use terrain::synthetic::SyntheticParams;
@@ -69,6 +70,9 @@ pub struct ScenarioFile {
     /// Optimizer settings.
     #[serde(default)]
     pub optimizer: OptimizerSpec,
+    /// `[encoding]`: the decision-vector encoding's options.
+    #[serde(default)]
+    pub encoding: EncodingSpec,
 }
 
 /// `cost_model = "firepath" | "paper" | "spso-parity"`.
@@ -232,6 +236,15 @@ pub struct SmoothnessSpec {
     pub turn: Option<f64>,
     /// a2, weight of the climb-angle changes (1).
     pub climb: Option<f64>,
+}
+
+/// `[encoding]`: options of the spherical encoding (spec §2).
+#[derive(Debug, Clone, PartialEq, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct EncodingSpec {
+    /// Half-width of the azimuth cone around the goal bearing, degrees (45, the paper's; at
+    /// most 90).
+    pub azimuth_half_width_deg: Option<f64>,
 }
 
 /// `[optimizer]`: how the fleet is planned.

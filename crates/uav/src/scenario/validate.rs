@@ -196,6 +196,17 @@ pub(crate) fn from_text(
     let vehicle = v.vehicle(&file)?;
     let weights = v.weights(&file)?;
     let optimizer = v.optimizer(&file)?;
+    let azimuth_half_width_deg = match file.encoding.azimuth_half_width_deg {
+        None => crate::config::DEFAULT_AZIMUTH_HALF_WIDTH_DEG,
+        Some(w) if w > 0.0 && w <= crate::config::MAX_AZIMUTH_HALF_WIDTH_DEG => w,
+        Some(w) => {
+            return Err(v.err(
+                "encoding.azimuth_half_width_deg",
+                w,
+                "a half-width in (0, 90] degrees (45 is the paper's cone)",
+            ))
+        }
+    };
     v.uav_ids(&file.uavs)?;
     let (dem, terrain_source, nodata) = v.terrain(&file, base_dir, options)?;
     let cell = dem.cell_width_m();
@@ -247,6 +258,7 @@ pub(crate) fn from_text(
         uavs,
         weights,
         optimizer,
+        azimuth_half_width_deg,
         file,
         warnings: Vec::new(),
     };

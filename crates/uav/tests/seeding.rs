@@ -128,3 +128,28 @@ fn an_unknown_seeding_mode_is_a_typed_error() {
         "{err}"
     );
 }
+
+#[test]
+fn refinement_never_worsens_stays_inside_the_bounds_and_counts_its_budget() {
+    let s = Scenario::bundled_with("default", &LoadOptions::default()).unwrap();
+    let p = problem_for(&s, &s.uavs[0]).unwrap();
+    let (seeds, _) = seeds_for(&p, SeedingMode::Graph);
+    for x0 in [&seeds[0], seeds.last().unwrap()] {
+        let r = uav::refine::refine(&p, x0, 300, 0.05);
+        assert!(r.evaluations <= 300 && r.evaluations > 1);
+        assert!(p.bounds().contains(&r.x));
+        assert!(r.after.0 < r.before.0 || (r.after.0 == r.before.0 && r.after.1 <= r.before.1));
+        // The key reported is the key of the vector returned.
+        let e = p.evaluate_detailed(&r.x);
+        assert!((e.violation - r.after.0).abs() < 1e-9);
+        // Deterministic.
+        assert_eq!(r, uav::refine::refine(&p, x0, 300, 0.05));
+    }
+    // The graph seed is feasible; refinement lowers its scalar cost.
+    let r = uav::refine::refine(&p, &seeds[0], 300, 0.05);
+    assert_eq!(r.after.0, 0.0);
+    assert!(r.after.1 < r.before.1, "{r:?}");
+    // A budget of one evaluation only scores the start.
+    let one = uav::refine::refine(&p, &seeds[0], 1, 0.05);
+    assert_eq!((one.evaluations, one.x.clone()), (1, seeds[0].clone()));
+}

@@ -4,22 +4,27 @@
 //! - **line**: the straight start → goal line with `n` evenly spaced free nodes;
 //! - **graph**: Theta* (Nash, Daniel, Koenig & Felner 2007, "Theta*: Any-angle path planning on
 //!   grids", AAAI; Algorithm 2, "Basic Theta*") on a coarse grid of the map (at most 512 × 512
-//!   cells, never finer than the DEM), threats inflated by `R + D + S` plus half a grid cell
-//!   (spec `uav-model.md` §3a F2: such a path has F2 = 0 and a zero threat amount); when no corridor
-//!   clears `R + D + S`, the search is repeated with `R + D` plus the margin (the collision limit).
+//!   cells, never finer than the DEM, nor than a third of the smallest threat radius needs),
+//!   threats inflated by `R + D + S` plus a quarter of the mean threat radius (room to round the
+//!   corners) plus half a grid cell (spec `uav-model.md` §3a F2: such a path has F2 = 0 and a zero
+//!   threat amount); when no corridor clears that, the search is repeated with `R + D + S`, then
+//!   `R + D` (the collision limit), plus the half cell.
 //!   Line of sight is tested exactly against the inflated discs (point–segment distance), the
 //!   cost is the planar length. A start or goal inside an inflated disc is joined from the nearest
 //!   free cell. **Diverse alternatives**: each next path is searched with the corridor of every
 //!   earlier path blocked (discs of the corridor width along it, away from start and goal), so the
 //!   seeds go around threat clusters on different sides.
 //!
+//! The corners of each path are rounded by circular arcs that stay inside the extra inflation
+//! (an any-angle path turns sharply at a few corners; the turn limit is per node).
 //! Each polyline is resampled by arc length to the UAV's `n` free nodes at mid-band height
 //! (`(h_min + h_max)/2`, F3's optimum), raised where the ground between nodes would bring a
 //! segment closer than `min_clearance_m` (+ 2 m) to the ground (within the band), encoded with
 //! [`SphericalEncoding::encode`](crate::SphericalEncoding::encode) (spec §2). A vector outside the
 //! problem's bounds (a heading outside the azimuth cone, a step longer than `ρ_max`) is rebuilt
 //! node by node: each step aims from the *decoded* previous node at the target node and is
-//! clamped into the box. A graph seed is kept only if its decoded path has a zero threat amount.
+//! clamped into the box. A graph seed is kept only if its decoded path has a zero threat amount;
+//! kept seeds are ordered by violation, then length.
 
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
@@ -87,7 +92,7 @@ pub struct SeedReport {
 /// Largest grid side of the graph search.
 pub const MAX_GRID_CELLS: usize = 512;
 /// Most graph paths (the best one and its alternatives).
-pub const MAX_GRAPH_PATHS: usize = 5;
+pub const MAX_GRAPH_PATHS: usize = 4;
 
 type Xy = (f64, f64);
 
@@ -141,13 +146,82 @@ impl Grid {
 }
 
 fn clear(discs: &[Disc], a: Xy, b: Xy) -> bool {
-    discs
-        .iter()
-        .all(|d| seg_point_dist(a, b, (d.x, d.y)) >= d.r)
+    let (x_lo, x_hi) = (a.0.min(b.0), a.0.max(b.0));
+    let (y_lo, y_hi) = (a.1.min(b.1), a.1.max(b.1));
+    discs.iter().all(|d| {
+        // A disc whose box misses the segment's box cannot touch the segment.
+        d.x + d.r <= x_lo
+            || d.x - d.r >= x_hi
+            || d.y + d.r <= y_lo
+            || d.y - d.r >= y_hi
+            || seg_point_dist(a, b, (d.x, d.y)) >= d.r
+    })
 }
 
 fn inside_any(discs: &[Disc], p: Xy) -> bool {
     discs.iter().any(|d| dist(p, (d.x, d.y)) < d.r)
+}
+
+/// The discs bucketed on a coarse uniform grid over their bounding boxes, so a line-of-sight test
+/// looks only at the discs near the segment (a disc may sit in several buckets: testing it twice is
+/// harmless).
+struct DiscIndex<'a> {
+    discs: &'a [Disc],
+    x0: f64,
+    y0: f64,
+    bw: f64,
+    bh: f64,
+    nbx: usize,
+    nby: usize,
+    buckets: Vec<Vec<u32>>,
+}
+
+impl<'a> DiscIndex<'a> {
+    fn new(discs: &'a [Disc], grid: &Grid) -> Self {
+        let (nbx, nby) = (32.min(grid.nx).max(1), 32.min(grid.ny).max(1));
+        let bw = grid.hx * grid.nx as f64 / nbx as f64;
+        let bh = grid.hy * grid.ny as f64 / nby as f64;
+        let mut index = Self {
+            discs,
+            x0: grid.x0,
+            y0: grid.y0,
+            bw,
+            bh,
+            nbx,
+            nby,
+            buckets: vec![Vec::new(); nbx * nby],
+        };
+        for (k, d) in discs.iter().enumerate() {
+            let (c0, c1, r0, r1) = index.range(d.x - d.r, d.x + d.r, d.y - d.r, d.y + d.r);
+            for r in r0..=r1 {
+                for c in c0..=c1 {
+                    index.buckets[r * nbx + c].push(k as u32);
+                }
+            }
+        }
+        index
+    }
+
+    fn range(&self, x_lo: f64, x_hi: f64, y_lo: f64, y_hi: f64) -> (usize, usize, usize, usize) {
+        let col = |x: f64| (((x - self.x0) / self.bw).floor().max(0.0) as usize).min(self.nbx - 1);
+        let row = |y: f64| (((y - self.y0) / self.bh).floor().max(0.0) as usize).min(self.nby - 1);
+        (col(x_lo), col(x_hi), row(y_lo), row(y_hi))
+    }
+
+    fn clear(&self, a: Xy, b: Xy) -> bool {
+        let (c0, c1, r0, r1) = self.range(a.0.min(b.0), a.0.max(b.0), a.1.min(b.1), a.1.max(b.1));
+        for r in r0..=r1 {
+            for c in c0..=c1 {
+                for &k in &self.buckets[r * self.nbx + c] {
+                    let d = &self.discs[k as usize];
+                    if !clear(std::slice::from_ref(d), a, b) {
+                        return false;
+                    }
+                }
+            }
+        }
+        true
+    }
 }
 
 /// Basic Theta* from `start` to `goal` avoiding `discs`; `None` when no corridor exists.
@@ -155,8 +229,12 @@ fn inside_any(discs: &[Disc], p: Xy) -> bool {
 /// cell centre (the polyline then begins/ends with the true point).
 fn theta_star(grid: &Grid, discs: &[Disc], start: Xy, goal: Xy) -> Option<Vec<Xy>> {
     let cells = grid.nx * grid.ny;
+    let index = DiscIndex::new(discs, grid);
     let free: Vec<bool> = (0..cells)
-        .map(|i| !inside_any(discs, grid.centre(i)))
+        .map(|i| {
+            let p = grid.centre(i);
+            index.clear(p, p)
+        })
         .collect();
     let nearest_free = |p: Xy| -> Option<usize> {
         let c = grid.cell_of(p);
@@ -231,9 +309,9 @@ fn theta_star(grid: &Grid, discs: &[Disc], start: Xy, goal: Xy) -> Option<Vec<Xy
             }
             let pv = pos(v);
             let p = parent[u];
-            let (via, cost) = if clear(discs, pos(p), pv) {
+            let (via, cost) = if index.clear(pos(p), pv) {
                 (p, gcost[p] + dist(pos(p), pv))
-            } else if clear(discs, pos(u), pv) {
+            } else if index.clear(pos(u), pv) {
                 (u, gcost[u] + dist(pos(u), pv))
             } else {
                 continue;
@@ -387,11 +465,6 @@ fn padded(x: &[f64], n: usize) -> Vec<f64> {
     v
 }
 
-fn threat_free(problem: &PathProblem, x: &[f64]) -> bool {
-    let e = problem.evaluate_detailed(x);
-    e.breakdown.get("threat").is_none_or(|g| g.amount == 0.0)
-}
-
 /// Graph-search polylines (problem frame), best first, up to `k`; `Err` says why none exists.
 pub fn graph_paths(problem: &PathProblem, k: usize) -> Result<Vec<Vec<Xy>>, String> {
     let cfg = problem.config();
@@ -403,8 +476,20 @@ pub fn graph_paths(problem: &PathProblem, k: usize) -> Result<Vec<Vec<Xy>>, Stri
     } else {
         (dem.cell_width_m(), dem.cell_height_m())
     };
-    let nx = ((w / cell_w).ceil() as usize).clamp(2, MAX_GRID_CELLS);
-    let ny = ((h / cell_h).ceil() as usize).clamp(2, MAX_GRID_CELLS);
+    // Cell size: never finer than the DEM nor than 512 cells a side, and no finer than a third
+    // of the smallest threat radius needs (at least 48 cells a side): the corridors between
+    // threats are what the grid must resolve, and a coarse grid keeps seeding cheap.
+    let r_min = cfg
+        .threats
+        .iter()
+        .map(|t| t.radius_m + cfg.uav.diameter_m)
+        .fold(f64::INFINITY, f64::min);
+    let coarse = (r_min / 3.0).min(w.max(h) / 48.0);
+    let cell = cell_w
+        .max(cell_h)
+        .max(if coarse.is_finite() { coarse } else { 0.0 });
+    let nx = ((w / cell).ceil() as usize).clamp(2, MAX_GRID_CELLS);
+    let ny = ((h / cell).ceil() as usize).clamp(2, MAX_GRID_CELLS);
     let grid = Grid {
         nx,
         ny,
@@ -418,7 +503,14 @@ pub fn graph_paths(problem: &PathProblem, k: usize) -> Result<Vec<Vec<Xy>>, Stri
     let d = cfg.uav.diameter_m;
     let s = cfg.uav.safety_distance_m;
     let mut last_err = String::new();
-    for extra in [d + s, d] {
+    let r_mean = if cfg.threats.is_empty() {
+        0.0
+    } else {
+        cfg.threats.iter().map(|t| t.radius_m).sum::<f64>() / cfg.threats.len() as f64
+    };
+    // Room for rounding the corners (see `fillet`): a quarter of the mean radius beyond R + D + S.
+    let room = 0.25 * r_mean;
+    for extra in [d + s + room, d + s, d] {
         let discs: Vec<Disc> = cfg
             .threats
             .iter()
@@ -454,9 +546,60 @@ pub fn graph_paths(problem: &PathProblem, k: usize) -> Result<Vec<Vec<Xy>>, Stri
                 None => break,
             }
         }
-        return Ok(paths);
+        // Round the corners within the slack beyond R + D + S, so the resampled nodes turn by
+        // less than the turn limit (the corners of an any-angle path are sharp).
+        let slack = (extra - d - s).max(0.0) + margin;
+        return Ok(paths.into_iter().map(|p| fillet(&p, slack)).collect());
     }
     Err(last_err)
+}
+
+/// `poly` with every interior corner replaced by a circular arc tangent to both segments that
+/// leaves the corner by at most `max_deviation` (the arc's middle is `r (1/cos(θ/2) − 1)` from the
+/// corner for a turn θ) and uses at most half of each adjacent segment; arcs sampled every ≤ 5°.
+fn fillet(poly: &[Xy], max_deviation: f64) -> Vec<Xy> {
+    if poly.len() < 3 || max_deviation <= 0.0 {
+        return poly.to_vec();
+    }
+    let mut out = vec![poly[0]];
+    for i in 1..poly.len() - 1 {
+        let (a, p, b) = (poly[i - 1], poly[i], poly[i + 1]);
+        let (l_in, l_out) = (dist(a, p), dist(p, b));
+        if l_in == 0.0 || l_out == 0.0 {
+            out.push(p);
+            continue;
+        }
+        let u = ((p.0 - a.0) / l_in, (p.1 - a.1) / l_in);
+        let v = ((b.0 - p.0) / l_out, (b.1 - p.1) / l_out);
+        let cross = u.0 * v.1 - u.1 * v.0;
+        let theta = cross.atan2(u.0 * v.0 + u.1 * v.1);
+        let turn = theta.abs();
+        if !(1e-3..=3.0).contains(&turn) {
+            out.push(p);
+            continue;
+        }
+        let half = 0.5 * turn;
+        let mut r = max_deviation / (1.0 / half.cos() - 1.0);
+        let mut t = r * half.tan();
+        let t_max = 0.5 * l_in.min(l_out);
+        if t > t_max {
+            t = t_max;
+            r = t / half.tan();
+        }
+        let start = (p.0 - t * u.0, p.1 - t * u.1);
+        // Centre on the inside of the turn.
+        let side = theta.signum();
+        let n = (-u.1 * side, u.0 * side);
+        let c = (start.0 + r * n.0, start.1 + r * n.1);
+        let a0 = (start.1 - c.1).atan2(start.0 - c.0);
+        let k = ((turn / 5f64.to_radians()).ceil() as usize).max(2);
+        for j in 0..=k {
+            let ang = a0 + side * turn * j as f64 / k as f64;
+            out.push((c.0 + r * ang.cos(), c.1 + r * ang.sin()));
+        }
+    }
+    out.push(poly[poly.len() - 1]);
+    out
 }
 
 fn polyline_len(p: &[Xy]) -> f64 {
@@ -485,14 +628,19 @@ pub fn seeds_for(problem: &PathProblem, mode: SeedingMode) -> (Vec<Vec<f64>>, Se
             match graph_paths(problem, MAX_GRAPH_PATHS) {
                 Ok(paths) => {
                     report.graph_paths = paths.len();
+                    let mut scored = Vec::new();
                     for p in &paths {
                         if let Some(x) = encode_inside(problem, &nodes_over(problem, p)) {
                             report.built += 1;
-                            if threat_free(problem, &x) {
-                                seeds.push(x);
+                            let e = problem.evaluate_detailed(&x);
+                            if e.breakdown.get("threat").is_none_or(|g| g.amount == 0.0) {
+                                scored.push((e.violation, e.objectives[0], x));
                             }
                         }
                     }
+                    // Best first: least violation, then shortest (stable: search order on ties).
+                    scored.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+                    seeds.extend(scored.into_iter().map(|(_, _, x)| x));
                     if seeds.is_empty() {
                         report.warning = Some(format!(
                             "{}: none of {} graph paths stays free of threats inside the \

@@ -20,7 +20,7 @@ fn check_graph_seeds(s: &Scenario) {
     );
     for u in &s.uavs {
         let p = problem_for(s, u).unwrap();
-        let paths = graph_paths(&p, 5).unwrap();
+        let paths = graph_paths(&p, 4).unwrap();
         assert!(paths.len() >= 2, "{}: diverse alternatives", u.id);
         let (seeds, report) = seeds_for(&p, SeedingMode::Graph);
         assert!(report.warning.is_none(), "{:?}", report.warning);

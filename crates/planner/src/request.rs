@@ -47,6 +47,9 @@ pub struct PlanRequest {
     pub band: Option<usize>,
     /// Stops the runs at the next safe point when set (SIGINT/SIGTERM in the CLI).
     pub cancel: Option<moo::CancelToken>,
+    /// Initial solutions from the map (`--seeding`; `None`: the scenario's `[optimizer]
+    /// seeding`, default `graph`).
+    pub seeding: Option<uav::SeedingMode>,
 }
 
 impl PlanRequest {
@@ -69,6 +72,7 @@ impl PlanRequest {
             nodata: None,
             band: None,
             cancel: None,
+            seeding: None,
         }
     }
 
@@ -104,6 +108,7 @@ impl PlanRequest {
             dem: self.dem.clone(),
             nodata: self.nodata,
             band: self.band,
+            seeding: self.seeding.map(|m| m.name().to_string()),
             algorithm: self
                 .algorithm
                 .clone()
@@ -146,6 +151,9 @@ pub struct PlanSettings {
     /// `--band`, if given.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub band: Option<usize>,
+    /// `--seeding`, if given (`none`, `line` or `graph`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seeding: Option<String>,
     /// Optimizer name.
     pub algorithm: String,
     /// Run seed.
@@ -186,6 +194,9 @@ impl PlanSettings {
         }
         if let Some(b) = self.band {
             s += &format!(" --band {b}");
+        }
+        if let Some(m) = &self.seeding {
+            s += &format!(" --seeding {m}");
         }
         s += &format!(" --algorithm {} --seed {}", self.algorithm, self.seed);
         if let Some(t) = self.threads {
@@ -274,6 +285,9 @@ impl ResolvedPlan {
             limit("--threads", t, "threads", request.max_threads)?;
         }
         let o = &mut scenario.optimizer;
+        if let Some(m) = request.seeding {
+            o.seeding = m;
+        }
         o.algorithm = s.algorithm.clone();
         o.population = s.population;
         o.seed = s.seed;

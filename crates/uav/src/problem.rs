@@ -14,6 +14,7 @@ use crate::constraints::{
 use crate::encoding::{AzimuthCentre, ClampBox, SphericalEncoding};
 use crate::flown_path::{FlownModel, FlownScratch};
 use crate::objectives::{ClearanceMethod, FirepathModel, FirepathScratch, SegmentData};
+use crate::seeding::{seeds_for, SeedReport, SeedingMode};
 use crate::separation::closest_approach;
 use crate::spso_parity::{ParityModel, ParityScratch, SpsoTerms};
 use crate::wind::WindMap;
@@ -151,6 +152,10 @@ pub struct PathProblem {
     scales: [f64; 5],
     /// Revision 2 over a DEM with no-fly voids: the `void` group exists.
     has_voids: bool,
+    /// Which seeds [`Problem::seeds`] offers (issue 14).
+    seeding: SeedingMode,
+    /// What the last [`Problem::seeds`] call did.
+    seed_report: Arc<Mutex<Option<SeedReport>>>,
 }
 
 impl PathProblem {
@@ -212,7 +217,8 @@ impl PathProblem {
             clamp,
             config.band,
             centre,
-        );
+        )
+        .with_azimuth_half_width(config.azimuth_half_width_deg.to_radians());
         let bounds = encoding.bounds()?;
         let with_sep = !config.earlier_paths.is_empty();
         let constraint_names = if parity {
@@ -273,6 +279,8 @@ impl PathProblem {
             wind,
             scales,
             has_voids: config_has_voids,
+            seeding: SeedingMode::None,
+            seed_report: Arc::new(Mutex::new(None)),
         })
     }
 
@@ -281,6 +289,23 @@ impl PathProblem {
     pub fn with_clearance_method(mut self, method: ClearanceMethod) -> Self {
         self.clearance = method;
         self
+    }
+
+    /// Chooses the seeds the problem offers the optimizer ([`crate::seeding`]; default
+    /// [`SeedingMode::None`], the unseeded run).
+    pub fn with_seeding(mut self, mode: SeedingMode) -> Self {
+        self.seeding = mode;
+        self
+    }
+
+    /// The seeding mode.
+    pub fn seeding(&self) -> SeedingMode {
+        self.seeding
+    }
+
+    /// What the last [`Problem::seeds`] call did (graph paths, seeds kept, time, warning).
+    pub fn seed_report(&self) -> Option<SeedReport> {
+        self.seed_report.lock().map(|r| r.clone()).unwrap_or(None)
     }
 
     /// The validated configuration.
@@ -677,6 +702,13 @@ impl Problem for PathProblem {
     fn constraint_names(&self) -> &[String] {
         &self.constraint_names
     }
+    fn seeds(&self) -> Vec<Vec<f64>> {
+        let (seeds, report) = seeds_for(self, self.seeding);
+        if let Ok(mut slot) = self.seed_report.lock() {
+            *slot = Some(report);
+        }
+        seeds
+    }
 }
 
 /// One point of an evaluated path.
@@ -786,6 +818,9 @@ impl Problem for ScalarPathProblem {
     }
     fn bounds(&self) -> &Bounds {
         &self.inner.bounds
+    }
+    fn seeds(&self) -> Vec<Vec<f64>> {
+        self.inner.seeds()
     }
     fn evaluate(&self, x: &[f64], out: &mut Evaluation) {
         let mut objectives = [0.0; 5];

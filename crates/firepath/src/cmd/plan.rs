@@ -138,6 +138,11 @@ pub struct Args {
     /// Which band of a multi-band DEM file (1-based; default 1).
     #[arg(long, value_name = "N")]
     pub band: Option<usize>,
+    /// Initial solutions from the map: `graph` (Theta* paths around the threats and the
+    /// straight line), `line` (the straight line) or `none` (unseeded: the paper-faithful run).
+    /// Default: the scenario's `[optimizer] seeding`, else `graph`.
+    #[arg(long, value_name = "MODE", value_parser = parse_seeding)]
+    pub seeding: Option<uav::SeedingMode>,
     /// Output folder (default: firepath-out/<scenario>-<UTC timestamp>). Must not exist or be
     /// empty.
     #[arg(long, value_name = "DIR")]
@@ -166,6 +171,7 @@ fn request_of(args: &Args, scenario_name: &str, limits: &Limits) -> PlanRequest 
         nodata: args.nodata,
         band: args.band,
         cancel: Some(crate::signals::cancel_token()),
+        seeding: args.seeding,
         algorithm: args.algorithm.clone(),
         seed: args.seed,
         threads: args.threads,
@@ -210,4 +216,16 @@ pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
 /// `--nodata RULE` (clap value parser): the terrain crate's rule names.
 pub(crate) fn parse_nodata(s: &str) -> Result<terrain::NodataRule, String> {
     s.parse().map_err(|e: terrain::DemError| e.to_string())
+}
+
+/// `--seeding MODE` (clap value parser).
+fn parse_seeding(s: &str) -> Result<uav::SeedingMode, String> {
+    uav::SeedingMode::parse(s).ok_or_else(|| {
+        format!(
+            "\"{s}\"; expected one of {}",
+            uav::SeedingMode::NAMES
+                .map(|n| format!("\"{n}\""))
+                .join(", ")
+        )
+    })
 }

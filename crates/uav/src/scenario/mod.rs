@@ -151,6 +151,8 @@ pub struct OptimizerSettings {
     pub budget: OptimizerBudget,
     /// Run seed.
     pub seed: u64,
+    /// Seeds offered to the optimizer (issue 14; default [`crate::SeedingMode::Graph`]).
+    pub seeding: crate::SeedingMode,
 }
 
 /// Where the terrain came from.
@@ -211,6 +213,8 @@ pub struct Scenario {
     pub weights: ObjectiveWeights,
     /// Optimizer settings.
     pub optimizer: OptimizerSettings,
+    /// Azimuth cone half-width of the encoding, degrees (`[encoding]`, default 45).
+    pub azimuth_half_width_deg: f64,
     /// The file as parsed.
     pub file: ScenarioFile,
     /// Physically implausible but legal settings, one sentence each naming the file and the
@@ -393,6 +397,7 @@ impl Scenario {
                 self.separation_m
             },
             earlier_paths,
+            azimuth_half_width_deg: self.azimuth_half_width_deg,
         }
     }
 }

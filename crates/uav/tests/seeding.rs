@@ -153,3 +153,67 @@ fn refinement_never_worsens_stays_inside_the_bounds_and_counts_its_budget() {
     let one = uav::refine::refine(&p, &seeds[0], 1, 0.05);
     assert_eq!((one.evaluations, one.x.clone()), (1, seeds[0].clone()));
 }
+
+fn flat_problem(threats: Vec<uav::Threat>, start: (f64, f64)) -> uav::PathProblem {
+    let dem =
+        std::sync::Arc::new(terrain::Dem::new(40, 40, 25.0, 25.0, vec![50.0; 1600], None).unwrap());
+    let cfg = uav::PathConfig {
+        threats,
+        ..uav::PathConfig::new(
+            uav::PlanPoint::new(start.0, start.1, 150.0),
+            uav::PlanPoint::new(500.0, 900.0, 150.0),
+        )
+    };
+    uav::PathProblem::new(cfg, dem)
+        .unwrap()
+        .with_seeding(SeedingMode::Graph)
+}
+
+fn disc(x: f64, y: f64, r: f64) -> uav::Threat {
+    uav::Threat {
+        x,
+        y,
+        radius_m: r,
+        height_m: None,
+    }
+}
+
+#[test]
+fn no_corridor_falls_back_to_an_unseeded_run_with_a_warning() {
+    // A wall of overlapping discs across the whole 1 km map.
+    let wall = (0..12)
+        .map(|i| disc(90.0 * i as f64, 500.0, 60.0))
+        .collect();
+    let p = flat_problem(wall, (500.0, 100.0));
+    let (seeds, report) = seeds_for(&p, SeedingMode::Graph);
+    assert!(seeds.is_empty());
+    let w = report.warning.expect("a warning");
+    assert!(w.contains("no path") && w.contains("unseeded"), "{w}");
+    let r = moo::Executor::new(&p, moo::algorithms::random_search::RandomSearch::new(20))
+        .termination(moo::Termination::MaxEvaluations(60))
+        .run()
+        .unwrap();
+    assert_eq!((r.seeded, r.evaluations), (0, 60));
+    assert!(p.seed_report().unwrap().warning.is_some());
+}
+
+#[test]
+fn a_start_inside_a_safety_ring_is_joined_from_the_nearest_free_cell() {
+    // The start is 65 m from a 60 m threat beside it: outside R + D (61 m), inside R + D + S
+    // (71 m) and the search's inflation; a second threat blocks the direct line. (A threat
+    // straight ahead of such a start needs a hairpin that the resampled nodes cut: that seed is
+    // dropped and the run starts unseeded, with the warning.)
+    let threats = vec![disc(565.0, 100.0, 60.0), disc(500.0, 500.0, 100.0)];
+    let p = flat_problem(threats, (500.0, 100.0));
+    let (seeds, report) = seeds_for(&p, SeedingMode::Graph);
+    assert!(report.warning.is_none(), "{report:?}");
+    assert!(!seeds.is_empty());
+    let e = p.evaluate_detailed(&seeds[0]);
+    assert_eq!(
+        e.breakdown.get("threat").unwrap().amount,
+        0.0,
+        "{:?}",
+        e.breakdown
+    );
+    assert!(p.bounds().contains(&seeds[0]));
+}

@@ -386,8 +386,20 @@ fn invalid_configurations_are_errors_naming_the_field() {
     let mut h = vec![0.0f32; 2500];
     h[77] = -9999.0;
     let voids = Arc::new(Dem::new(50, 50, 10.0, 10.0, h, Some(-9999.0)).unwrap());
-    let e = PathProblem::new(base, voids).unwrap_err().to_string();
+    // The paper model refuses voids; revision 2 makes them a no-fly `void` group.
+    let paper = PathConfig {
+        cost_model: uav::CostModel::Paper,
+        ..base.clone()
+    };
+    let e = PathProblem::new(paper, voids.clone())
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("NoData at row 1, column 27"), "{e}");
+    let p = PathProblem::new(base, voids).unwrap();
+    assert_eq!(
+        p.constraint_names().last().map(String::as_str),
+        Some("void")
+    );
 }
 
 #[test]

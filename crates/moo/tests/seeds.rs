@@ -167,7 +167,19 @@ fn fraction_bounds_the_seed_count_and_zero_turns_seeding_off() {
             .unwrap()
     };
     let (a, b) = (run(&plain, 0.1), run(&off, 0.0));
-    assert_eq!(plain.logged(), off.logged());
+    // Batches are evaluated in parallel, so the log's order within a batch depends on the
+    // scheduling: compare the evaluated points as sorted lists.
+    let sorted = |mut v: Vec<Vec<f64>>| {
+        v.sort_by(|x, y| {
+            x.iter()
+                .zip(y)
+                .map(|(p, q)| p.total_cmp(q))
+                .find(|o| o.is_ne())
+                .unwrap_or(std::cmp::Ordering::Equal)
+        });
+        v
+    };
+    assert_eq!(sorted(plain.logged()), sorted(off.logged()));
     assert_eq!(a.pareto_set.len(), b.pareto_set.len());
 }
 

@@ -29,35 +29,20 @@
 //! voids stay no-fly (spec §1 `nodata`), the `void` group is the horizontal length over void
 //! cells divided by the cell size; the clearance walk leaves cells with a void corner out.
 
-use crate::config::{PlanPoint, UavParams};
+use crate::config::PlanPoint;
 use crate::constraints::normalize;
-use crate::objectives::{ground_m, ClearanceMethod, SegmentData};
+use crate::objectives::{ground_m, ClearanceMethod, ModelParts, SegmentData};
 use crate::threat::{beyond_reach, point_segment_distance};
-use crate::wind::{heading_deviation_rad, WindMap};
-use terrain::clearance::{FastBilinear, MaxPyramid, Point3};
+use crate::wind::heading_deviation_rad;
+use terrain::clearance::{FastBilinear, Point3};
 use terrain::exact_clearance::{
     segment_min_agl_exact_with, segment_min_agl_pyramid_with, VoidCells,
 };
-use terrain::Dem;
 
 /// Points closer than this (m, 3-D) are merged before evaluation (spec §3a).
 pub const MERGE_DISTANCE_M: f64 = 1e-3;
 /// Number of arc-length samples of F3 (spec §3a).
 pub const ALTITUDE_SAMPLES: usize = 128;
-
-/// The parts of the model the evaluator needs, borrowed from the problem.
-#[derive(Debug)]
-pub(crate) struct FlownModel<'a> {
-    pub dem: &'a Dem,
-    pub pyramid: Option<&'a MaxPyramid>,
-    pub clearance: ClearanceMethod,
-    pub threats: &'a [(f64, f64, f64)],
-    pub wind: &'a WindMap,
-    pub uav: &'a UavParams,
-    pub band_mid_m: f64,
-    pub turn_a1: f64,
-    pub climb_a2: f64,
-}
 
 /// Reusable buffers of one evaluation (no allocation once sized).
 #[derive(Debug, Default, Clone)]
@@ -94,9 +79,9 @@ pub(crate) struct FlownTotals {
     pub void_m: f64,
 }
 
-impl FlownModel<'_> {
-    /// Fills `s` from the path `start, nodes, goal` and returns the totals.
-    pub(crate) fn evaluate(
+impl ModelParts<'_> {
+    /// Revision 2: fills `s` from the path `start, nodes, goal` and returns the totals.
+    pub(crate) fn evaluate_flown(
         &self,
         start: PlanPoint,
         nodes: &[PlanPoint],

@@ -55,9 +55,10 @@ pub struct SegmentData {
     pub min_agl_m: f64,
 }
 
-/// The parts of the model the evaluator needs, borrowed from the problem.
+/// The parts of a metric model (paper, revision 2) the evaluators need, borrowed from the
+/// problem: [`ModelParts::evaluate_paper`] here, `evaluate_flown` in [`crate::flown_path`].
 #[derive(Debug)]
-pub(crate) struct FirepathModel<'a> {
+pub(crate) struct ModelParts<'a> {
     pub dem: &'a Dem,
     pub pyramid: Option<&'a MaxPyramid>,
     pub clearance: ClearanceMethod,
@@ -106,9 +107,9 @@ pub(crate) fn ground_m(dem: &Dem, x_m: f64, y_m: f64, fallback_m: f64) -> f64 {
         .unwrap_or(fallback_m)
 }
 
-impl FirepathModel<'_> {
-    /// Fills `s` from the path `start, nodes, goal` and returns the totals.
-    pub(crate) fn evaluate(
+impl ModelParts<'_> {
+    /// The paper model: fills `s` from the path `start, nodes, goal` and returns the totals.
+    pub(crate) fn evaluate_paper(
         &self,
         start: PlanPoint,
         nodes: &[PlanPoint],

@@ -12,8 +12,8 @@ use crate::constraints::{
     firepath_groups, normalize, parity_groups, ConstraintBreakdown, GroupAmount,
 };
 use crate::encoding::{AzimuthCentre, ClampBox, SphericalEncoding};
-use crate::flown_path::{FlownModel, FlownScratch};
-use crate::objectives::{ClearanceMethod, FirepathModel, FirepathScratch, SegmentData};
+use crate::flown_path::FlownScratch;
+use crate::objectives::{ClearanceMethod, FirepathScratch, ModelParts, SegmentData};
 use crate::seeding::{seeds_for, SeedReport, SeedingMode};
 use crate::separation::closest_approach;
 use crate::spso_parity::{ParityModel, ParityScratch, SpsoTerms};
@@ -400,20 +400,21 @@ impl PathProblem {
     ) -> Core {
         let (start, goal) = (self.config.start, self.config.goal);
         let mut c = Core::default();
+        // The metric models' parts (unused by parity, which reads the raster directly).
+        let parts = ModelParts {
+            dem: &self.dem,
+            pyramid: self.pyramid.as_deref(),
+            clearance,
+            threats: &self.threats,
+            wind: &self.wind,
+            uav: &self.config.uav,
+            band_mid_m: self.config.band.mid_m(),
+            turn_a1: self.config.weights.turn_a1,
+            climb_a2: self.config.weights.climb_a2,
+        };
         let pts: &[[f64; 3]] = match self.config.cost_model {
             CostModel::Firepath => {
-                let model = FlownModel {
-                    dem: &self.dem,
-                    pyramid: self.pyramid.as_deref(),
-                    clearance,
-                    threats: &self.threats,
-                    wind: &self.wind,
-                    uav: &self.config.uav,
-                    band_mid_m: self.config.band.mid_m(),
-                    turn_a1: self.config.weights.turn_a1,
-                    climb_a2: self.config.weights.climb_a2,
-                };
-                let t = model.evaluate(start, nodes, goal, self.dem_max_m, &mut s.flown);
+                let t = parts.evaluate_flown(start, nodes, goal, self.dem_max_m, &mut s.flown);
                 c.objectives = t.f;
                 c.raw[..5].copy_from_slice(&t.raw);
                 c.amounts[..5].copy_from_slice(&t.amounts);
@@ -425,18 +426,7 @@ impl PathProblem {
                 &s.flown.flown
             }
             CostModel::Paper => {
-                let model = FirepathModel {
-                    dem: &self.dem,
-                    pyramid: self.pyramid.as_deref(),
-                    clearance,
-                    threats: &self.threats,
-                    wind: &self.wind,
-                    uav: &self.config.uav,
-                    band_mid_m: self.config.band.mid_m(),
-                    turn_a1: self.config.weights.turn_a1,
-                    climb_a2: self.config.weights.climb_a2,
-                };
-                let t = model.evaluate(start, nodes, goal, self.dem_max_m, &mut s.fire);
+                let t = parts.evaluate_paper(start, nodes, goal, self.dem_max_m, &mut s.fire);
                 let u = &self.config.uav;
                 c.objectives = t.f;
                 c.raw[..5].copy_from_slice(&[

@@ -24,6 +24,7 @@ pub mod csv_matrix;
 pub mod decision;
 pub mod error;
 pub mod indicators;
+mod kd_tree;
 mod points;
 
 pub use error::{DecisionError, IndicatorError, PointSetRole};

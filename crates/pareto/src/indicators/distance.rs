@@ -2,21 +2,17 @@
 //! §6.1–6.3).
 //!
 //! For every row `o` of an "outer" set the kernel returns the smallest squared
-//! distance to a row `i` of an "inner" set, by a full scan: `O(|outer| ·
-//! |inner| · M)` time, `O(|inner| · M)` extra memory (the inner set copied to a
-//! flat buffer). The square root is taken once per outer row, after the
-//! minimum: `sqrt` is monotone and correctly rounded, so `sqrt(min d²) = min
-//! sqrt(d²)` exactly. The scans sort the inner set by its first coordinate:
-//! the Euclidean one walks outwards from the nearest first coordinate,
-//! stopping when the first-coordinate gap alone exceeds the best distance
-//! found; the `d⁺` ones scan the side where that gap gives no bound and prune
-//! the other side the same way. The minimum is the same value a full scan
-//! finds (a minimum does not depend on the visiting order), only fewer rows
-//! are visited.
-//! Objective counts 1–6 are compiled with a constant dimension so the inner
-//! loop unrolls.
+//! distance to a row `i` of an "inner" set: a k-d tree over the inner set
+//! ([`crate::kd_tree`], median splits, box lower bounds), one exact query per outer row —
+//! `O((|outer| + |inner|) log |inner|)` on fronts and reference sets of a few objectives,
+//! whatever their shape (the sorted-first-coordinate scan it replaced was `O(|outer| ·
+//! |inner|)` when many points share a first coordinate). The square root is taken once per
+//! outer row, after the minimum: `sqrt` is monotone and correctly rounded, so `sqrt(min d²)
+//! = min sqrt(d²)` exactly. The minimum is the value a full scan finds, bit for bit (the
+//! tree's bounds never exceed a computed distance; see its module).
 
 use crate::error::{IndicatorError, PointSetRole};
+use crate::kd_tree::{BoxMetric, KdTree, PlusInnerOverOuter, PlusOuterOverInner, SquaredEuclidean};
 use crate::points::{check_set, flatten};
 
 /// Over which set an indicator averages the nearest distances.
@@ -72,122 +68,50 @@ pub(crate) enum Metric {
 }
 
 /// Smallest squared distance from each outer row to the inner set
-/// (`+∞` when the inner set is empty), in outer order.
+/// (`+∞` when the inner set is empty), in outer order: one k-d tree over the inner set
+/// ([`crate::kd_tree`]), one exact query per outer row.
 pub(crate) fn nearest_squared<O: AsRef<[f64]>>(
     outer: &[O],
     inner: &[f64],
     m: usize,
     metric: Metric,
 ) -> Vec<f64> {
-    match m {
-        1 => by_metric::<O, 1>(outer, inner, metric),
-        2 => by_metric::<O, 2>(outer, inner, metric),
-        3 => by_metric::<O, 3>(outer, inner, metric),
-        4 => by_metric::<O, 4>(outer, inner, metric),
-        5 => by_metric::<O, 5>(outer, inner, metric),
-        6 => by_metric::<O, 6>(outer, inner, metric),
-        _ => match metric {
-            Metric::Euclidean => scan_dyn(outer, inner, m, |o, i| (i - o) * (i - o)),
-            Metric::PlusInnerOverOuter => scan_dyn(outer, inner, m, |o, i| {
-                let d = (i - o).max(0.0);
-                d * d
-            }),
-            Metric::PlusOuterOverInner => scan_dyn(outer, inner, m, |o, i| {
-                let d = (o - i).max(0.0);
-                d * d
-            }),
-        },
-    }
-}
-
-fn by_metric<O: AsRef<[f64]>, const M: usize>(
-    outer: &[O],
-    inner: &[f64],
-    metric: Metric,
-) -> Vec<f64> {
+    let tree = KdTree::new(inner, m);
     match metric {
-        Metric::Euclidean => euclidean_pruned::<O, M>(outer, inner),
-        Metric::PlusInnerOverOuter => plus_pruned::<O, M>(outer, inner, true),
-        Metric::PlusOuterOverInner => plus_pruned::<O, M>(outer, inner, false),
+        Metric::Euclidean => query_all::<O, SquaredEuclidean>(&tree, outer),
+        Metric::PlusInnerOverOuter => query_all::<O, PlusInnerOverOuter>(&tree, outer),
+        Metric::PlusOuterOverInner => query_all::<O, PlusOuterOverInner>(&tree, outer),
     }
 }
 
-/// `d⁺` nearest distance with one-sided pruning. `d⁺² ≥ max(g, 0)²` for the
-/// first-coordinate gap `g` in the direction that counts (`i₀ − o₀` when the
-/// inner point is the solution, `o₀ − i₀` when the outer one is), so with
-/// the inner set sorted by its first coordinate every inner row on the
-/// "better" side must be scanned, and the rows on the other side only until
-/// the gap² reaches the best distance found.
-fn plus_pruned<O: AsRef<[f64]>, const M: usize>(
-    outer: &[O],
-    inner: &[f64],
-    inner_is_solution: bool,
-) -> Vec<f64> {
-    let mut rows: Vec<&[f64]> = inner.chunks_exact(M).collect();
-    rows.sort_unstable_by(|a, b| a[0].total_cmp(&b[0]));
-    let sorted: Vec<f64> = rows.iter().flat_map(|r| r.iter().copied()).collect();
-    let firsts: Vec<f64> = rows.iter().map(|r| r[0]).collect();
-    let n = firsts.len();
-    let term = |o: f64, i: f64| {
-        let d = if inner_is_solution { i - o } else { o - i }.max(0.0);
-        d * d
-    };
-    outer
+/// Outer sets at least this large are queried in spatial order.
+const SPATIAL_ORDER_MIN: usize = 4096;
+
+/// One query per outer row, results in outer order. Large outer sets are visited in the
+/// order of a k-d tree over them, so that consecutive queries descend the same paths of
+/// `tree` (IGD on 10⁶ random-order points: 27 s → 12 s, one measurement each on a loaded
+/// 2-core machine, `examples/large_front_timing.rs`); every answer is exact, so the
+/// order of the queries does not change a bit of the result.
+fn query_all<O: AsRef<[f64]>, D: BoxMetric>(tree: &KdTree, outer: &[O]) -> Vec<f64> {
+    if outer.len() < SPATIAL_ORDER_MIN {
+        return outer
+            .iter()
+            .map(|o| tree.nearest::<D>(o.as_ref(), None).0)
+            .collect();
+    }
+    let m = outer[0].as_ref().len();
+    let flat: Vec<f64> = outer
         .iter()
-        .map(|o| {
-            let o: &[f64; M] = o
-                .as_ref()
-                .try_into()
-                .expect("rows were validated to have M values");
-            let mut best = f64::INFINITY;
-            let visit = |j: usize, best: &mut f64| {
-                let s = row_distance(o, &sorted[j * M..j * M + M], &term);
-                if s < *best {
-                    *best = s;
-                }
-            };
-            if inner_is_solution {
-                let split = firsts.partition_point(|&x| x <= o[0]);
-                // rows with i₀ ≤ o₀ have lower bound 0; then rightwards
-                for j in (0..split).rev() {
-                    visit(j, &mut best);
-                }
-                for (j, &x) in firsts.iter().enumerate().skip(split) {
-                    let g = x - o[0];
-                    if g * g >= best {
-                        break;
-                    }
-                    visit(j, &mut best);
-                }
-            } else {
-                // rows with i₀ ≥ o₀ have lower bound 0; then leftwards
-                let split = firsts.partition_point(|&x| x < o[0]);
-                for j in split..n {
-                    visit(j, &mut best);
-                }
-                for (j, &x) in firsts[..split].iter().enumerate().rev() {
-                    let g = o[0] - x;
-                    if g * g >= best {
-                        break;
-                    }
-                    visit(j, &mut best);
-                }
-            }
-            best
-        })
-        .collect()
-}
-
-#[inline(always)]
-fn row_distance<const M: usize, F: Fn(f64, f64) -> f64>(o: &[f64; M], i: &[f64], term: &F) -> f64 {
-    let mut s = 0.0;
-    for k in 0..M {
-        s += term(o[k], i[k]);
+        .flat_map(|o| o.as_ref().iter().copied())
+        .collect();
+    let mut nearest = vec![f64::INFINITY; outer.len()];
+    for &i in KdTree::new(&flat, m).order() {
+        nearest[i] = tree.nearest::<D>(&flat[i * m..i * m + m], None).0;
     }
-    s
+    nearest
 }
 
-/// The full scan the pruned kernels are tested against.
+/// The full scan the tree is tested against.
 #[cfg(test)]
 fn scan<O: AsRef<[f64]>, const M: usize, F: Fn(f64, f64) -> f64>(
     outer: &[O],
@@ -197,93 +121,11 @@ fn scan<O: AsRef<[f64]>, const M: usize, F: Fn(f64, f64) -> f64>(
     outer
         .iter()
         .map(|o| {
-            let o: &[f64; M] = o
-                .as_ref()
-                .try_into()
-                .expect("rows were validated to have M values");
-            let mut best = f64::INFINITY;
-            for i in inner.chunks_exact(M) {
-                let s = row_distance(o, i, &term);
-                if s < best {
-                    best = s;
-                }
-            }
-            best
-        })
-        .collect()
-}
-
-/// Euclidean nearest distance with the sorted-first-coordinate pruning
-/// described in the module header.
-fn euclidean_pruned<O: AsRef<[f64]>, const M: usize>(outer: &[O], inner: &[f64]) -> Vec<f64> {
-    let mut rows: Vec<&[f64]> = inner.chunks_exact(M).collect();
-    rows.sort_unstable_by(|a, b| a[0].total_cmp(&b[0]));
-    let sorted: Vec<f64> = rows.iter().flat_map(|r| r.iter().copied()).collect();
-    let firsts: Vec<f64> = rows.iter().map(|r| r[0]).collect();
-    let n = firsts.len();
-    let term = |o: f64, i: f64| (i - o) * (i - o);
-    outer
-        .iter()
-        .map(|o| {
-            let o: &[f64; M] = o
-                .as_ref()
-                .try_into()
-                .expect("rows were validated to have M values");
-            let mut best = f64::INFINITY;
-            let start = firsts.partition_point(|&x| x < o[0]);
-            // Walk right from `start` and left from `start - 1`; each side
-            // stops once its first-coordinate gap² alone is not below `best`.
-            let mut hi = start;
-            let mut lo = start;
-            let mut hi_open = hi < n;
-            let mut lo_open = lo > 0;
-            while hi_open || lo_open {
-                if hi_open {
-                    let g = firsts[hi] - o[0];
-                    if g * g >= best {
-                        hi_open = false;
-                    } else {
-                        let s = row_distance(o, &sorted[hi * M..hi * M + M], &term);
-                        if s < best {
-                            best = s;
-                        }
-                        hi += 1;
-                        hi_open = hi < n;
-                    }
-                }
-                if lo_open {
-                    let g = o[0] - firsts[lo - 1];
-                    if g * g >= best {
-                        lo_open = false;
-                    } else {
-                        let s = row_distance(o, &sorted[(lo - 1) * M..lo * M], &term);
-                        if s < best {
-                            best = s;
-                        }
-                        lo -= 1;
-                        lo_open = lo > 0;
-                    }
-                }
-            }
-            best
-        })
-        .collect()
-}
-
-fn scan_dyn<O: AsRef<[f64]>, F: Fn(f64, f64) -> f64>(
-    outer: &[O],
-    inner: &[f64],
-    m: usize,
-    term: F,
-) -> Vec<f64> {
-    outer
-        .iter()
-        .map(|o| {
             let o = o.as_ref();
             let mut best = f64::INFINITY;
-            for i in inner.chunks_exact(m) {
+            for i in inner.chunks_exact(M) {
                 let mut s = 0.0;
-                for k in 0..m {
+                for k in 0..M {
                     s += term(o[k], i[k]);
                 }
                 if s < best {
@@ -332,6 +174,32 @@ mod tests {
         let pruned = nearest_squared(&outer, &inner, 3, Metric::PlusOuterOverInner);
         let full = scan::<_, 3, _>(&outer, &inner, |o, i| (o - i).max(0.0).powi(2));
         assert_eq!(pruned, full);
+    }
+
+    #[test]
+    fn large_outer_sets_queried_in_spatial_order_equal_the_full_scan() {
+        // above SPATIAL_ORDER_MIN: the queries run in the order of a tree over them
+        let n = SPATIAL_ORDER_MIN + 904;
+        let inner: Vec<f64> = (0..300)
+            .flat_map(|i| {
+                let t = i as f64;
+                [(t * 0.731).sin(), (t * 0.377).cos()]
+            })
+            .collect();
+        let outer: Vec<[f64; 2]> = (0..n)
+            .map(|j| {
+                let t = j as f64;
+                [(t * 1.913).sin() * 1.2, (t * 0.0071).cos()]
+            })
+            .collect();
+        assert_eq!(
+            nearest_squared(&outer, &inner, 2, Metric::Euclidean),
+            scan::<_, 2, _>(&outer, &inner, |o, i| (i - o) * (i - o))
+        );
+        assert_eq!(
+            nearest_squared(&outer, &inner, 2, Metric::PlusOuterOverInner),
+            scan::<_, 2, _>(&outer, &inner, |o, i| (o - i).max(0.0).powi(2))
+        );
     }
 
     #[test]

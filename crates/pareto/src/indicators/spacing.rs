@@ -7,17 +7,15 @@
 //!
 //! Both are undefined (`None`) for fewer than 2 points. Memory `O(|A| · M)`.
 //!
-//! The nearest neighbours are found on the front sorted by its first objective: from each
-//! point the scan walks outwards in both directions and stops when the first-objective gap
-//! alone reaches the best distance found (a Manhattan distance is at least that gap, also in
-//! floating point: a sum of non-negative terms never rounds below one of them). On a front —
-//! spread along its first objective — that visits a few neighbours per point, so the cost is
-//! the `O(|A| log |A|)` sort (1 M two-objective points: well under a second; it was
-//! `O(|A|²)`, days for 11 M points). The worst case (many points sharing a first objective)
-//! stays `O(|A|² · M)`. The minimum is the one a full scan finds, bit for bit: the same
-//! distances are compared, only fewer of them (`|x − y| = |y − x|` exactly).
+//! The nearest neighbours are found by one k-d tree over the front ([`crate::kd_tree`]):
+//! `O(|A| log |A|)` for fronts of a few objectives whatever their shape, also when many points
+//! share a first objective (the sorted scan before it was `O(|A|²)` there; an all-pairs scan
+//! before that took days for 11 M points). The minimum is the one a full scan finds, bit for
+//! bit: the same distances are compared, only fewer of them, and a box's bound never exceeds
+//! the computed distance of a point inside it (`|x − y| = |y − x|` exactly).
 
 use crate::error::{IndicatorError, PointSetRole};
+use crate::kd_tree::{KdTree, Manhattan};
 use crate::points::{check_set, flatten};
 
 /// Nearest-neighbour Manhattan distances `d_i`, after validation.
@@ -36,33 +34,14 @@ fn nearest_manhattan<A: AsRef<[f64]>>(
     }
     let m = dim.unwrap_or_default();
     let flat = flatten(front, m);
-    let n = front.len();
-    let mut order: Vec<usize> = (0..n).collect();
-    order.sort_unstable_by(|&a, &b| flat[a * m].total_cmp(&flat[b * m]));
-    let sorted: Vec<f64> = order
-        .iter()
-        .flat_map(|&i| flat[i * m..i * m + m].iter().copied())
-        .collect();
-    let row = |p: usize| &sorted[p * m..p * m + m];
-    let distance =
-        |a: &[f64], b: &[f64]| -> f64 { a.iter().zip(b).map(|(x, y)| (x - y).abs()).sum() };
-    let mut nearest = vec![f64::INFINITY; n];
-    for p in 0..n {
-        let a = row(p);
-        let mut best = f64::INFINITY;
-        for q in p + 1..n {
-            if sorted[q * m] - a[0] >= best {
-                break;
-            }
-            best = best.min(distance(a, row(q)));
-        }
-        for q in (0..p).rev() {
-            if a[0] - sorted[q * m] >= best {
-                break;
-            }
-            best = best.min(distance(a, row(q)));
-        }
-        nearest[order[p]] = best;
+    let tree = KdTree::new(&flat, m);
+    // queried in tree order (neighbours in space one after another: the cache is reused);
+    // every answer is exact, so the order changes no bit
+    let mut nearest = vec![f64::INFINITY; flat.len() / m];
+    for &i in tree.order() {
+        nearest[i] = tree
+            .nearest::<Manhattan>(&flat[i * m..i * m + m], Some(i))
+            .0;
     }
     Ok(nearest)
 }

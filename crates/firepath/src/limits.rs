@@ -29,6 +29,8 @@ pub struct Limits {
     pub max_runs: usize,
     /// `--threads` and `--jobs`.
     pub max_threads: usize,
+    /// Work estimate of `metrics --hv-reference` ([`pareto::indicators::hypervolume_work`]).
+    pub hv_work: u64,
 }
 
 impl Default for Limits {
@@ -44,6 +46,9 @@ impl Default for Limits {
             problems: ProblemLimits::default(),
             max_runs: CampaignLimits::default().max_runs,
             max_threads: 1024,
+            // M = 4: 316 k points; M = 5: 4.6 k; M = 6: 562 (measured on sphere fronts,
+            // `pareto/examples/large_front_timing.rs hv`: well under a minute at the limit)
+            hv_work: 100_000_000_000,
         }
     }
 }
@@ -147,6 +152,12 @@ const ENTRIES: &[Entry] = &[
         usize,
         problems.max_n_obj,
         "objectives of a benchmark problem (DTLZ2:M)"
+    ),
+    limit!(
+        "hv_work",
+        u64,
+        hv_work,
+        "hypervolume work of metrics --hv-reference: n log n (M <= 3), n^2 (M = 4), n^3 (M = 5), n^(M-2) (M >= 6) for n points"
     ),
     limit!(
         "runs",

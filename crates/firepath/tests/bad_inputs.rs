@@ -188,7 +188,12 @@ fn invalid_utf8_inputs_are_refused() {
             "valid UTF-8",
         ),
         (
-            write("bad_utf8_scenario.csv", b"0.1,0.1\n\xc3\x28\n"),
+            // a valid first row (36 values: the rows stream, so line 1 is checked first),
+            // then invalid UTF-8 on line 2
+            write(
+                "bad_utf8_scenario.csv",
+                &[vec!["100"; 36].join(",").as_bytes(), b"\n\xc3\x28\n"].concat(),
+            ),
             "evaluate --scenario default --input {file}",
             "valid UTF-8",
         ),

@@ -204,6 +204,47 @@ fn a_raised_limit_accepts_what_the_default_refuses_and_a_lowered_one_refuses() {
 }
 
 #[test]
+fn hypervolume_work_is_bounded_by_the_limit_hv_work() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    // 200 points of a 6-objective front (each strictly dominates 2,…,2): work 200^4 = 1.6e9
+    let rows: String = (0..200)
+        .map(|i| {
+            let t = i as f64 / 199.0;
+            format!("{t},{},0.5,0.5,0.5,0.5\n", 1.0 - t)
+        })
+        .collect();
+    let front = write(d, "f.csv", &rows);
+    let base = [
+        "metrics",
+        "--front",
+        &front,
+        "--reference",
+        &front,
+        "--hv-reference",
+        "2,2,2,2,2,2",
+    ];
+    let out = ok(firepath_in(d, &base));
+    assert!(out.stdout.contains("\"hypervolume\""), "{}", out.stdout);
+    let mut lowered = vec!["--limit", "hv_work=1e9"];
+    lowered.extend(base);
+    assert_error(
+        &firepath_in(d, &lowered),
+        &[
+            "f.csv: the hypervolume of 200 points in 6 objectives",
+            "1.6e9",
+            "limit `hv_work` = 1000000000",
+            "`--limit hv_work=N`",
+        ],
+    );
+    // points that do not strictly dominate the reference point are not counted
+    let mut raised_ref = lowered.clone();
+    *raised_ref.last_mut().unwrap() = "2,2,2,2,2,0.5";
+    let out = ok(firepath_in(d, &raised_ref));
+    assert!(out.stdout.contains("\"hypervolume\":0"), "{}", out.stdout);
+}
+
+#[test]
 fn dem_info_reads_under_the_raster_limits() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();

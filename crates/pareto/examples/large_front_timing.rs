@@ -4,7 +4,11 @@
 //!
 //! ```text
 //! cargo run --release -p pareto --example large_front_timing [-- MAX_N]
+//! cargo run --release -p pareto --example large_front_timing -- hv
 //! ```
+//!
+//! `hv` times the exact hypervolume on non-dominated sphere points, M = 4–7, against
+//! [`pareto::indicators::hypervolume_work`], the estimate `firepath metrics` bounds.
 //!
 //! Three shapes: `front` (points on the convex front `f2 = 1 − √f1`), `column` (every point
 //! shares its first coordinate — the worst case of the earlier sorted-first-coordinate
@@ -12,7 +16,7 @@
 //! `IGD(A, A) = 0` checks the value. Prints `shape<TAB>n<TAB>indicator<TAB>seconds<TAB>value`
 //! and, for n ≤ 20 000, the scan's seconds and the ratio scan / tree.
 
-use pareto::indicators::{gd, igd, igd_plus, spacing};
+use pareto::indicators::{gd, hypervolume, igd, igd_plus, spacing};
 use std::time::Instant;
 
 fn shape(name: &str, n: usize) -> Vec<[f64; 2]> {
@@ -56,7 +60,46 @@ fn timed<F: FnOnce() -> f64>(f: F) -> (f64, f64) {
     (start.elapsed().as_secs_f64(), v)
 }
 
+/// `n` points of the unit sphere's positive orthant in `m` objectives (all non-dominated).
+fn sphere(n: usize, m: usize) -> Vec<Vec<f64>> {
+    let mut state = 0x9e37_79b9_7f4a_7c15u64;
+    let mut next = || {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    (0..n)
+        .map(|_| {
+            let v: Vec<f64> = (0..m).map(|_| next() + 1e-9).collect();
+            let norm = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+            v.iter().map(|x| x / norm).collect()
+        })
+        .collect()
+}
+
 fn main() {
+    if std::env::args().nth(1).as_deref() == Some("hv") {
+        // hypervolume time against firepath's work estimate (`hv_work`)
+        for (m, sizes) in [
+            (4, &[2_000usize, 8_000, 32_000][..]),
+            (5, &[250, 500, 1_000, 2_000][..]),
+            (6, &[50, 100, 200][..]),
+            (7, &[25, 50, 100][..]),
+        ] {
+            for &n in sizes {
+                let a = sphere(n, m);
+                let r = vec![1.1; m];
+                let work = pareto::indicators::hypervolume_work(n, m);
+                let (t, v) = timed(|| hypervolume(&a, &r));
+                println!(
+                    "hv\tm={m}\tn={n}\twork={work:.2e}\t{t:.4} s\t{:.2e} s per unit\t{v:.6}",
+                    t / work
+                );
+            }
+        }
+        return;
+    }
     let max_n: usize = std::env::args()
         .nth(1)
         .map(|s| s.parse().expect("MAX_N: a whole number"))

@@ -635,8 +635,18 @@ fn parse_geokeys(dir: &[u16], ascii: Option<&str>, path: &Path) -> Result<GeoKey
         )));
     }
     let mut keys = GeoKeys::default();
+    let mut seen = std::collections::BTreeSet::new();
     for k in dir[4..4 + 4 * n].chunks_exact(4) {
         let (id, loc, count, value) = (k[0], k[1], usize::from(k[2]), k[3]);
+        // The directory lists keys sorted by id (GeoTIFF 1.0 §2.4), so a key given twice has
+        // no defined meaning and readers differ on which copy wins: refuse it (issue #15).
+        if !seen.insert(id) {
+            return Err(DemError::format(
+                path,
+                format!("GeoKey {id} appears more than once in the GeoKeyDirectory (tag 34735)"),
+                "each GeoKey at most once",
+            ));
+        }
         match loc {
             0 => keys.shorts.push((id, value)),
             TAG_GEO_ASCII => {
@@ -908,4 +918,24 @@ pub(crate) fn geographic_cell_m(lat_deg: f64, dlon_deg: f64, dlat_deg: f64) -> (
         dlon_deg.to_radians() * n * lat_deg.to_radians().cos(),
         dlat_deg.to_radians() * m,
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_geokey_given_twice_is_refused_naming_the_key() {
+        // version 1.1.0, 2 keys: GTRasterTypeGeoKey (1025) twice with different values
+        let dir = [1, 1, 0, 2, 1025, 0, 1, 1, 1025, 0, 1, 2];
+        let e = parse_geokeys(&dir, None, Path::new("d.tif"))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("d.tif"), "{e}");
+        assert!(e.contains("GeoKey 1025 appears more than once"), "{e}");
+        // the same keys once each are read
+        let dir = [1, 1, 0, 2, 1024, 0, 1, 1, 1025, 0, 1, 2];
+        let keys = parse_geokeys(&dir, None, Path::new("d.tif")).unwrap();
+        assert_eq!((keys.short(1024), keys.short(1025)), (Some(1), Some(2)));
+    }
 }

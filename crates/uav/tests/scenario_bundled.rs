@@ -203,6 +203,12 @@ fn check_oracle(scenario: &str, uav_id: &str, oracle: &str) {
         })
         .collect();
     let reports = evaluate_rows(&s, u, &rows, RowKind::DecisionVector, oracle).unwrap();
+    // the streamed JSON pieces give serde's pretty-printed array, byte for byte
+    assert_eq!(
+        uav::scenario::report::to_json(&reports),
+        serde_json::to_string_pretty(&reports).unwrap()
+    );
+    assert_eq!(uav::scenario::report::to_json(&[]), "[]");
     let mut infinite = 0;
     for (c, rep) in cases.iter().zip(&reports) {
         let id = c["id"].as_str().unwrap();

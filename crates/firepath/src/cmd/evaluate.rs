@@ -28,13 +28,16 @@
 //! scenario (`<uav>/chosen.json`, [`planner::earlier_paths`]), so the `separation` constraint is
 //! evaluated; without it, evaluating a UAV other than the first prints one `note:` line on
 //! stderr saying that separation is not evaluated (stdout stays pure JSON/CSV).
+//!
+//! Both forms stream: one row is read, evaluated and written at a time, so memory does not
+//! grow with the input (issue #15; it held every row and every report before).
 
 use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context as _};
 use moo::{evaluate_checked, Evaluation, Problem};
 
-use pareto::csv_matrix::{format_matrix, read_matrix_with, RowReader, Width};
+use pareto::csv_matrix::{format_matrix, RowReader, Width};
 
 use crate::limits::Limits;
 
@@ -158,31 +161,9 @@ pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
     // pipe cannot be read twice, so rows before a failing line may already be printed.
     let json = args.format == Some(Format::Json);
     let open = || RowReader::open(&args.input, Some(&width), &limits.csv);
-    match &args.output {
-        Some(path) => {
-            let rows = open()?;
-            let mut failure = None;
-            let written = outfile::write_atomic_with(path, |w| {
-                stream(rows, problem.as_ref(), json, w).map_err(|e| {
-                    failure = Some(e);
-                    std::io::Error::other("evaluation failed")
-                })
-            });
-            if let Some(e) = failure {
-                return Err(e);
-            }
-            written.with_context(|| format!("{}: cannot write", path.display()))
-        }
-        None => {
-            use std::io::Write as _;
-            if std::fs::metadata(&args.input).is_ok_and(|m| m.is_file()) {
-                stream(open()?, problem.as_ref(), json, &mut std::io::sink())?;
-            }
-            let mut stdout = std::io::BufWriter::new(std::io::stdout().lock());
-            stream(open()?, problem.as_ref(), json, &mut stdout)?;
-            stdout.flush().context("cannot write to stdout")
-        }
-    }
+    write_streamed(args.output.as_deref(), &args.input, |w| {
+        stream(open()?, problem.as_ref(), json, w)
+    })
 }
 
 /// Evaluates every row of `rows` and writes the objectives (CSV rows, or the JSON array of
@@ -223,26 +204,10 @@ fn stream(
     Ok(())
 }
 
-/// Writes `text` to `path` atomically, or to stdout.
-fn emit(path: Option<&std::path::Path>, text: &str) -> anyhow::Result<()> {
-    match path {
-        Some(path) => outfile::write_atomic(path, text)
-            .with_context(|| format!("{}: cannot write", path.display())),
-        None => {
-            use std::io::Write as _;
-            let mut stdout = std::io::stdout().lock();
-            stdout
-                .write_all(text.as_bytes())
-                .and_then(|()| stdout.flush())
-                .context("cannot write to stdout")
-        }
-    }
-}
-
 /// `evaluate --scenario`: rows on one UAV of a scenario, reported by
 /// `uav::scenario::report`.
 fn run_scenario(args: &Args, name: &str, limits: &Limits) -> anyhow::Result<()> {
-    use uav::scenario::report::{evaluate_rows_against, to_csv, to_json, RowKind};
+    use uav::scenario::report::{RowEvaluator, RowKind};
     use uav::scenario::{LoadOptions, Scenario};
 
     let mut options = LoadOptions::from_env();
@@ -266,13 +231,12 @@ fn run_scenario(args: &Args, name: &str, limits: &Limits) -> anyhow::Result<()> 
         columns: 3 * n,
         why,
     };
-    let input = read_matrix_with(&args.input, Some(&width), &limits.csv)?;
     let kind = if args.waypoints {
         RowKind::Waypoints
     } else {
         RowKind::DecisionVector
     };
-    let source = input.path.display().to_string();
+    let source = args.input.display().to_string();
     let earlier = match &args.plan {
         Some(dir) => planner::earlier_paths(&scenario, &uav.id, dir)?,
         None => {
@@ -292,18 +256,82 @@ fn run_scenario(args: &Args, name: &str, limits: &Limits) -> anyhow::Result<()> 
             Vec::new()
         }
     };
-    let reports = evaluate_rows_against(
-        &scenario,
-        uav,
-        earlier,
-        &input.rows,
-        &input.lines,
-        kind,
-        &source,
-    )?;
-    let text = match args.format.unwrap_or(Format::Json) {
-        Format::Json => to_json(&reports) + "\n",
-        Format::Csv => to_csv(&reports),
+    let evaluator = RowEvaluator::new(&scenario, uav, earlier, kind, &source)?;
+    let json = args.format.unwrap_or(Format::Json) == Format::Json;
+    // Streamed as the problem rows are (see `run`): one row in memory at a time.
+    let open = || RowReader::open(&args.input, Some(&width), &limits.csv);
+    write_streamed(args.output.as_deref(), &args.input, |w| {
+        stream_reports(open()?, &evaluator, json, w)
+    })
+}
+
+/// Runs `write` into `output` atomically (the file appears only when every row succeeded), or
+/// to stdout: for a regular input file a first pass into a sink checks every row, so that an
+/// error leaves stdout empty (a pipe cannot be read twice).
+fn write_streamed(
+    output: Option<&std::path::Path>,
+    input: &std::path::Path,
+    mut write: impl FnMut(&mut dyn std::io::Write) -> anyhow::Result<()>,
+) -> anyhow::Result<()> {
+    match output {
+        Some(path) => {
+            let mut failure = None;
+            let written = outfile::write_atomic_with(path, |w| {
+                write(w).map_err(|e| {
+                    failure = Some(e);
+                    std::io::Error::other("evaluation failed")
+                })
+            });
+            if let Some(e) = failure {
+                return Err(e);
+            }
+            written.with_context(|| format!("{}: cannot write", path.display()))
+        }
+        None => {
+            use std::io::Write as _;
+            if std::fs::metadata(input).is_ok_and(|m| m.is_file()) {
+                write(&mut std::io::sink())?;
+            }
+            let mut stdout = std::io::BufWriter::new(std::io::stdout().lock());
+            write(&mut stdout)?;
+            stdout.flush().context("cannot write to stdout")
+        }
+    }
+}
+
+/// Evaluates every row of `rows` on the scenario's UAV and writes the reports (the JSON array
+/// of `uav::scenario::report::to_json`, or its CSV) to `w` as it goes.
+fn stream_reports(
+    rows: RowReader,
+    evaluator: &uav::scenario::report::RowEvaluator<'_>,
+    json: bool,
+    w: &mut dyn std::io::Write,
+) -> anyhow::Result<()> {
+    use uav::scenario::report::{
+        csv_header, csv_line, json_array_end, json_array_start, json_element,
     };
-    emit(args.output.as_deref(), &text)
+    let write_err = |e: std::io::Error| anyhow::anyhow!("cannot write the reports: {e}");
+    let mut count = 0;
+    for item in rows {
+        let (line, x) = item?;
+        count += 1;
+        let report = evaluator.report(count, line, &x)?;
+        let text = match (json, count == 1) {
+            (true, first) => {
+                let start = if first { json_array_start() } else { "" };
+                format!("{start}{}", json_element(&report, first))
+            }
+            (false, true) => csv_header(&report) + &csv_line(&report),
+            (false, false) => csv_line(&report),
+        };
+        w.write_all(text.as_bytes()).map_err(write_err)?;
+    }
+    if json {
+        // an empty stream is `[]`, as `to_json` of no report
+        let end = if count == 0 { "[]" } else { json_array_end() };
+        w.write_all(end.as_bytes())
+            .and_then(|()| w.write_all(b"\n"))
+            .map_err(write_err)?;
+    }
+    Ok(())
 }

@@ -18,7 +18,8 @@ use std::path::PathBuf;
 
 use anyhow::bail;
 use pareto::indicators::{
-    try_gd, try_gd_p2, try_hypervolume, try_igd, try_igd_plus, try_spacing, IndicatorError,
+    hypervolume_work, try_gd, try_gd_p2, try_hypervolume, try_igd, try_igd_plus, try_spacing,
+    IndicatorError,
 };
 use serde::Serialize;
 
@@ -104,6 +105,20 @@ pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
                 bail!(
                     "--hv-reference value {} is {v}; expected a finite number",
                     k + 1
+                );
+            }
+            let qualifying = a
+                .iter()
+                .filter(|p| p.iter().zip(r).all(|(x, y)| x < y))
+                .count();
+            let work = hypervolume_work(qualifying, n_obj);
+            if work > limits.hv_work as f64 {
+                bail!(
+                    "{}: the hypervolume of {qualifying} points in {n_obj} objectives needs about \
+                     {work:.1e} steps, above the limit `hv_work` = {}; raise it with \
+                     `--limit hv_work=N` or pass fewer points",
+                    front.path.display(),
+                    limits.hv_work
                 );
             }
             let hv = try_hypervolume(a, r)?;

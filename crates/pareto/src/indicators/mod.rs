@@ -31,7 +31,7 @@ mod spacing;
 pub use crate::error::IndicatorError;
 pub use gd::{gd, gd_p2, try_gd, try_gd_p2};
 pub use gd_plus::{gd_plus, try_gd_plus};
-pub use hypervolume::{hypervolume, try_hypervolume};
+pub use hypervolume::{hypervolume, hypervolume_work, try_hypervolume};
 pub use igd::{igd, try_igd};
 pub use igd_plus::{igd_plus, try_igd_plus};
 pub use normalized_hv::{normalized_hypervolume, Normalization, REFERENCE_POINT};

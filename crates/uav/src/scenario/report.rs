@@ -193,22 +193,72 @@ pub fn evaluate_rows_against(
     kind: RowKind,
     source_name: &str,
 ) -> Result<Vec<RowReport>, ScenarioError> {
-    let problem = problem_against(scenario, uav, earlier)?;
-    let mut out = Vec::with_capacity(rows.len());
-    for (i, row) in rows.iter().enumerate() {
-        let line = lines.get(i).copied().unwrap_or(i + 1);
-        let bad_waypoints = |e: crate::ModelError| ScenarioError::Input {
+    let evaluator = RowEvaluator::new(scenario, uav, earlier, kind, source_name)?;
+    rows.iter()
+        .enumerate()
+        .map(|(i, row)| evaluator.report(i + 1, lines.get(i).copied().unwrap_or(i + 1), row))
+        .collect()
+}
+
+/// Evaluates one input row at a time for one UAV (the problem is built once), so a caller can
+/// stream rows of any number through it with one row in memory (issue #15).
+pub struct RowEvaluator<'a> {
+    scenario: &'a Scenario,
+    uav: &'a UavSpec,
+    problem: PathProblem,
+    kind: RowKind,
+    source_name: String,
+}
+
+impl std::fmt::Debug for RowEvaluator<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("RowEvaluator")
+            .field("uav", &self.uav.id)
+            .field("kind", &self.kind)
+            .field("source_name", &self.source_name)
+            .finish_non_exhaustive()
+    }
+}
+
+impl<'a> RowEvaluator<'a> {
+    /// The evaluator of `uav`'s rows of `kind`, kept away from the `earlier` chosen paths
+    /// (spec §6); `source_name` names the input in errors.
+    pub fn new(
+        scenario: &'a Scenario,
+        uav: &'a UavSpec,
+        earlier: Vec<crate::TimedPath>,
+        kind: RowKind,
+        source_name: &str,
+    ) -> Result<Self, ScenarioError> {
+        Ok(Self {
+            problem: problem_against(scenario, uav, earlier)?,
+            scenario,
+            uav,
+            kind,
             source_name: source_name.to_string(),
+        })
+    }
+
+    /// The report of the `row`-th row (counted from 1), read from input line `line`.
+    pub fn report(
+        &self,
+        row: usize,
+        line: usize,
+        values: &[f64],
+    ) -> Result<RowReport, ScenarioError> {
+        let (scenario, uav, problem) = (self.scenario, self.uav, &self.problem);
+        let bad_waypoints = |e: crate::ModelError| ScenarioError::Input {
+            source_name: self.source_name.clone(),
             line,
             what: format!("waypoint path: {e}"),
             expected: "free nodes inside the map and the altitude band".to_string(),
         };
-        let x = match kind {
-            RowKind::DecisionVector => row.clone(),
+        let x = match self.kind {
+            RowKind::DecisionVector => values.to_vec(),
             // The metric models evaluate the polyline as given (spec §3a: invariance is a
             // property of the flown polyline); parity keeps SPSO's encode → decode round trip.
             RowKind::Waypoints if scenario.cost_model != CostModel::SpsoParity => {
-                let nodes = waypoints_to_problem_frame(scenario, row);
+                let nodes = waypoints_to_problem_frame(scenario, values);
                 let band = problem.config().band;
                 if let Some((j, p)) = nodes
                     .iter()
@@ -225,26 +275,24 @@ pub fn evaluate_rows_against(
                     )));
                 }
                 let e = problem.evaluate_polyline(&nodes).map_err(bad_waypoints)?;
-                out.push(row_report(scenario, uav, i + 1, &e));
-                continue;
+                return Ok(row_report(scenario, uav, row, &e));
             }
             RowKind::Waypoints => {
-                let nodes = waypoints_to_problem_frame(scenario, row);
+                let nodes = waypoints_to_problem_frame(scenario, values);
                 problem.encode(&nodes).map_err(bad_waypoints)?
             }
         };
-        if x.len() != problem_n_var(&problem) {
+        if x.len() != problem_n_var(problem) {
             return Err(ScenarioError::Input {
-                source_name: source_name.to_string(),
-                line: lines.get(i).copied().unwrap_or(i + 1),
+                source_name: self.source_name.clone(),
+                line,
                 what: format!("{} values", x.len()),
-                expected: format!("{} values (3 per free node)", problem_n_var(&problem)),
+                expected: format!("{} values (3 per free node)", problem_n_var(problem)),
             });
         }
         let e = problem.evaluate_detailed(&x);
-        out.push(row_report(scenario, uav, i + 1, &e));
+        Ok(row_report(scenario, uav, row, &e))
     }
-    Ok(out)
 }
 
 fn problem_n_var(p: &PathProblem) -> usize {
@@ -331,19 +379,58 @@ fn row_report(scenario: &Scenario, uav: &UavSpec, row: usize, e: &PathEvaluation
     }
 }
 
-/// The reports as a JSON array (one object per input row), pretty-printed.
+/// The reports as a JSON array (one object per input row), pretty-printed: the same text as
+/// [`json_array_start`], each [`json_element`] and [`json_array_end`] written in turn.
 pub fn to_json(reports: &[RowReport]) -> String {
+    if reports.is_empty() {
+        return "[]".to_string();
+    }
+    let mut s = json_array_start().to_string();
+    for (i, r) in reports.iter().enumerate() {
+        s.push_str(&json_element(r, i == 0));
+    }
+    s.push_str(json_array_end());
+    s
+}
+
+/// The opening of a streamed JSON array of reports (a stream with no element is `[]`).
+pub fn json_array_start() -> &'static str {
+    "["
+}
+
+/// One report as an element of the pretty-printed array (`first`: no separating comma).
+pub fn json_element(report: &RowReport, first: bool) -> String {
     // Serializing these plain structs of finite numbers and strings cannot fail.
-    serde_json::to_string_pretty(reports).unwrap_or_else(|e| format!("[\"{e}\"]"))
+    let text = serde_json::to_string_pretty(report).unwrap_or_else(|e| format!("\"{e}\""));
+    format!(
+        "{}{}",
+        if first { "\n  " } else { ",\n  " },
+        text.replace('\n', "\n  ")
+    )
+}
+
+/// The closing of a streamed JSON array with at least one element.
+pub fn json_array_end() -> &'static str {
+    "\n]"
 }
 
 /// The reports as CSV: one line per row with the objectives, scalar cost, violation, every
 /// group's amount and, in the parity model, SPSO's cost and J1–J4 (`inf` where infinite).
-/// Nodes are left out (use JSON for them).
+/// Nodes are left out (use JSON for them). The same text as [`csv_header`] of the first
+/// report followed by every [`csv_line`].
 pub fn to_csv(reports: &[RowReport]) -> String {
     let Some(first) = reports.first() else {
         return String::new();
     };
+    let mut s = csv_header(first);
+    for r in reports {
+        s.push_str(&csv_line(r));
+    }
+    s
+}
+
+/// The CSV header line (with its newline) of reports shaped like `first`.
+pub fn csv_header(first: &RowReport) -> String {
     let mut header: Vec<String> = vec!["row".into(), "uav".into()];
     header.extend(first.objective_names.iter().map(|n| n.to_string()));
     header.extend(["scalar_cost".into(), "violation".into(), "feasible".into()]);
@@ -353,36 +440,38 @@ pub fn to_csv(reports: &[RowReport]) -> String {
             .iter()
             .map(|g| format!("{}_amount", g.group)),
     );
-    let parity = first.spso.is_some();
-    if parity {
+    if first.spso.is_some() {
         header.extend(["spso_cost", "J1", "J2", "J3", "J4"].map(String::from));
     }
     let mut s = header.join(",");
     s.push('\n');
+    s
+}
+
+/// One report as a CSV line (with its newline), in the columns of [`csv_header`].
+pub fn csv_line(r: &RowReport) -> String {
     let num = |v: &SpsoNumber| match v {
         SpsoNumber::Finite(x) => format!("{x}"),
         SpsoNumber::Infinite(t) => (*t).to_string(),
     };
-    for r in reports {
-        let mut f: Vec<String> = vec![r.row.to_string(), r.uav.clone()];
-        f.extend(r.objectives.iter().map(|v| format!("{v}")));
+    let mut f: Vec<String> = vec![r.row.to_string(), r.uav.clone()];
+    f.extend(r.objectives.iter().map(|v| format!("{v}")));
+    f.extend([
+        format!("{}", r.scalar_cost),
+        format!("{}", r.violation),
+        r.feasible.to_string(),
+    ]);
+    f.extend(r.constraints.iter().map(|g| format!("{}", g.amount)));
+    if let Some(t) = &r.spso {
         f.extend([
-            format!("{}", r.scalar_cost),
-            format!("{}", r.violation),
-            r.feasible.to_string(),
+            num(&t.cost),
+            format!("{}", t.j1),
+            num(&t.j2),
+            format!("{}", t.j3),
+            format!("{}", t.j4),
         ]);
-        f.extend(r.constraints.iter().map(|g| format!("{}", g.amount)));
-        if let Some(t) = &r.spso {
-            f.extend([
-                num(&t.cost),
-                format!("{}", t.j1),
-                num(&t.j2),
-                format!("{}", t.j3),
-                format!("{}", t.j4),
-            ]);
-        }
-        s.push_str(&f.join(","));
-        s.push('\n');
     }
+    let mut s = f.join(",");
+    s.push('\n');
     s
 }

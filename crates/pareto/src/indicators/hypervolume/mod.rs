@@ -61,6 +61,26 @@ pub(crate) fn hv1d(points: &[f64], r: &[f64]) -> f64 {
         .map_or(0.0, |best| r[0] - best)
 }
 
+/// The work estimate of an exact hypervolume of `n` qualifying points in `m` objectives: the
+/// worst-case operation count of the algorithm of the table above, without its constant
+/// (`n log₂ n` for M ≤ 3, `n²` for M = 4, `n³` for M = 5, `n^(M−2)` for M ≥ 6: each WFG
+/// level above the 5-D sweep multiplies by n). Callers that take fronts from users bound it
+/// (`firepath metrics`: the limit `hv_work`) so that an input cannot ask for days of work;
+/// `examples/large_front_timing.rs hv` measures seconds per unit.
+///
+/// ```
+/// use pareto::indicators::hypervolume_work;
+/// assert_eq!(hypervolume_work(1000, 4), 1e6);
+/// assert_eq!(hypervolume_work(100, 7), 1e10);
+/// ```
+pub fn hypervolume_work(n: usize, m: usize) -> f64 {
+    let n = n as f64;
+    match m {
+        0..=3 => n * n.max(2.0).log2(),
+        _ => n.powi(m.min(5) as i32 - 2) * n.powi(m.saturating_sub(5) as i32),
+    }
+}
+
 /// Hypervolume of `front` with respect to `reference_point`, or `NaN` when
 /// [`try_hypervolume`] fails. An empty front, or one with no point strictly
 /// dominating the reference point, has HV 0.

@@ -1,4 +1,5 @@
-//! Colours: the terrain colour map, hillshading, and the series palette.
+//! Colours: the terrain colour map and hillshading (every other colour is in
+//! [`crate::palette`]).
 //!
 //! The colour map runs from low green through ochre and brown to pale grey, the usual reading of
 //! a relief map; hillshading uses the standard illumination from the north-west (azimuth 315°,
@@ -21,24 +22,7 @@ pub fn terrain_stops() -> &'static [(f64, [u8; 3])] {
     &TERRAIN_STOPS
 }
 
-/// Ten well-separated series colours (the Tableau 10 palette, which is public-domain data).
-pub const PALETTE: [[u8; 3]; 10] = [
-    [31, 119, 180],
-    [214, 39, 40],
-    [148, 103, 189],
-    [255, 127, 14],
-    [23, 190, 207],
-    [227, 119, 194],
-    [44, 160, 44],
-    [140, 86, 75],
-    [188, 189, 34],
-    [127, 127, 127],
-];
-
-/// The `i`-th series colour (cycling).
-pub fn series_color(i: usize) -> [u8; 3] {
-    PALETTE[i % PALETTE.len()]
-}
+pub use crate::palette::{series_color, SERIES as PALETTE};
 
 /// A closed interval of values mapped onto the colour map.
 #[derive(Debug, Clone, Copy, PartialEq)]

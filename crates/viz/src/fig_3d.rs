@@ -1,5 +1,10 @@
-//! 3-D view (paper Fig. 11): the terrain as a shaded, colour-mapped mesh, threat cylinders and
+//! 3-D view (paper Fig. 11): the terrain as a shaded, colour-mapped mesh, threat columns and
 //! every UAV path, seen obliquely from the south-east.
+//!
+//! Threats are drawn truthfully (spec `uav-model.md` §3, F2: an infinitely tall column): from
+//! below the lowest ground to the top of the view, which is above every path, with the safety
+//! ring `R + D + S` dashed at the ground and at the top. Axis ticks sit at round values of
+//! east, north and altitude.
 //!
 //! Plotters has no depth buffer, so the figure uses the painter's algorithm: every terrain quad,
 //! cylinder face and short path piece becomes one primitive, sorted by its depth in the chart's
@@ -10,7 +15,8 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use crate::canvas::{de, font, rgb, title_band, Drawable, Rasters};
-use crate::color::{series_color, shade, terrain_color, ValueRange};
+use crate::color::{shade, terrain_color, ValueRange};
+use crate::palette::{drone_color, SAFETY_RING, THREAT};
 use crate::error::VizError;
 use crate::fig_top::colour_bar;
 use crate::grid::HeightGrid;
@@ -88,12 +94,12 @@ impl Drawable for ThreeD<'_, '_> {
                 .paths
                 .iter()
                 .flat_map(|p| p.points.iter().map(|q| q[2]))
-                .chain(scene.threats.iter().map(|t| t.height_m))
                 .chain([thi]),
         )
         .map_or(thi, |r| r.1);
         let z0 = tlo - 0.02 * (top - tlo).max(1.0);
-        let z1 = top + 0.05 * (top - tlo).max(1.0);
+        // Threat columns rise to the top of the view, clearly above the highest path.
+        let z1 = top + 0.08 * (top - tlo).max(1.0);
 
         let body = title_band(root, &scene.title, NAME, fs(34.0))?;
         let bar_w = (f64::from(w_px) * 0.12) as u32;
@@ -101,7 +107,7 @@ impl Drawable for ThreeD<'_, '_> {
         let (mw, mh) = main.dim_in_pixel();
         let mut chart = ChartBuilder::on(&main)
             .margin((fs(10.0)) as u32)
-            .build_cartesian_3d(0.0..wm, z0..z1, 0.0..hm)
+            .build_cartesian_3d(0.0..wm, z0..z1, -hm..0.0)
             .map_err(de(NAME))?;
         // Horizontal metres keep their proportions; the vertical axis is exaggerated to 40 % of
         // the longer side so relief and flight altitudes read clearly.
@@ -121,13 +127,14 @@ impl Drawable for ThreeD<'_, '_> {
             pb.into_matrix()
         });
         // Plotters' 3-D frame is left-handed (x right, y up, z towards the viewer), so north runs
-        // along -z: the third coordinate is metres *south* of the north edge.
-        // The south-east corner carries both the last x label and north 0: print only the x one.
+        // along -z: the third coordinate is minus metres north, whose round tick positions are
+        // round northings. The south-east corner carries both the last x label and north 0:
+        // print only the x one.
         let north_label = |v: &f64| {
-            if (hm - v).abs() < 1e-9 * hm {
+            if v.abs() < 1e-9 * hm {
                 String::new()
             } else {
-                tick(&(hm - v))
+                tick(&-v)
             }
         };
         chart
@@ -158,7 +165,7 @@ impl Drawable for ThreeD<'_, '_> {
                 let corners = [(r, c), (r, c + 1), (r + 1, c + 1), (r + 1, c)];
                 let pts: Vec<P3> = corners
                     .iter()
-                    .map(|&(i, j)| (g.x_of_col(j), g.at(i, j), hm - g.y_of_row(i)))
+                    .map(|&(i, j)| (g.x_of_col(j), g.at(i, j), -g.y_of_row(i)))
                     .collect();
                 if pts.iter().any(|p| !p.1.is_finite()) {
                     continue;
@@ -194,20 +201,35 @@ impl Drawable for ThreeD<'_, '_> {
                 });
             }
         }
-        // Threat cylinders from the lowest ground to their drawn height.
-        let red = RGBColor(205, 30, 30);
-        for t in &scene.threats {
-            let n = 32;
-            let ring: Vec<(f64, f64)> = (0..=n)
+        // Threat columns from below the lowest ground to the top of the view.
+        let red = rgb(THREAT);
+        let ring_col = rgb(SAFETY_RING);
+        let ring_at = |t: &crate::input::ThreatCylinder, r: f64, n: usize| -> Vec<(f64, f64)> {
+            (0..=n)
                 .map(|k| {
                     let a = std::f64::consts::TAU * k as f64 / n as f64;
-                    (
-                        t.center_x_m + t.radius_m * a.cos(),
-                        hm - (t.center_y_m + t.radius_m * a.sin()),
-                    )
+                    (t.center_x_m + r * a.cos(), -(t.center_y_m + r * a.sin()))
                 })
-                .collect();
-            let (zb, zt) = (z0, t.height_m.max(z0));
+                .collect()
+        };
+        for t in &scene.threats {
+            let n = 32;
+            let ring = ring_at(t, t.radius_m, n);
+            if t.margin_m > 0.0 {
+                // Dashed safety ring at the ground and at the top: every other piece.
+                let outer = ring_at(t, t.radius_m + t.margin_m, 2 * n);
+                for z in [z0, z1] {
+                    for k in (0..2 * n).step_by(2) {
+                        let (a, b) = (outer[k], outer[k + 1]);
+                        prims.push(Prim::Line {
+                            a: (a.0, z, a.1),
+                            b: (b.0, z, b.1),
+                            style: ring_col.stroke_width(2),
+                        });
+                    }
+                }
+            }
+            let (zb, zt) = (z0, z1);
             for k in 0..n {
                 let (a, b) = (ring[k], ring[k + 1]);
                 prims.push(Prim::Face {
@@ -236,7 +258,7 @@ impl Drawable for ThreeD<'_, '_> {
         let piece = (wm / g.cols as f64).min(hm / g.rows as f64);
         let lw = (4.0 * s).max(2.0) as u32;
         for (i, p) in scene.paths.iter().enumerate() {
-            let col = rgb(series_color(i));
+            let col = rgb(drone_color(i));
             for w in p.points.windows(2) {
                 let (a, b) = (w[0], w[1]);
                 let len = (b[0] - a[0]).hypot(b[1] - a[1]);
@@ -247,7 +269,7 @@ impl Drawable for ThreeD<'_, '_> {
                         (
                             a[0] + t * (b[0] - a[0]),
                             a[2] + t * (b[2] - a[2]),
-                            hm - (a[1] + t * (b[1] - a[1])),
+                            -(a[1] + t * (b[1] - a[1])),
                         )
                     };
                     prims.push(Prim::Line {
@@ -261,7 +283,7 @@ impl Drawable for ThreeD<'_, '_> {
             for (k, q) in p.points.iter().enumerate() {
                 let end = k == 0 || k + 1 == p.points.len();
                 prims.push(Prim::Dot {
-                    at: (q[0], q[2], hm - q[1]),
+                    at: (q[0], q[2], -q[1]),
                     r: if end { mr + 2 } else { mr / 2 + 1 },
                     style: if k + 1 == p.points.len() {
                         WHITE.filled()
@@ -271,7 +293,7 @@ impl Drawable for ThreeD<'_, '_> {
                 });
                 if end {
                     prims.push(Prim::Dot {
-                        at: (q[0], q[2], hm - q[1]),
+                        at: (q[0], q[2], -q[1]),
                         r: mr + 2,
                         style: col.stroke_width(3),
                     });
@@ -335,9 +357,9 @@ impl Drawable for ThreeD<'_, '_> {
             main.draw(&Text::new(text.to_string(), at, desc.clone().pos(centre)))
                 .map_err(de(NAME))
         };
-        place((wm / 2.0, z0, hm), (wm / 2.0, z0, 0.0), "x east (m)")?;
-        place((wm, z0, hm / 2.0), (0.0, z0, hm / 2.0), "y north (m)")?;
-        let a = px((0.0, (z0 + z1) / 2.0, hm));
+        place((wm / 2.0, z0, 0.0), (wm / 2.0, z0, -hm), "x east (m)")?;
+        place((wm, z0, -hm / 2.0), (0.0, z0, -hm / 2.0), "y north (m)")?;
+        let a = px((0.0, (z0 + z1) / 2.0, 0.0));
         main.draw(&Text::new(
             "altitude (m)",
             (a.0 - (fs(70.0)) as i32, a.1),
@@ -350,7 +372,7 @@ impl Drawable for ThreeD<'_, '_> {
         let (lx, mut ly) = ((fs(30.0)) as i32, (fs(30.0)) as i32);
         let step = (fs(22.0) * 1.6) as i32;
         for (i, p) in scene.paths.iter().enumerate() {
-            let col = rgb(series_color(i));
+            let col = rgb(drone_color(i));
             main.draw(&PathElement::new(
                 vec![(lx, ly), (lx + 30, ly)],
                 col.stroke_width(4),
@@ -371,12 +393,28 @@ impl Drawable for ThreeD<'_, '_> {
             ))
             .map_err(de(NAME))?;
             main.draw(&Text::new(
-                "threat (no-fly column)",
+                "threat: no-fly column (unbounded in height)",
                 (lx + 40, ly - (fs(11.0)) as i32),
                 lf.clone(),
             ))
             .map_err(de(NAME))?;
             ly += step;
+            if scene.threats.iter().any(|t| t.margin_m > 0.0) {
+                for k in 0..3 {
+                    main.draw(&PathElement::new(
+                        vec![(lx + 12 * k, ly), (lx + 12 * k + 7, ly)],
+                        ring_col.stroke_width(3),
+                    ))
+                    .map_err(de(NAME))?;
+                }
+                main.draw(&Text::new(
+                    "safety ring R + D + S",
+                    (lx + 40, ly - (fs(11.0)) as i32),
+                    lf.clone(),
+                ))
+                .map_err(de(NAME))?;
+                ly += step;
+            }
         }
         main.draw(&Text::new(
             "filled: start, open: goal",

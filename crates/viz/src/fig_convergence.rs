@@ -5,7 +5,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use crate::canvas::{de, font, rgb, Drawable, Rasters};
-use crate::color::series_color;
+use crate::palette::drone_color;
 use crate::error::VizError;
 use crate::input::Convergence;
 use crate::layout::{min_max, padded, tick};
@@ -56,7 +56,7 @@ impl Drawable for ConvergencePlot<'_> {
             .map_err(de(name))?;
         let lw = (4.0 * s).max(2.0) as u32;
         for (k, c) in curves.iter().enumerate() {
-            let col = rgb(series_color(k));
+            let col = rgb(drone_color(k));
             chart
                 .draw_series(LineSeries::new(
                     c.x.iter().copied().zip(c.y.iter().copied()),

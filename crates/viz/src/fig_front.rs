@@ -2,7 +2,8 @@
 //!
 //! A front of `m` objectives is drawn as the `m(m−1)/2` scatter plots of every objective pair,
 //! each with labelled axes (names carry their units), laid out in a grid whose spare cell holds
-//! the legend. [`Front`] marks the chosen solution (a red diamond) and draws infeasible
+//! the legend. [`Front`] draws the drone in its palette colour, marks the chosen solution (a
+//! black diamond, never threat red) and draws infeasible
 //! solutions as grey crosses; [`Comparison`] overlays several algorithms with one colour and
 //! marker shape each.
 
@@ -10,7 +11,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use crate::canvas::{de, font, rgb, title_band, Drawable, Rasters};
-use crate::color::series_color;
+use crate::palette::{drone_color, series_color, INFEASIBLE, INK};
 use crate::error::VizError;
 use crate::input::{FrontComparison, ParetoFront};
 use crate::layout::{min_max, padded, tick};
@@ -218,7 +219,7 @@ impl Drawable for Front<'_> {
                 label: "feasible".into(),
                 points: pick(true),
                 kind: Marker::Circle,
-                color: rgb(series_color(0)),
+                color: rgb(drone_color(f.color_index)),
                 alpha: 0.65,
                 filled: true,
                 radius: 6.0,
@@ -227,7 +228,7 @@ impl Drawable for Front<'_> {
                 label: "infeasible".into(),
                 points: pick(false),
                 kind: Marker::Cross,
-                color: RGBColor(110, 110, 110),
+                color: rgb(INFEASIBLE),
                 alpha: 0.8,
                 filled: false,
                 radius: 6.0,
@@ -238,10 +239,10 @@ impl Drawable for Front<'_> {
                 label: "chosen path".into(),
                 points: vec![f.points[c].as_slice()],
                 kind: Marker::Diamond,
-                color: RGBColor(220, 20, 20),
+                color: rgb(INK),
                 alpha: 1.0,
                 filled: true,
-                radius: 9.0,
+                radius: 10.0,
             });
         }
         layers.retain(|l| !l.points.is_empty() || l.label == "feasible");

@@ -1,6 +1,7 @@
 //! Side view (paper Fig. 13): each path's absolute altitude against the horizontal distance
-//! flown, over the terrain profile under it and the allowed band `[h_min, h_max]` above ground
-//! (spec `uav-model.md` §3, F3), one panel per UAV.
+//! flown, over the terrain profile under it, the preferred band `[h_min, h_max]` above ground
+//! (spec `uav-model.md` §3, F3 — a soft objective, labelled "preferred band (soft)") and the
+//! hard minimum clearance (spec §4, clearance group) as a dashed line, one panel per UAV.
 //!
 //! The terrain under a path is sampled at most one DEM cell apart along every segment (as the
 //! clearance check of spec §4 does), so a ridge between two nodes shows up.
@@ -10,7 +11,7 @@ use plotters::prelude::*;
 use terrain::{Dem, LocalPoint};
 
 use crate::canvas::{de, font, rgb, title_band, Drawable, Rasters};
-use crate::color::series_color;
+use crate::palette::{drone_color, BAND, HARD_LIMIT};
 use crate::error::VizError;
 use crate::input::{PathLine, Scene};
 use crate::layout::{min_max, padded, tick};
@@ -68,6 +69,32 @@ pub fn side_profile(dem: &Dem, path: &PathLine) -> Result<SideProfile, VizError>
     })
 }
 
+/// Pieces `[2k·dash, (2k + 1)·dash]` of a polyline `(x, y)` with increasing `x`, cut by linear
+/// interpolation (a dashed line whose dashes do not depend on the sample spacing).
+pub(crate) fn dashes(poly: &[(f64, f64)], dash: f64) -> Vec<Vec<(f64, f64)>> {
+    let mut out = Vec::new();
+    if poly.len() < 2 || !(dash > 0.0) {
+        return out;
+    }
+    let at = |x: f64| -> (f64, f64) {
+        let k = poly.partition_point(|p| p.0 < x).clamp(1, poly.len() - 1);
+        let (a, b) = (poly[k - 1], poly[k]);
+        let t = if b.0 > a.0 { (x - a.0) / (b.0 - a.0) } else { 0.0 };
+        (x, a.1 + t.clamp(0.0, 1.0) * (b.1 - a.1))
+    };
+    let (x0, x1) = (poly[0].0, poly[poly.len() - 1].0);
+    let mut start = x0;
+    while start < x1 {
+        let end = (start + dash).min(x1);
+        let mut piece = vec![at(start)];
+        piece.extend(poly.iter().copied().filter(|p| p.0 > start && p.0 < end));
+        piece.push(at(end));
+        out.push(piece);
+        start += 2.0 * dash;
+    }
+    out
+}
+
 pub(crate) struct Side<'s, 'a>(pub &'s Scene<'a>);
 
 impl Drawable for Side<'_, '_> {
@@ -101,7 +128,8 @@ impl Drawable for Side<'_, '_> {
             .filter_map(|p| p.node_distance_m.last().copied())
             .fold(1.0, f64::max);
         let ground_fill = RGBColor(150, 120, 85);
-        let band_col = RGBColor(90, 160, 220);
+        let band_col = rgb(BAND);
+        let hard_col = rgb(HARD_LIMIT);
         for (i, ((panel, path), prof)) in panels.iter().zip(&scene.paths).zip(&profiles).enumerate()
         {
             let last = i + 1 == scene.paths.len();
@@ -113,7 +141,8 @@ impl Drawable for Side<'_, '_> {
                 .chain(prof.node_altitude_m.iter().copied());
             let (lo, hi) = min_max(ys).unwrap_or((0.0, 1.0));
             let ground_min = min_max(prof.ground.iter().map(|g| g.1)).map_or(lo, |r| r.0);
-            let (y0, y1) = padded(lo.min(ground_min - 0.15 * (hi - lo)), hi, 0.06);
+            // Headroom above the highest line for the legend, so it covers no path.
+            let (y0, y1) = padded(lo.min(ground_min - 0.15 * (hi - lo)), hi + 0.5 * (hi - lo), 0.04);
             let mut chart = ChartBuilder::on(panel)
                 .caption(&path.label, font(fs(28.0)))
                 .margin((fs(14.0)) as u32)
@@ -134,7 +163,7 @@ impl Drawable for Side<'_, '_> {
             }
             mesh.draw().map_err(de(NAME))?;
 
-            // The allowed band: ground + [min, max] AGL.
+            // The preferred band: ground + [min, max] AGL.
             let mut poly: Vec<(f64, f64)> = prof
                 .ground
                 .iter()
@@ -145,7 +174,7 @@ impl Drawable for Side<'_, '_> {
                 .draw_series(std::iter::once(Polygon::new(poly, band_col.mix(0.22))))
                 .map_err(de(NAME))?
                 .label(format!(
-                    "allowed band {:.0}–{:.0} m AGL",
+                    "preferred band (soft) {:.0}–{:.0} m AGL",
                     band.min_m, band.max_m
                 ))
                 .legend(move |(x, y)| {
@@ -168,7 +197,32 @@ impl Drawable for Side<'_, '_> {
                     RGBColor(90, 65, 40).stroke_width(2),
                 ))
                 .map_err(de(NAME))?;
-            let col = rgb(series_color(i));
+            if band.clearance_m > 0.0 {
+                // Dashed: pieces of about 1/80 of the panel width.
+                let hard: Vec<(f64, f64)> = prof
+                    .ground
+                    .iter()
+                    .map(|&(d, g)| (d, g + band.clearance_m))
+                    .collect();
+                let pieces = dashes(&hard, x_max / 80.0);
+                let style = hard_col.stroke_width((3.0 * s).max(2.0) as u32);
+                chart
+                    .draw_series(
+                        pieces
+                            .into_iter()
+                            .filter(|p| p.len() > 1)
+                            .map(move |p| PathElement::new(p, style)),
+                    )
+                    .map_err(de(NAME))?
+                    .label(format!(
+                        "hard limit: minimum clearance {:.0} m AGL",
+                        band.clearance_m
+                    ))
+                    .legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 8, y)], hard_col.stroke_width(3))
+                    });
+            }
+            let col = rgb(drone_color(i));
             let lw = (4.0 * s).max(2.0) as u32;
             let pts: Vec<(f64, f64)> = prof
                 .node_distance_m
@@ -220,6 +274,7 @@ mod tests {
             band_agl: AglBand {
                 min_m: 5.0,
                 max_m: 20.0,
+                clearance_m: 2.0,
             },
         };
         let p = side_profile(&dem, &path).unwrap();
@@ -230,5 +285,18 @@ mod tests {
             assert!((g - (10.5 + d)).abs() < 1e-9, "d = {d}: ground {g}");
         }
         assert!(p.ground.windows(2).all(|w| w[1].0 > w[0].0));
+    }
+
+    #[test]
+    fn dashes_follow_the_line_and_alternate() {
+        let line = [(0.0, 0.0), (10.0, 10.0)];
+        let d = dashes(&line, 1.0);
+        assert_eq!(d.len(), 5);
+        assert_eq!(d[0], vec![(0.0, 0.0), (1.0, 1.0)]);
+        assert_eq!(d[4], vec![(8.0, 8.0), (9.0, 9.0)]);
+        // A vertex inside a dash is kept, so the dash bends with the ground.
+        let bent = [(0.0, 0.0), (0.5, 3.0), (4.0, 3.0)];
+        assert_eq!(dashes(&bent, 1.0)[0], vec![(0.0, 0.0), (0.5, 3.0), (1.0, 3.0)]);
+        assert!(dashes(&line[..1], 1.0).is_empty());
     }
 }

@@ -1,12 +1,16 @@
 //! Top view (paper Fig. 12): hillshaded colour-mapped terrain with contours and a colour bar,
-//! threat circles, one wind arrow per region (spec `uav-model.md` §3, F5), and every path with
-//! its start and goal markers.
+//! threat circles with their dashed safety ring `R + D + S` (spec `uav-model.md` §3, F2), one
+//! wind arrow per region (§3, F5), and every path with its start and goal markers.
+//!
+//! Labels stay readable: threat names are dark text on a pale box (not red on red), and the
+//! wind speeds are drawn after the paths, on a pale box, so no path hides them.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use crate::canvas::{de, draw_legend, font, rgb, title_band, Drawable, Rasters, Swatch};
-use crate::color::{hillshade, series_color, shade, terrain_color, ValueRange};
+use crate::color::{hillshade, shade, terrain_color, ValueRange};
+use crate::palette::{drone_color, SAFETY_RING, THREAT, WIND};
 use crate::contour::{contour_segments, nice_levels};
 use crate::error::VizError;
 use crate::grid::HeightGrid;
@@ -172,9 +176,22 @@ impl Drawable for Top<'_, '_> {
                 .map_err(de(NAME))?;
         }
 
+        // Labels on a pale box, drawn last so nothing covers them.
+        let m_per_px = wm / f64::from((xr.end - xr.start).max(1));
+        let mut labels: Vec<(String, (f64, f64), RGBColor)> = Vec::new();
+        let label_font = font(fs(21.0));
         // Threats.
-        let threat_red = RGBColor(200, 20, 20);
+        let threat_red = rgb(THREAT);
+        let ring_col = rgb(SAFETY_RING);
         for (i, t) in scene.threats.iter().enumerate() {
+            if t.margin_m > 0.0 {
+                let outer = circle_points(t.center_x_m, t.center_y_m, t.radius_m + t.margin_m, 96);
+                chart
+                    .draw_series(outer.windows(2).step_by(2).map(|w| {
+                        PathElement::new(vec![w[0], w[1]], ring_col.stroke_width(2))
+                    }))
+                    .map_err(de(NAME))?;
+            }
             let pts = circle_points(t.center_x_m, t.center_y_m, t.radius_m, 96);
             chart
                 .draw_series(std::iter::once(Polygon::new(
@@ -188,24 +205,13 @@ impl Drawable for Top<'_, '_> {
                     threat_red.stroke_width(2),
                 )))
                 .map_err(de(NAME))?;
-            chart
-                .draw_series(std::iter::once(Text::new(
-                    format!("T{}", i + 1),
-                    (t.center_x_m, t.center_y_m),
-                    font(fs(24.0))
-                        .color(&threat_red)
-                        .pos(plotters::style::text_anchor::Pos::new(
-                            plotters::style::text_anchor::HPos::Center,
-                            plotters::style::text_anchor::VPos::Center,
-                        )),
-                )))
-                .map_err(de(NAME))?;
+            labels.push((format!("T{}", i + 1), (t.center_x_m, t.center_y_m), BLACK));
         }
 
         // Wind arrows, one per region.
         if let Some(wind) = &scene.wind {
             let arrows = wind_arrows(wind, wm, hm);
-            let blue = RGBColor(20, 40, 140);
+            let blue = rgb(WIND);
             let stroke = blue.stroke_width((3.0 * s).max(1.0) as u32);
             let head_len = 0.035 * wm.min(hm);
             for a in &arrows {
@@ -213,7 +219,7 @@ impl Drawable for Top<'_, '_> {
                 let len = dx.hypot(dy);
                 let label_pos = (
                     a.tail.0.min(a.head.0) + 0.5 * dx.abs(),
-                    a.tail.1.min(a.head.1) - 0.04 * hm,
+                    a.tail.1.min(a.head.1) - 0.05 * hm,
                 );
                 if len > 0.0 {
                     let (ux, uy) = (dx / len, dy / len);
@@ -237,18 +243,7 @@ impl Drawable for Top<'_, '_> {
                         )))
                         .map_err(de(NAME))?;
                 }
-                chart
-                    .draw_series(std::iter::once(Text::new(
-                        format!("{:.1} m/s", a.speed_mps),
-                        label_pos,
-                        font(fs(20.0))
-                            .color(&blue)
-                            .pos(plotters::style::text_anchor::Pos::new(
-                                plotters::style::text_anchor::HPos::Center,
-                                plotters::style::text_anchor::VPos::Top,
-                            )),
-                    )))
-                    .map_err(de(NAME))?;
+                labels.push((format!("{:.1} m/s", a.speed_mps), label_pos, blue));
             }
         }
 
@@ -256,7 +251,7 @@ impl Drawable for Top<'_, '_> {
         let lw = (4.0 * s).max(2.0) as u32;
         let mr = (7.0 * s).max(3.0) as i32;
         for (i, p) in scene.paths.iter().enumerate() {
-            let col = rgb(series_color(i));
+            let col = rgb(drone_color(i));
             let xy: Vec<(f64, f64)> = p.points.iter().map(|q| (q[0], q[1])).collect();
             chart
                 .draw_series(std::iter::once(PathElement::new(
@@ -280,7 +275,7 @@ impl Drawable for Top<'_, '_> {
         }
         // Start and goal markers after every path line, so the legend lists the UAVs first.
         for (i, p) in scene.paths.iter().enumerate() {
-            let col = rgb(series_color(i));
+            let col = rgb(drone_color(i));
             let xy: Vec<(f64, f64)> = p.points.iter().map(|q| (q[0], q[1])).collect();
             let start = xy[0];
             let goal = xy[xy.len() - 1];
@@ -298,9 +293,42 @@ impl Drawable for Top<'_, '_> {
                 .map_err(de(NAME))?;
         }
 
+        let centre = plotters::style::text_anchor::Pos::new(
+            plotters::style::text_anchor::HPos::Center,
+            plotters::style::text_anchor::VPos::Center,
+        );
+        for (text, at, colour) in &labels {
+            let (tw, th) = main
+                .estimate_text_size(text, &label_font)
+                .map_err(de(NAME))?;
+            let (hw, hh) = (
+                (f64::from(tw) / 2.0 + 5.0) * m_per_px,
+                (f64::from(th) / 2.0 + 3.0) * m_per_px,
+            );
+            chart
+                .draw_series([
+                    Rectangle::new(
+                        [(at.0 - hw, at.1 - hh), (at.0 + hw, at.1 + hh)],
+                        WHITE.mix(0.82).filled(),
+                    ),
+                    Rectangle::new(
+                        [(at.0 - hw, at.1 - hh), (at.0 + hw, at.1 + hh)],
+                        colour.mix(0.8).stroke_width(1),
+                    ),
+                ])
+                .map_err(de(NAME))?;
+            chart
+                .draw_series(std::iter::once(Text::new(
+                    text.clone(),
+                    *at,
+                    label_font.clone().color(colour).pos(centre),
+                )))
+                .map_err(de(NAME))?;
+        }
+
         let mut entries = Vec::new();
         for (i, p) in scene.paths.iter().enumerate() {
-            entries.push((Swatch::Line(rgb(series_color(i)), 4), p.label.clone()));
+            entries.push((Swatch::Line(rgb(drone_color(i)), 4), p.label.clone()));
         }
         entries.push((Swatch::Disc(BLACK), "start".to_string()));
         entries.push((Swatch::Triangle(BLACK), "goal".to_string()));
@@ -309,12 +337,15 @@ impl Drawable for Top<'_, '_> {
                 Swatch::Box(threat_red.mix(0.5)),
                 "threat (no-fly zone)".to_string(),
             ));
+            if scene.threats.iter().any(|t| t.margin_m > 0.0) {
+                entries.push((
+                    Swatch::Line(ring_col, 2),
+                    "safety ring R + D + S".to_string(),
+                ));
+            }
         }
         if scene.wind.is_some() {
-            entries.push((
-                Swatch::Line(RGBColor(20, 40, 140), 3),
-                "wind (per region)".to_string(),
-            ));
+            entries.push((Swatch::Line(rgb(WIND), 3), "wind (per region)".to_string()));
         }
         entries.push((
             Swatch::Line(RGBColor(70, 50, 30), 1),

@@ -10,7 +10,12 @@ use terrain::Dem;
 
 use crate::error::VizError;
 
-/// A vertical no-fly cylinder (spec §3, F2). `height_m` is for drawing only.
+/// A vertical no-fly cylinder (spec §3, F2).
+///
+/// The model treats a threat as an infinitely tall column, so every figure draws it from the
+/// ground up to the top of the view (above every path), whatever `height_m` says; `height_m`
+/// is kept for the map files (KML columns). `margin_m` is `D + S` (UAV diameter plus safety
+/// distance): the ring at `radius_m + margin_m` is where the threat cost F2 begins.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ThreatCylinder {
     /// Centre, metres east of the south-west corner.
@@ -19,17 +24,24 @@ pub struct ThreatCylinder {
     pub center_y_m: f64,
     /// Radius (m).
     pub radius_m: f64,
-    /// Drawn height of the column top, absolute altitude (m).
+    /// Nominal column top, absolute altitude (m); the figures draw columns higher (see above).
     pub height_m: f64,
+    /// `D + S` (m): the safety ring is drawn at `radius_m + margin_m` (0 = not drawn).
+    #[serde(default)]
+    pub margin_m: f64,
 }
 
-/// The allowed altitude band above ground level (spec §3, F3: `[h_min, h_max]`).
+/// The preferred altitude band above ground level (spec §3, F3: `[h_min, h_max]`) — a soft
+/// objective, not a limit — and the hard minimum clearance (spec §4, clearance group).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct AglBand {
-    /// Lowest allowed height above ground (m).
+    /// Lower edge of the preferred band, height above ground (m).
     pub min_m: f64,
-    /// Highest allowed height above ground (m).
+    /// Upper edge of the preferred band, height above ground (m).
     pub max_m: f64,
+    /// Hard minimum clearance above ground (m; 0 = not drawn).
+    #[serde(default)]
+    pub clearance_m: f64,
 }
 
 /// One UAV's path: start, free nodes and goal.
@@ -91,6 +103,9 @@ pub struct ParetoFront {
     pub feasible: Vec<bool>,
     /// Index of the chosen solution (the path flown), if any.
     pub chosen: Option<usize>,
+    /// The drone's fleet index: its colour is [`crate::palette::drone_color`] of it.
+    #[serde(default)]
+    pub color_index: usize,
 }
 
 /// One convergence curve (hypervolume or best weighted cost against iterations).
@@ -130,6 +145,44 @@ pub struct PathSet {
     pub feasible: Vec<bool>,
     /// Index of the chosen path.
     pub chosen: usize,
+    /// Per path: what the detail panel shows (length, clearance, separation, constraints and
+    /// the mission to download). Empty when unknown.
+    #[serde(default)]
+    pub members: Vec<MemberInfo>,
+    /// Cruise speed written into downloaded missions (m/s).
+    #[serde(default)]
+    pub speed_mps: f64,
+}
+
+/// One constraint group of a member (spec §4): its violation amount and a verdict.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ConstraintStatus {
+    /// Group name (`threat`, `clearance`, ...).
+    pub name: String,
+    /// Normalised violation amount (0 = satisfied).
+    pub amount: f64,
+    /// True when the group is violated or within a small margin of its limit (binds).
+    pub binding: bool,
+    /// Human-readable detail (e.g. `min clearance 11.2 m against 10 m`).
+    pub note: String,
+}
+
+/// What the report shows for one Pareto-set member.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MemberInfo {
+    /// 3-D length of the flown path (m).
+    pub length_m: f64,
+    /// Lowest height above ground along the path (m).
+    pub min_clearance_m: f64,
+    /// Closest approach to any earlier drone (m), if there is one.
+    pub min_separation_m: Option<f64>,
+    /// Every constraint group, in the problem's order.
+    pub constraints: Vec<ConstraintStatus>,
+    /// Home (take-off ground point) in WGS84: `[lat_deg, lon_deg, alt_amsl_m]`; `None` when the
+    /// scenario is not geographic (no mission download then).
+    pub home_wgs84: Option<[f64; 3]>,
+    /// The flown nodes in WGS84, `[lat_deg, lon_deg, alt_amsl_m]` (empty when not geographic).
+    pub waypoints_wgs84: Vec<[f64; 3]>,
 }
 
 pub(crate) fn check_finite(field: &str, v: f64) -> Result<(), VizError> {
@@ -183,6 +236,13 @@ impl Scene<'_> {
             check_finite(&format!("scene.threats[{i}].center_x_m"), t.center_x_m)?;
             check_finite(&format!("scene.threats[{i}].center_y_m"), t.center_y_m)?;
             check_finite(&format!("scene.threats[{i}].height_m"), t.height_m)?;
+            if !(t.margin_m.is_finite() && t.margin_m >= 0.0) {
+                return Err(VizError::invalid(
+                    format!("scene.threats[{i}].margin_m"),
+                    t.margin_m,
+                    "a finite margin >= 0",
+                ));
+            }
             if !(t.radius_m.is_finite() && t.radius_m > 0.0) {
                 return Err(VizError::invalid(
                     format!("scene.threats[{i}].radius_m"),
@@ -194,11 +254,16 @@ impl Scene<'_> {
         for (i, p) in self.paths.iter().enumerate() {
             check_points(&format!("scene.paths[{i}].points"), &p.points)?;
             let b = p.band_agl;
-            if !(b.min_m.is_finite() && b.max_m.is_finite() && b.min_m <= b.max_m) {
+            if !(b.min_m.is_finite()
+                && b.max_m.is_finite()
+                && b.min_m <= b.max_m
+                && b.clearance_m.is_finite()
+                && b.clearance_m >= 0.0)
+            {
                 return Err(VizError::invalid(
                     format!("scene.paths[{i}].band_agl"),
                     format!("[{}, {}]", b.min_m, b.max_m),
-                    "finite min_m <= max_m",
+                    "finite min_m <= max_m and a finite clearance_m >= 0",
                 ));
             }
         }
@@ -336,6 +401,34 @@ impl PathSet {
                 format!("an index below {}", self.paths.len()),
             ));
         }
+        if !self.members.is_empty() && self.members.len() != self.paths.len() {
+            return Err(VizError::invalid(
+                format!("{field}.members"),
+                format!("{} entries", self.members.len()),
+                format!("none or {} entries", self.paths.len()),
+            ));
+        }
+        for (k, m) in self.members.iter().enumerate() {
+            let f = format!("{field}.members[{k}]");
+            check_finite(&format!("{f}.length_m"), m.length_m)?;
+            check_finite(&format!("{f}.min_clearance_m"), m.min_clearance_m)?;
+            if let Some(s) = m.min_separation_m {
+                check_finite(&format!("{f}.min_separation_m"), s)?;
+            }
+            for (i, w) in m.home_wgs84.iter().chain(&m.waypoints_wgs84).enumerate() {
+                let ok = w.iter().all(|v| v.is_finite())
+                    && (-90.0..=90.0).contains(&w[0])
+                    && (-180.0..=180.0).contains(&w[1]);
+                if !ok {
+                    return Err(VizError::invalid(
+                        format!("{f}.wgs84[{i}]"),
+                        format!("{w:?}"),
+                        "finite latitude in [-90, 90], longitude in [-180, 180], altitude",
+                    ));
+                }
+            }
+        }
+        check_finite(&format!("{field}.speed_mps"), self.speed_mps)?;
         let m = self.objectives[0].len();
         check_vectors(&format!("{field}.objectives"), &self.objectives, m)?;
         for (k, p) in self.paths.iter().enumerate() {

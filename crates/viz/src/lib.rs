@@ -3,17 +3,22 @@
 //! Static figures (SVG or PNG, drawn with plotters and an embedded DejaVu Sans, so they render
 //! on a machine without system fonts) reproduce the paper's result figures
 //! (`pvde-mojs-2025`, Figs. 11–15):
-//! - [`figure_3d`]: terrain mesh, threat cylinders and paths in 3-D (Fig. 11);
-//! - [`figure_top`]: hillshaded terrain with contours and colour bar, threats, wind arrows,
-//!   paths with start/goal markers (Fig. 12);
-//! - [`figure_side`]: altitude against distance along each path over the terrain profile and the
-//!   allowed AGL band (Fig. 13);
+//! - [`figure_3d`]: terrain mesh, threat columns (drawn to the top of the view: the model's
+//!   columns are infinitely tall) with their safety rings, and paths in 3-D (Fig. 11);
+//! - [`figure_top`]: hillshaded terrain with contours and colour bar, threats and safety rings,
+//!   wind arrows, paths with start/goal markers (Fig. 12);
+//! - [`figure_side`]: altitude against distance along each path over the terrain profile, the
+//!   preferred AGL band (soft) and the hard minimum-clearance line (Fig. 13);
 //! - [`figure_front`]: pairwise projections of a Pareto front with the chosen point (Fig. 14);
 //! - [`figure_convergence`]: hypervolume / best cost against iterations;
 //! - [`figure_front_comparison`]: several algorithms' fronts overlaid (Fig. 15).
 //!
 //! [`report`] writes one self-contained, offline HTML page (vendored plotly.js) with the 3-D
-//! scene, the Pareto fronts linked to their paths, and a summary table.
+//! scene, the Pareto fronts (2-D and parallel coordinates) linked to their paths, a detail
+//! panel with a mission download for the clicked member, and a summary table.
+//!
+//! Every colour comes from [`palette`]: a drone has one colour everywhere, never threat red or
+//! wind blue, checked under simulated colour-vision deficiencies.
 //!
 //! The inputs ([`Scene`], [`ParetoFront`], ...) are plain data so this crate does not depend on
 //! the UAV model; frames and units follow spec `uav-model.md` §1 (metres, x east, y north,
@@ -59,6 +64,7 @@ mod fig_top;
 mod grid;
 mod input;
 mod layout;
+pub mod palette;
 pub mod report;
 
 use std::path::Path;
@@ -69,8 +75,8 @@ pub use fig_side::{side_profile, SideProfile};
 pub use fig_top::{wind_arrows, WindArrow};
 pub use grid::HeightGrid;
 pub use input::{
-    AglBand, Convergence, FrontComparison, ParetoFront, PathLine, PathSet, Scene, ThreatCylinder,
-    WindGrid, WindVector,
+    AglBand, ConstraintStatus, Convergence, FrontComparison, MemberInfo, ParetoFront, PathLine,
+    PathSet, Scene, ThreatCylinder, WindGrid, WindVector,
 };
 pub use report::{render_report, write_report, Report, ReportData};
 

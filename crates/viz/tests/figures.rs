@@ -75,6 +75,7 @@ fn top_view_svg_has_axes_legend_relief_and_one_line_per_path() {
             "UAV 1",
             "UAV 2",
             "threat (no-fly zone)",
+            "safety ring R + D + S",
             "wind (per region)",
             "start",
             "goal",
@@ -96,7 +97,7 @@ fn top_view_svg_has_axes_legend_relief_and_one_line_per_path() {
     assert!(!s.contains("#010200"), "raster placeholder left in the SVG");
     for (i, p) in scene.paths.iter().enumerate() {
         assert_eq!(
-            polylines_with(&s, &hex(color::series_color(i)), p.points.len()),
+            polylines_with(&s, &hex(palette::drone_color(i)), p.points.len()),
             1,
             "path {i}"
         );
@@ -106,11 +107,35 @@ fn top_view_svg_has_axes_legend_relief_and_one_line_per_path() {
         texts(&doc).iter().filter(|t| t.ends_with(" m/s")).count(),
         4
     );
+    // Readable labels: wind speeds come after (over) every path line, threat names are not
+    // red on the red circles.
+    let order: Vec<roxmltree::Node<'_, '_>> = doc.descendants().collect();
+    let last_path = order
+        .iter()
+        .rposition(|n| {
+            n.has_tag_name("polyline")
+                && n.attribute("stroke") == Some(hex(palette::drone_color(1)).as_str())
+                && n.attribute("points").map(|p| p.split_whitespace().count())
+                    == Some(scene.paths[1].points.len())
+        })
+        .unwrap();
+    let first_wind = order
+        .iter()
+        .position(|n| n.has_tag_name("text") && n.text().is_some_and(|t| t.trim().ends_with(" m/s")))
+        .unwrap();
+    assert!(first_wind > last_path, "wind labels drawn under the paths");
+    let t1 = order
+        .iter()
+        .find(|n| n.has_tag_name("text") && n.text().map(str::trim) == Some("T1"))
+        .unwrap();
+    let fill = t1.attribute("fill").unwrap_or("#000000");
+    assert_ne!(fill, hex(palette::THREAT), "threat label red on red");
 }
 
 #[test]
 fn three_d_and_side_svgs_have_their_axes_and_legends() {
-    let dem = common::dem(40, 25.0);
+    // 1025 m square: an extent that is not a round number.
+    let dem = common::dem(41, 25.0);
     let sets = common::path_sets(&dem, 4);
     let scene = common::scene(&dem, &sets);
     let s3 = svg(&figure_3d(&scene));
@@ -123,16 +148,32 @@ fn three_d_and_side_svgs_have_their_axes_and_legends() {
             "ground height (m)",
             "UAV 1",
             "UAV 2",
-            "threat (no-fly column)",
+            "threat: no-fly column (unbounded in height)",
+            "safety ring R + D + S",
         ],
     );
+    // Round tick values: the terrain is 1025 m square, yet its east and north ticks are round
+    // (the north axis once printed 1025 − v: 825, 625, ...).
+    let doc = roxmltree::Document::parse(&s3).unwrap();
+    let numbers: Vec<f64> = texts(&doc)
+        .iter()
+        .filter_map(|t| t.parse::<f64>().ok())
+        .collect();
+    assert!(numbers.len() >= 12, "{numbers:?}");
+    for v in &numbers {
+        assert!(
+            (v / 10.0 - (v / 10.0).round()).abs() < 1e-9,
+            "tick {v} not a round number: {numbers:?}"
+        );
+    }
     let side = svg(&figure_side(&scene));
     assert_texts(
         &side,
         &[
             "altitude (m)",
             "horizontal distance along the path (m)",
-            "allowed band 100–200 m AGL",
+            "preferred band (soft) 100–200 m AGL",
+            "hard limit: minimum clearance 10 m AGL",
             "terrain under the path",
             "UAV 1 altitude",
             "UAV 2 altitude",
@@ -140,7 +181,7 @@ fn three_d_and_side_svgs_have_their_axes_and_legends() {
     );
     for (i, p) in scene.paths.iter().enumerate() {
         assert_eq!(
-            polylines_with(&side, &hex(color::series_color(i)), p.points.len()),
+            polylines_with(&side, &hex(palette::drone_color(i)), p.points.len()),
             1,
             "side path {i}"
         );

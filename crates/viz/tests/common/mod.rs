@@ -80,15 +80,63 @@ pub fn path_sets(dem: &Dem, n: usize) -> Vec<PathSet> {
                     ]
                 })
                 .collect();
+            let feasible: Vec<bool> = (0..n).map(|k| k % 7 != 3).collect();
+            let members = paths
+                .iter()
+                .zip(&feasible)
+                .map(|(p, &ok)| member(dem, p, ok, u > 0))
+                .collect();
             PathSet {
                 uav_label: format!("UAV {}", u + 1),
                 paths,
                 objectives,
-                feasible: (0..n).map(|k| k % 7 != 3).collect(),
+                feasible,
                 chosen: n / 3,
+                members,
+                speed_mps: 12.0,
             }
         })
         .collect()
+}
+
+/// A fake WGS84 position of a model-frame point: 50° N, 10° E at the south-west corner.
+pub fn wgs84(x_m: f64, y_m: f64, alt_m: f64) -> [f64; 3] {
+    let lat = 50.0 + y_m / 111_320.0;
+    let lon = 10.0 + x_m / (111_320.0 * 50f64.to_radians().cos());
+    [lat, lon, alt_m]
+}
+
+/// The detail of one member: its length, lowest AGL, a separation for later drones, the
+/// constraint groups and a mission in fake WGS84.
+pub fn member(dem: &Dem, p: &[[f64; 3]], feasible: bool, later: bool) -> MemberInfo {
+    let length_m = p
+        .windows(2)
+        .map(|w| ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2) + (w[1][2] - w[0][2]).powi(2)).sqrt())
+        .sum();
+    let agl = |q: &[f64; 3]| q[2] - dem.sample_bilinear(LocalPoint::new(q[0], q[1])).unwrap();
+    let min_clearance_m = p.iter().map(agl).fold(f64::INFINITY, f64::min);
+    let ground0 = p[0][2] - agl(&p[0]);
+    MemberInfo {
+        length_m,
+        min_clearance_m,
+        min_separation_m: later.then_some(84.5),
+        constraints: vec![
+            ConstraintStatus {
+                name: "threat".into(),
+                amount: if feasible { 0.0 } else { 0.25 },
+                binding: !feasible,
+                note: if feasible { String::new() } else { "inside T2 by 12.0 m".into() },
+            },
+            ConstraintStatus {
+                name: "clearance".into(),
+                amount: 0.0,
+                binding: min_clearance_m < 12.0,
+                note: format!("min clearance {min_clearance_m:.1} m against 10 m"),
+            },
+        ],
+        home_wgs84: Some(wgs84(p[0][0], p[0][1], ground0)),
+        waypoints_wgs84: p.iter().map(|q| wgs84(q[0], q[1], q[2])).collect(),
+    }
 }
 
 /// The scene over `dem` whose paths are the chosen members of `sets`.
@@ -110,6 +158,7 @@ pub fn scene<'a>(dem: &'a Dem, sets: &[PathSet]) -> Scene<'a> {
             center_y_m: y * s,
             radius_m: r * s,
             height_m: 520.0,
+            margin_m: 11.0,
         })
         .collect(),
         paths: sets
@@ -120,6 +169,7 @@ pub fn scene<'a>(dem: &'a Dem, sets: &[PathSet]) -> Scene<'a> {
                 band_agl: AglBand {
                     min_m: 100.0,
                     max_m: 200.0,
+                    clearance_m: 10.0,
                 },
             })
             .collect(),
@@ -156,6 +206,7 @@ pub fn front(set: &PathSet) -> ParetoFront {
         points: set.objectives.clone(),
         feasible: set.feasible.clone(),
         chosen: Some(set.chosen),
+        color_index: 0,
     }
 }
 
@@ -225,5 +276,13 @@ pub fn report<'a>(scene: &'a Scene<'a>, sets: Vec<PathSet>) -> Report<'a> {
         ],
         summary_rows: rows,
         notes: vec!["seed 1; synthetic terrain".into()],
+        geofence_wgs84: scene
+            .threats
+            .iter()
+            .map(|t| {
+                let w = wgs84(t.center_x_m, t.center_y_m, 0.0);
+                [w[0], w[1], t.radius_m]
+            })
+            .collect(),
     }
 }

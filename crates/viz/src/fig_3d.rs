@@ -16,12 +16,12 @@ use plotters::prelude::*;
 
 use crate::canvas::{de, font, rgb, title_band, Drawable, Rasters};
 use crate::color::{shade, terrain_color, ValueRange};
-use crate::palette::{drone_color, SAFETY_RING, THREAT};
 use crate::error::VizError;
 use crate::fig_top::colour_bar;
 use crate::grid::HeightGrid;
 use crate::input::Scene;
 use crate::layout::{min_max, tick};
+use crate::palette::{drone_color, SAFETY_RING, THREAT};
 
 const NAME: &str = "3-D";
 

@@ -5,10 +5,10 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use crate::canvas::{de, font, rgb, Drawable, Rasters};
-use crate::palette::drone_color;
 use crate::error::VizError;
 use crate::input::Convergence;
 use crate::layout::{min_max, padded, tick};
+use crate::palette::drone_color;
 
 pub(crate) struct ConvergencePlot<'c>(pub &'c [Convergence]);
 

@@ -11,10 +11,10 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use crate::canvas::{de, font, rgb, title_band, Drawable, Rasters};
-use crate::palette::{drone_color, series_color, INFEASIBLE, INK};
 use crate::error::VizError;
 use crate::input::{FrontComparison, ParetoFront};
 use crate::layout::{min_max, padded, tick};
+use crate::palette::{drone_color, series_color, INFEASIBLE, INK};
 
 /// The objective pairs `(i, j)`, `i < j`, in reading order.
 pub(crate) fn pairs(m: usize) -> Vec<(usize, usize)> {

@@ -11,10 +11,10 @@ use plotters::prelude::*;
 use terrain::{Dem, LocalPoint};
 
 use crate::canvas::{de, font, rgb, title_band, Drawable, Rasters};
-use crate::palette::{drone_color, BAND, HARD_LIMIT};
 use crate::error::VizError;
 use crate::input::{PathLine, Scene};
 use crate::layout::{min_max, padded, tick};
+use crate::palette::{drone_color, BAND, HARD_LIMIT};
 
 const NAME: &str = "side";
 
@@ -79,7 +79,11 @@ pub(crate) fn dashes(poly: &[(f64, f64)], dash: f64) -> Vec<Vec<(f64, f64)>> {
     let at = |x: f64| -> (f64, f64) {
         let k = poly.partition_point(|p| p.0 < x).clamp(1, poly.len() - 1);
         let (a, b) = (poly[k - 1], poly[k]);
-        let t = if b.0 > a.0 { (x - a.0) / (b.0 - a.0) } else { 0.0 };
+        let t = if b.0 > a.0 {
+            (x - a.0) / (b.0 - a.0)
+        } else {
+            0.0
+        };
         (x, a.1 + t.clamp(0.0, 1.0) * (b.1 - a.1))
     };
     let (x0, x1) = (poly[0].0, poly[poly.len() - 1].0);
@@ -142,7 +146,11 @@ impl Drawable for Side<'_, '_> {
             let (lo, hi) = min_max(ys).unwrap_or((0.0, 1.0));
             let ground_min = min_max(prof.ground.iter().map(|g| g.1)).map_or(lo, |r| r.0);
             // Headroom above the highest line for the legend, so it covers no path.
-            let (y0, y1) = padded(lo.min(ground_min - 0.15 * (hi - lo)), hi + 0.5 * (hi - lo), 0.04);
+            let (y0, y1) = padded(
+                lo.min(ground_min - 0.15 * (hi - lo)),
+                hi + 0.5 * (hi - lo),
+                0.04,
+            );
             let mut chart = ChartBuilder::on(panel)
                 .caption(&path.label, font(fs(28.0)))
                 .margin((fs(14.0)) as u32)
@@ -296,7 +304,10 @@ mod tests {
         assert_eq!(d[4], vec![(8.0, 8.0), (9.0, 9.0)]);
         // A vertex inside a dash is kept, so the dash bends with the ground.
         let bent = [(0.0, 0.0), (0.5, 3.0), (4.0, 3.0)];
-        assert_eq!(dashes(&bent, 1.0)[0], vec![(0.0, 0.0), (0.5, 3.0), (1.0, 3.0)]);
+        assert_eq!(
+            dashes(&bent, 1.0)[0],
+            vec![(0.0, 0.0), (0.5, 3.0), (1.0, 3.0)]
+        );
         assert!(dashes(&line[..1], 1.0).is_empty());
     }
 }

@@ -10,12 +10,12 @@ use plotters::prelude::*;
 
 use crate::canvas::{de, draw_legend, font, rgb, title_band, Drawable, Rasters, Swatch};
 use crate::color::{hillshade, shade, terrain_color, ValueRange};
-use crate::palette::{drone_color, SAFETY_RING, THREAT, WIND};
 use crate::contour::{contour_segments, nice_levels};
 use crate::error::VizError;
 use crate::grid::HeightGrid;
 use crate::input::{Scene, WindGrid};
 use crate::layout::{equal_aspect_padding, tick};
+use crate::palette::{drone_color, SAFETY_RING, THREAT, WIND};
 
 const NAME: &str = "top";
 
@@ -187,9 +187,12 @@ impl Drawable for Top<'_, '_> {
             if t.margin_m > 0.0 {
                 let outer = circle_points(t.center_x_m, t.center_y_m, t.radius_m + t.margin_m, 96);
                 chart
-                    .draw_series(outer.windows(2).step_by(2).map(|w| {
-                        PathElement::new(vec![w[0], w[1]], ring_col.stroke_width(2))
-                    }))
+                    .draw_series(
+                        outer
+                            .windows(2)
+                            .step_by(2)
+                            .map(|w| PathElement::new(vec![w[0], w[1]], ring_col.stroke_width(2))),
+                    )
                     .map_err(de(NAME))?;
             }
             let pts = circle_points(t.center_x_m, t.center_y_m, t.radius_m, 96);

@@ -183,7 +183,10 @@ mod tests {
         // Known CIELAB values: white L* = 100, black 0, sRGB red ≈ (53.2, 80.1, 67.2).
         assert!((lab([255, 255, 255])[0] - 100.0).abs() < 0.01);
         let r = lab([255, 0, 0]);
-        assert!((r[0] - 53.24).abs() < 0.1 && (r[1] - 80.09).abs() < 0.3, "{r:?}");
+        assert!(
+            (r[0] - 53.24).abs() < 0.1 && (r[1] - 80.09).abs() < 0.3,
+            "{r:?}"
+        );
     }
 
     #[test]

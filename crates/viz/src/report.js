@@ -160,9 +160,9 @@
   });
   var W = T.width_m, H = T.height_m;
   var layout3d = {
-    margin: { l: 0, r: 0, t: 10, b: 0 },
-    // Under the scene, not on it.
-    legend: { orientation: "h", x: 0, y: 0, yanchor: "top", bgcolor: "rgba(255,255,255,0.9)", font: { size: 12 } },
+    // The legend goes in the bottom margin, under the scene, not on it.
+    margin: { l: 0, r: 0, t: 10, b: 70 },
+    legend: { orientation: "h", x: 0, y: -0.01, yanchor: "top", bgcolor: "rgba(255,255,255,0.9)", font: { size: 12 } },
     scene: {
       xaxis: { title: { text: "x east (m)" }, range: [0, W] },
       yaxis: { title: { text: "y north (m)" }, range: [0, H] },

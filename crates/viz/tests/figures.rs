@@ -121,7 +121,9 @@ fn top_view_svg_has_axes_legend_relief_and_one_line_per_path() {
         .unwrap();
     let first_wind = order
         .iter()
-        .position(|n| n.has_tag_name("text") && n.text().is_some_and(|t| t.trim().ends_with(" m/s")))
+        .position(|n| {
+            n.has_tag_name("text") && n.text().is_some_and(|t| t.trim().ends_with(" m/s"))
+        })
         .unwrap();
     assert!(first_wind > last_path, "wind labels drawn under the paths");
     let t1 = order

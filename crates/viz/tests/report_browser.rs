@@ -239,10 +239,13 @@ fn check_issue_17(r: &serde_json::Value, sets: &[viz::PathSet]) {
     }
     assert!(by_colour.len() >= 5, "{by_colour:?}");
     // The default 2-D pair and hover labels name the objectives.
-    assert!(r["front_hover"]
-        .as_str()
-        .unwrap()
-        .contains(&common::objective_names()[0]) || r["default_axes"][0][0] != "F1 length (m)");
+    assert!(
+        r["front_hover"]
+            .as_str()
+            .unwrap()
+            .contains(&common::objective_names()[0])
+            || r["default_axes"][0][0] != "F1 length (m)"
+    );
     // Parallel coordinates: one line per member, infeasible marked, axis names with units.
     let pcs = r["parcoords"].as_array().unwrap();
     assert_eq!(pcs.len(), 2, "{pcs:?}");
@@ -250,10 +253,18 @@ fn check_issue_17(r: &serde_json::Value, sets: &[viz::PathSet]) {
         assert_eq!(pc["lines"], 12, "{pc}");
         assert_eq!(pc["infeasible"], 2, "{pc}"); // members 3 and 10
         assert_eq!(pc["chosen"], 1, "{pc}");
-        let names: Vec<&str> = pc["names"].as_array().unwrap().iter().map(|n| n.as_str().unwrap()).collect();
+        let names: Vec<&str> = pc["names"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|n| n.as_str().unwrap())
+            .collect();
         for (got, want) in names.iter().zip(common::objective_names()) {
             let (name, unit) = want.split_once(" (").unwrap();
-            assert!(got.contains(name) && got.contains(unit.trim_end_matches(')')), "{got} vs {want}");
+            assert!(
+                got.contains(name) && got.contains(unit.trim_end_matches(')')),
+                "{got} vs {want}"
+            );
         }
     }
     // Clicking a line selects that member: path highlighted, detail panel filled.
@@ -261,9 +272,23 @@ fn check_issue_17(r: &serde_json::Value, sets: &[viz::PathSet]) {
     assert_eq!(pc["highlight_matches"], true, "{pc}");
     assert_eq!(pc["selected_class"], true, "{pc}");
     let detail = pc["detail"].as_str().unwrap();
-    assert!(detail.starts_with("UAV 1, solution 5 — feasible"), "{detail}");
-    let fields: Vec<&str> = pc["fields"].as_array().unwrap().iter().map(|f| f.as_str().unwrap()).collect();
-    for f in ["length", "min clearance", "min separation", "F1 length (m)", "F5 wind (rad)"] {
+    assert!(
+        detail.starts_with("UAV 1, solution 5 — feasible"),
+        "{detail}"
+    );
+    let fields: Vec<&str> = pc["fields"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f.as_str().unwrap())
+        .collect();
+    for f in [
+        "length",
+        "min clearance",
+        "min separation",
+        "F1 length (m)",
+        "F5 wind (rad)",
+    ] {
         assert!(fields.contains(&f), "{f} missing from {fields:?}");
     }
     assert_eq!(pc["constraints"].as_array().unwrap().len(), 2, "{pc}");
@@ -287,12 +312,18 @@ fn check_issue_17(r: &serde_json::Value, sets: &[viz::PathSet]) {
         let p = it["params"].as_array().unwrap();
         for (i, v) in w.iter().enumerate() {
             let got = p[4 + i].as_f64().unwrap();
-            assert!((got - v).abs() < 1e-9, "item {k} param {}: {got} vs {v}", 4 + i);
+            assert!(
+                (got - v).abs() < 1e-9,
+                "item {k} param {}: {got} vs {v}",
+                4 + i
+            );
         }
         assert_eq!(it["Altitude"].as_f64(), p[6].as_f64());
     }
     let home = plan["mission"]["plannedHomePosition"].as_array().unwrap();
-    assert!((home[0].as_f64().unwrap() - common::wgs84(want[0][0], want[0][1], 0.0)[0]).abs() < 1e-9);
+    assert!(
+        (home[0].as_f64().unwrap() - common::wgs84(want[0][0], want[0][1], 0.0)[0]).abs() < 1e-9
+    );
     // The .waypoints file: QGC WPL 110, home then every node.
     let wpl = r["download_waypoints"]["text"].as_str().unwrap();
     let lines: Vec<&str> = wpl.split("\r\n").filter(|l| !l.is_empty()).collect();
@@ -304,22 +335,40 @@ fn check_issue_17(r: &serde_json::Value, sets: &[viz::PathSet]) {
         let w = common::wgs84(q[0], q[1], q[2]);
         assert!((f[8].parse::<f64>().unwrap() - w[0]).abs() < 1e-8, "{line}");
         assert!((f[9].parse::<f64>().unwrap() - w[1]).abs() < 1e-8, "{line}");
-        assert!((f[10].parse::<f64>().unwrap() - w[2]).abs() < 1e-6, "{line}");
+        assert!(
+            (f[10].parse::<f64>().unwrap() - w[2]).abs() < 1e-6,
+            "{line}"
+        );
     }
     // An infeasible member is not offered as a mission.
-    assert_eq!(r["infeasible_buttons"]["plan_disabled"], true, "{}", r["infeasible_buttons"]);
+    assert_eq!(
+        r["infeasible_buttons"]["plan_disabled"], true,
+        "{}",
+        r["infeasible_buttons"]
+    );
     // 800 px and 1600 px: no horizontal scroll, the legend is not over the scene.
     for key in ["layout_800", "layout_1600"] {
         let l = &r[key];
-        let (inner, scroll) = (l["inner_width"].as_f64().unwrap(), l["scroll_width"].as_f64().unwrap());
-        assert!(scroll <= inner, "{key}: page {scroll} px wide in a {inner} px window: {l}");
+        let (inner, scroll) = (
+            l["inner_width"].as_f64().unwrap(),
+            l["scroll_width"].as_f64().unwrap(),
+        );
+        assert!(
+            scroll <= inner,
+            "{key}: page {scroll} px wide in a {inner} px window: {l}"
+        );
         let (legend, scene) = (&l["legend"], &l["scene"]);
         if !legend.is_null() && !scene.is_null() {
-            let overlap_y = legend["top"].as_f64().unwrap() < scene["bottom"].as_f64().unwrap() - 1.0
+            let overlap_y = legend["top"].as_f64().unwrap()
+                < scene["bottom"].as_f64().unwrap() - 1.0
                 && legend["bottom"].as_f64().unwrap() > scene["top"].as_f64().unwrap() + 1.0;
-            let overlap_x = legend["left"].as_f64().unwrap() < scene["right"].as_f64().unwrap() - 1.0
+            let overlap_x = legend["left"].as_f64().unwrap()
+                < scene["right"].as_f64().unwrap() - 1.0
                 && legend["right"].as_f64().unwrap() > scene["left"].as_f64().unwrap() + 1.0;
-            assert!(!(overlap_x && overlap_y), "{key}: legend over the scene: {l}");
+            assert!(
+                !(overlap_x && overlap_y),
+                "{key}: legend over the scene: {l}"
+            );
         }
     }
 }

@@ -1,23 +1,118 @@
 //! The figure adapters (paper Figs. 11–14 and the convergence figure; `viz` takes plain
 //! data): the scene of a plan, the figures in SVG or PNG and the interactive report.
+//!
+//! The scene carries what the truthful pictures of issue 17 need: each threat's safety margin
+//! `D + S` (spec `uav-model.md` §3, F2), the hard minimum clearance next to the soft band, and
+//! per Pareto-set member its length, clearance, separation, constraint verdicts and (on a
+//! geographic scenario) its WGS84 mission, which the report turns into a `.plan` download.
 
 use std::path::PathBuf;
 
-use uav::PathEvaluation;
+use uav::scenario::Scenario;
+use uav::{CostModel, PathEvaluation};
 
-use super::mission::threat_top_m;
+use super::mission::{flight_plan, threat_top_m};
 use super::Artefact;
-use crate::georef::points_3d;
+use crate::georef::{path_length, points_3d};
 use crate::{PlanError, PlanOutcome};
+
+/// Model-frame metres per problem unit: 1, or the cell size in the parity model (whose D, S,
+/// clearance and separations are in cells).
+fn metres_per_unit(scenario: &Scenario) -> f64 {
+    match scenario.cost_model {
+        CostModel::SpsoParity => scenario.dem.cell_width_m(),
+        CostModel::Firepath | CostModel::Paper => 1.0,
+    }
+}
+
+/// Members whose margin to a limit is below this fraction of the limit "bind" in the report.
+const NEAR_LIMIT: f64 = 0.2;
+
+/// The report's detail of one member: length, clearance, separation, constraint verdicts and
+/// its mission in WGS84 (geographic scenarios only).
+fn member_info(
+    scenario: &Scenario,
+    id: &str,
+    e: &PathEvaluation,
+    airspeed_mps: f64,
+) -> viz::MemberInfo {
+    let unit = metres_per_unit(scenario);
+    let clearance_limit = scenario.vehicle.min_clearance_m;
+    let separation_limit = scenario.separation_m;
+    let min_sep = e
+        .separations
+        .iter()
+        .map(|s| s.min_distance * unit)
+        .fold(None, |acc: Option<f64>, d| {
+            Some(acc.map_or(d, |a| a.min(d)))
+        });
+    let constraints = e
+        .breakdown
+        .groups
+        .iter()
+        .map(|g| {
+            let violated = g.amount > 0.0;
+            let (binding, note) = match g.name.as_str() {
+                "clearance" => (
+                    violated || e.min_clearance_m < (1.0 + NEAR_LIMIT) * clearance_limit,
+                    format!(
+                        "min clearance {:.1} m against {:.0} m",
+                        e.min_clearance_m, clearance_limit
+                    ),
+                ),
+                "separation" => match min_sep {
+                    Some(d) => (
+                        violated || d < (1.0 + NEAR_LIMIT) * separation_limit,
+                        format!("closest approach {d:.1} m against {separation_limit:.0} m"),
+                    ),
+                    None => (violated, String::new()),
+                },
+                "threat" if violated => (
+                    true,
+                    format!("inside a no-fly column by {:.1} m in all", g.raw * unit),
+                ),
+                "turn" | "climb" | "wind" if violated => (
+                    true,
+                    format!("over its limit by {:.1}° in all", g.raw.to_degrees()),
+                ),
+                _ => (violated, String::new()),
+            };
+            viz::ConstraintStatus {
+                name: g.name.clone(),
+                amount: g.amount,
+                binding,
+                note,
+            }
+        })
+        .collect();
+    let plan = if scenario.is_geographic() {
+        flight_plan(scenario, id, e, airspeed_mps)
+    } else {
+        None
+    };
+    let geo = |w: &::mission::Waypoint| [w.position.lat_deg, w.position.lon_deg, w.altitude_amsl_m];
+    viz::MemberInfo {
+        length_m: path_length(e) * unit,
+        min_clearance_m: e.min_clearance_m,
+        min_separation_m: min_sep,
+        constraints,
+        home_wgs84: plan.as_ref().map(|p| geo(&p.home)),
+        waypoints_wgs84: plan.map_or_else(Vec::new, |p| p.path.iter().map(geo).collect()),
+    }
+}
 
 impl PlanOutcome {
     /// The 3-D scene of the plan: terrain, threat columns, chosen paths, wind.
     pub fn scene(&self) -> viz::Scene<'_> {
         let scenario = &self.scenario;
+        let unit = metres_per_unit(scenario);
         let band = viz::AglBand {
             min_m: scenario.band.h_min_m,
             max_m: scenario.band.h_max_m,
+            clearance_m: scenario.vehicle.min_clearance_m,
         };
+        let margin_m =
+            (scenario.vehicle.diameter_m + scenario.vehicle.safety_distance_m).max(0.0) * unit;
         let calm = scenario
             .wind
             .vectors
@@ -39,6 +134,7 @@ impl PlanOutcome {
                     center_y_m: t.centre.y_m,
                     radius_m: t.radius_m,
                     height_m: threat_top_m(scenario, t),
+                    margin_m,
                 })
                 .collect(),
             paths: self
@@ -86,7 +182,7 @@ impl PlanOutcome {
         fig(format!("figures/side.{ext}"), &viz::figure_side(&scene))?;
         let mut path_sets = Vec::new();
         let mut names = Vec::new();
-        for u in &self.uavs {
+        for (k, (u, spec)) in self.uavs.iter().zip(&scenario.uavs).enumerate() {
             names = u
                 .problem
                 .objective_names()
@@ -104,6 +200,7 @@ impl PlanOutcome {
                 points: u.members.iter().map(|e| e.objectives.clone()).collect(),
                 feasible: u.members.iter().map(PathEvaluation::is_feasible).collect(),
                 chosen: Some(u.chosen),
+                color_index: k,
             };
             fig(format!("{}/front.{ext}", u.id), &viz::figure_front(&front))?;
             path_sets.push(viz::PathSet {
@@ -112,6 +209,12 @@ impl PlanOutcome {
                 objectives: front.points.clone(),
                 feasible: front.feasible.clone(),
                 chosen: u.chosen,
+                members: u
+                    .members
+                    .iter()
+                    .map(|e| member_info(scenario, &u.id, e, spec.airspeed_mps))
+                    .collect(),
+                speed_mps: spec.airspeed_mps,
             });
         }
         let conv: Vec<viz::Convergence> = self
@@ -136,6 +239,14 @@ impl PlanOutcome {
             summary_header: summary.header,
             summary_rows: summary.rows,
             notes: self.notes(),
+            geofence_wgs84: scenario
+                .threats
+                .iter()
+                .filter_map(|t| {
+                    let l = scenario.dem.to_wgs84(t.centre)?;
+                    Some([l.lat_deg, l.lon_deg, t.radius_m])
+                })
+                .collect(),
         };
         let html = viz::render_report(&report).map_err(|source| PlanError::Figure {
             name: "report.html".into(),

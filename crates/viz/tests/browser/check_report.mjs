@@ -136,7 +136,9 @@ try {
   phase = "layout";
   const layoutAt = async (width) => {
     await page.setViewportSize({ width, height: 900 });
-    await new Promise((r) => setTimeout(r, 800));
+    // Let plotly's responsive resize finish (slow on a loaded machine) before measuring.
+    await page.evaluate(() => Promise.all(Array.from(document.querySelectorAll(".js-plotly-plot")).map((d) => Plotly.Plots.resize(d))));
+    await new Promise((r) => setTimeout(r, 300));
     return page.evaluate(() => {
       const gd = document.getElementById("scene3d");
       const legend = gd.querySelector(".legend");

@@ -111,7 +111,12 @@ pub fn wgs84(x_m: f64, y_m: f64, alt_m: f64) -> [f64; 3] {
 pub fn member(dem: &Dem, p: &[[f64; 3]], feasible: bool, later: bool) -> MemberInfo {
     let length_m = p
         .windows(2)
-        .map(|w| ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2) + (w[1][2] - w[0][2]).powi(2)).sqrt())
+        .map(|w| {
+            ((w[1][0] - w[0][0]).powi(2)
+                + (w[1][1] - w[0][1]).powi(2)
+                + (w[1][2] - w[0][2]).powi(2))
+            .sqrt()
+        })
         .sum();
     let agl = |q: &[f64; 3]| q[2] - dem.sample_bilinear(LocalPoint::new(q[0], q[1])).unwrap();
     let min_clearance_m = p.iter().map(agl).fold(f64::INFINITY, f64::min);
@@ -125,7 +130,11 @@ pub fn member(dem: &Dem, p: &[[f64; 3]], feasible: bool, later: bool) -> MemberI
                 name: "threat".into(),
                 amount: if feasible { 0.0 } else { 0.25 },
                 binding: !feasible,
-                note: if feasible { String::new() } else { "inside T2 by 12.0 m".into() },
+                note: if feasible {
+                    String::new()
+                } else {
+                    "inside T2 by 12.0 m".into()
+                },
             },
             ConstraintStatus {
                 name: "clearance".into(),

@@ -4,11 +4,17 @@
 # whole-page screenshots of its report.html at 800 and 1600 px (headless Chromium and
 # playwright-core, as installed by ci/install-browser.sh).
 # Usage: bash docs/make-screenshots.sh   (from anywhere; takes a few minutes)
+#        FIREPATH=target/debug/firepath bash docs/make-screenshots.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
-cargo run --release -q -p firepath -- plan default --figures png --out "$out/run"
+# FIREPATH=path/to/firepath uses that binary instead of building the release one.
+if [[ -n "${FIREPATH:-}" ]]; then
+  "$FIREPATH" plan default --figures png --out "$out/run"
+else
+  cargo run --release -q -p firepath -- plan default --figures png --out "$out/run"
+fi
 mkdir -p docs/figures
 for f in 3d top side convergence; do
   cp "$out/run/figures/$f.png" "docs/figures/default-$f.png"
@@ -18,5 +24,5 @@ for d in "$out"/run/uav*/; do
   cp "$d/front.png" "docs/figures/default-$u-front.png"
 done
 cp docs/figures/default-top.png docs/default-top.png
-node crates/viz/tests/browser/screenshot.mjs "$out/run/report.html" docs/figures/default-report 800 1600
+node crates/viz/tests/browser/screenshot.mjs "$out/run/report.html" "$PWD/docs/figures/default-report" 800 1600
 ls -l docs/figures

@@ -60,7 +60,7 @@ fn report_data_holds_margins_member_details_and_the_flown_missions() {
             for (c, g) in m.constraints.iter().zip(&e.breakdown.groups) {
                 assert_eq!(c.name, g.name);
                 assert!((c.amount - g.amount).abs() <= 1e-12 * g.amount.abs().max(1.0));
-                assert!(!(g.amount > 0.0) || c.binding, "a violated group binds");
+                assert!(g.amount <= 0.0 || c.binding, "a violated group binds");
             }
             // Later drones have a closest approach; the first has none.
             assert_eq!(m.min_separation_m.is_some(), k > 0);

@@ -73,7 +73,7 @@ pub fn side_profile(dem: &Dem, path: &PathLine) -> Result<SideProfile, VizError>
 /// interpolation (a dashed line whose dashes do not depend on the sample spacing).
 pub(crate) fn dashes(poly: &[(f64, f64)], dash: f64) -> Vec<Vec<(f64, f64)>> {
     let mut out = Vec::new();
-    if poly.len() < 2 || !(dash > 0.0) {
+    if poly.len() < 2 || dash.is_nan() || dash <= 0.0 {
         return out;
     }
     let at = |x: f64| -> (f64, f64) {

@@ -213,7 +213,7 @@
   // Parallel coordinates: one vertical axis per objective (min at the bottom: lower is better),
   // one polyline per member; feasible in the drone's colour, infeasible grey and dashed.
   function parcoords(ps, u, box) {
-    var m = names.length, wv = 760, hv = 300, top = 46, bottom = 34, left = 50, right = 50;
+    var m = names.length, wv = 760, hv = 300, top = 46, bottom = 34, left = 64, right = 72;
     var svg = document.createElementNS(SVGNS, "svg");
     svg.setAttribute("viewBox", "0 0 " + wv + " " + hv);
     svg.setAttribute("class", "parcoords");

@@ -120,3 +120,42 @@ fn report_rejects_mismatched_inputs() {
     let e = render_report(&report).unwrap_err().to_string();
     assert!(e.contains("one per objective name"), "{e}");
 }
+
+#[test]
+fn report_rejects_bad_member_details_geofence_and_margins() {
+    let dem = common::dem(20, 10.0);
+    let sets = common::path_sets(&dem, 3);
+    let scene = common::scene(&dem, &sets);
+    let mut report = common::report(&scene, sets.clone());
+    report.path_sets[0].members.pop();
+    let e = render_report(&report).unwrap_err().to_string();
+    assert!(
+        e.contains("path_sets[0] (UAV 1).members") && e.contains("2 entries"),
+        "{e}"
+    );
+    let mut report = common::report(&scene, sets.clone());
+    report.path_sets[1].members[2].waypoints_wgs84[1][0] = 91.0;
+    let e = render_report(&report).unwrap_err().to_string();
+    assert!(
+        e.contains("members[2].wgs84[2]") && e.contains("latitude"),
+        "{e}"
+    );
+    let mut report = common::report(&scene, sets.clone());
+    report.path_sets[0].members[0].length_m = f64::NAN;
+    let e = render_report(&report).unwrap_err().to_string();
+    assert!(e.contains("members[0].length_m"), "{e}");
+    let mut report = common::report(&scene, sets.clone());
+    report.geofence_wgs84[3][2] = 0.0;
+    let e = render_report(&report).unwrap_err().to_string();
+    assert!(e.contains("geofence_wgs84[3]"), "{e}");
+    let mut bad = scene.clone();
+    bad.threats[1].margin_m = -1.0;
+    let report = common::report(&bad, sets.clone());
+    let e = render_report(&report).unwrap_err().to_string();
+    assert!(e.contains("scene.threats[1].margin_m"), "{e}");
+    let mut bad = scene.clone();
+    bad.paths[0].band_agl.clearance_m = f64::INFINITY;
+    let report = common::report(&bad, sets);
+    let e = render_report(&report).unwrap_err().to_string();
+    assert!(e.contains("scene.paths[0].band_agl"), "{e}");
+}

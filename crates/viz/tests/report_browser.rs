@@ -238,14 +238,14 @@ fn check_issue_17(r: &serde_json::Value, sets: &[viz::PathSet]) {
         assert_eq!(kinds.len(), 1, "{c} is used by {kinds:?}");
     }
     assert!(by_colour.len() >= 5, "{by_colour:?}");
-    // The default 2-D pair and hover labels name the objectives.
-    assert!(
-        r["front_hover"]
-            .as_str()
-            .unwrap()
-            .contains(&common::objective_names()[0])
-            || r["default_axes"][0][0] != "F1 length (m)"
-    );
+    // Hover labels name the objectives of the axes shown.
+    let hover = r["front_hover"].as_str().unwrap();
+    for axis in r["default_axes"][0].as_array().unwrap() {
+        assert!(
+            hover.contains(axis.as_str().unwrap()),
+            "{hover} lacks {axis}"
+        );
+    }
     // Parallel coordinates: one line per member, infeasible marked, axis names with units.
     let pcs = r["parcoords"].as_array().unwrap();
     assert_eq!(pcs.len(), 2, "{pcs:?}");

@@ -25,6 +25,20 @@ fn metres_per_unit(scenario: &Scenario) -> f64 {
     }
 }
 
+/// An objective's display name with its unit in brackets: `F2_threat_m` → `F2 threat (m)`,
+/// `F5_wind_deviation_rad` → `F5 wind deviation (rad)`; a name without a known unit suffix
+/// only loses its underscores (`J1_length` → `J1 length`).
+fn display_name(name: &str) -> String {
+    const UNITS: [&str; 6] = ["m", "rad", "deg", "s", "ms", "mps"];
+    match name.rsplit_once('_') {
+        Some((head, unit)) if UNITS.contains(&unit) => {
+            let unit = if unit == "mps" { "m/s" } else { unit };
+            format!("{} ({unit})", head.replace('_', " "))
+        }
+        _ => name.replace('_', " "),
+    }
+}
+
 /// Members whose margin to a limit is below this fraction of the limit "bind" in the report.
 const NEAR_LIMIT: f64 = 0.2;
 
@@ -187,7 +201,7 @@ impl PlanOutcome {
                 .problem
                 .objective_names()
                 .iter()
-                .map(|n| n.to_string())
+                .map(|n| display_name(n))
                 .collect();
             let front = viz::ParetoFront {
                 title: format!(
@@ -236,7 +250,8 @@ impl PlanOutcome {
             scene: &scene,
             path_sets,
             objective_names: names,
-            summary_header: summary.header,
+            // Spaces let the page wrap the header at 800 px (`F1_length_m` → `F1 length (m)`).
+            summary_header: summary.header.iter().map(|h| display_name(h)).collect(),
             summary_rows: summary.rows,
             notes: self.notes(),
             geofence_wgs84: scenario
@@ -257,5 +272,25 @@ impl PlanOutcome {
             bytes: html.into_bytes(),
         });
         Ok(files)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::display_name;
+
+    #[test]
+    fn display_names_put_the_unit_in_brackets() {
+        assert_eq!(display_name("F2_threat_m"), "F2 threat (m)");
+        assert_eq!(
+            display_name("F5_wind_deviation_rad"),
+            "F5 wind deviation (rad)"
+        );
+        assert_eq!(display_name("J4_smoothness_deg"), "J4 smoothness (deg)");
+        assert_eq!(display_name("J2_threat_fin"), "J2 threat fin");
+        assert_eq!(display_name("J1_length"), "J1 length");
+        assert_eq!(display_name("speed_mps"), "speed (m/s)");
+        assert_eq!(display_name("opt_ms"), "opt (ms)");
+        assert_eq!(display_name("UAV"), "UAV");
     }
 }

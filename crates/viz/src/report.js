@@ -311,6 +311,16 @@
     mi.waypoints_wgs84.forEach(function (w, i) { out += row(i + 1, 0, i === 0 ? 22 : 16, w); });
     return out;
   }
+  // Google Earth: the member's path as a KML line at absolute altitudes (lon,lat,alt).
+  function kmlText(ps, k) {
+    var mi = ps.members[k];
+    var esc = function (t) { return String(t).replace(/&/g, "&amp;").replace(/</g, "&lt;").replace(/>/g, "&gt;"); };
+    var coords = mi.waypoints_wgs84.map(function (w) { return w[1].toFixed(8) + "," + w[0].toFixed(8) + "," + w[2].toFixed(2); }).join(" ");
+    var name = esc(ps.uav_label + " solution " + k);
+    return '<?xml version="1.0" encoding="UTF-8"?>\n<kml xmlns="http://www.opengis.net/kml/2.2">\n<Document><name>' + name +
+      "</name>\n<Placemark><name>" + name + "</name><LineString><altitudeMode>absolute</altitudeMode><coordinates>" + coords +
+      "</coordinates></LineString></Placemark>\n</Document>\n</kml>\n";
+  }
   function download(name, text, type) {
     var url = URL.createObjectURL(new Blob([text], { type: type }));
     var a = document.createElement("a");
@@ -353,7 +363,8 @@
     var why = !mi ? "no member details" : !geo ? "the terrain has no WGS84 georeference: no mission file" : !feasible ? "infeasible: not offered as a mission" : "";
     var base = ps.uav_label.replace(/[^A-Za-z0-9_-]+/g, "_") + "-solution-" + k;
     [["download-plan", "Download .plan (QGroundControl)", base + ".plan", function () { return planText(ps, k); }, "application/json"],
-     ["download-waypoints", "Download .waypoints (Mission Planner)", base + ".waypoints", function () { return wplText(ps, k); }, "text/plain"]]
+     ["download-waypoints", "Download .waypoints (Mission Planner)", base + ".waypoints", function () { return wplText(ps, k); }, "text/plain"],
+     ["download-kml", "Download .kml (Google Earth)", base + ".kml", function () { return kmlText(ps, k); }, "application/vnd.google-earth.kml+xml"]]
       .forEach(function (b) {
         var btn = document.createElement("button");
         btn.type = "button"; btn.id = b[0]; btn.textContent = b[1];
@@ -421,7 +432,7 @@
     window.firepath = {
       timings: timings, data: D, select: select, fronts: fronts, highlightTrace: highlightTrace,
       pathTrace: pathTrace, setTrace: setTrace, view: { zTop: zTop, pathTop: pathTop },
-      planText: planText, wplText: wplText
+      planText: planText, wplText: wplText, kmlText: kmlText
     };
     document.body.setAttribute("data-ready", "1");
   }).catch(fail);

@@ -13,7 +13,7 @@
 //!   and unit, feasible and infeasible members apart). Clicking a point or a line selects that
 //!   member: its path is highlighted in the 3-D view and a detail panel gives its length,
 //!   minimum clearance, minimum separation, feasibility, which constraints bind, and buttons
-//!   that download it as a QGroundControl `.plan` or a Mission Planner `.waypoints` file,
+//!   that download it as a QGroundControl `.plan`, a Mission Planner `.waypoints` or a KML file,
 //!   generated in the page from the embedded WGS84 nodes (geographic scenarios only);
 //! - the summary table given by the caller.
 //!

@@ -340,6 +340,26 @@ fn check_issue_17(r: &serde_json::Value, sets: &[viz::PathSet]) {
             "{line}"
         );
     }
+    // The .kml file: one absolute-altitude line through every node (lon,lat,alt).
+    let kml = r["download_kml"]["text"].as_str().unwrap();
+    let doc = roxmltree::Document::parse(kml).expect("the KML is XML");
+    assert_eq!(doc.root_element().tag_name().name(), "kml");
+    let coords = doc
+        .descendants()
+        .find(|n| n.has_tag_name("coordinates"))
+        .and_then(|n| n.text())
+        .unwrap();
+    let triples: Vec<Vec<f64>> = coords
+        .split_whitespace()
+        .map(|t| t.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(triples.len(), want.len());
+    for (t, q) in triples.iter().zip(want) {
+        let w = common::wgs84(q[0], q[1], q[2]);
+        assert!(
+            (t[0] - w[1]).abs() < 1e-8 && (t[1] - w[0]).abs() < 1e-8 && (t[2] - w[2]).abs() < 0.01
+        );
+    }
     // An infeasible member is not offered as a mission.
     assert_eq!(
         r["infeasible_buttons"]["plan_disabled"], true,

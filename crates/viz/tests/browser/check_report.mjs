@@ -124,7 +124,7 @@ try {
     };
   });
   phase = "download";
-  for (const [id, key] of [["download-plan", "plan"], ["download-waypoints", "waypoints"]]) {
+  for (const [id, key] of [["download-plan", "plan"], ["download-waypoints", "waypoints"], ["download-kml", "kml"]]) {
     const [dl] = await Promise.all([page.waitForEvent("download", { timeout: 10000 }), page.click("#" + id)]);
     result["download_" + key] = { name: dl.suggestedFilename(), text: await readFile(await dl.path(), "utf8") };
   }

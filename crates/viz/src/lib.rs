@@ -47,6 +47,7 @@
 //!     points: vec![vec![1000.0, 3.0], vec![1100.0, 1.0]],
 //!     feasible: vec![true, true],
 //!     chosen: Some(1),
+//!     color_index: 0, // the drone's fleet index: its palette colour
 //! };
 //! let svg = render(&figure_front(&front), Format::Svg, (800, 600)).unwrap();
 //! assert!(String::from_utf8(svg).unwrap().contains("F1 length (m)"));

@@ -3,7 +3,8 @@
 //! `[longitude, latitude, altitude]` in WGS84 (RFC 7946 §3.1.1; the altitude
 //! is metres above mean sea level here, which the `altitude_reference`
 //! property states); exterior rings are closed and counter-clockwise
-//! (§3.1.6). A mission without real geography must not be written as
+//! (§3.1.6). Each path's `mission_end` property names how its mission ends
+//! ([`crate::MissionEnd::name`]). A mission without real geography must not be written as
 //! GeoJSON: callers only pass WGS84 plans.
 
 use crate::error::MissionError;
@@ -45,6 +46,7 @@ pub fn to_geojson(plans: &[FlightPlan]) -> Result<String, MissionError> {
                     ("kind", Json::str("path")),
                     ("speed_mps", Json::num(plan.speed_mps)),
                     ("altitude_reference", Json::str("AMSL")),
+                    ("mission_end", Json::str(plan.end.name())),
                 ]),
             ),
         ]));
@@ -102,6 +104,7 @@ mod tests {
         assert_eq!(line["type"], "LineString");
         assert_eq!(line["coordinates"][0][0], 105.62);
         assert_eq!(line["coordinates"][0][1], -10.5);
+        assert_eq!(v["features"][0]["properties"]["mission_end"], "rtl");
         let ring = v["features"][1]["geometry"]["coordinates"][0]
             .as_array()
             .unwrap();

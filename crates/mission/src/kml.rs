@@ -2,7 +2,8 @@
 //! `LineString` with `altitudeMode` absolute (AMSL), waypoints as points,
 //! and each no-fly zone as a polygon at its drawn top altitude with
 //! `extrude` on, which Google Earth renders as a solid cylinder down to the
-//! ground. Coordinates are `lon,lat,alt`.
+//! ground. Coordinates are `lon,lat,alt`. Each path's `<description>` says
+//! how its mission ends ([`crate::MissionEnd`]).
 
 use std::fmt::Write;
 
@@ -51,8 +52,10 @@ pub fn to_kml(document_name: &str, plans: &[FlightPlan]) -> Result<String, Missi
     for (i, plan) in plans.iter().enumerate() {
         let _ = writeln!(
             out,
-            "<Placemark>\n<name>{}</name>\n<styleUrl>#path{}</styleUrl>\n<LineString>\n<altitudeMode>absolute</altitudeMode>",
+            "<Placemark>\n<name>{}</name>\n<description>mission end: {} ({})</description>\n<styleUrl>#path{}</styleUrl>\n<LineString>\n<altitudeMode>absolute</altitudeMode>",
             escape(&plan.name),
+            plan.end.name(),
+            escape(plan.end.describe()),
             i % PATH_COLOURS.len()
         );
         out.push_str("<coordinates>");
@@ -116,6 +119,7 @@ mod tests {
         plan.name = "uav <1> & co".into();
         let kml = to_kml("demo", &[plan]).unwrap();
         assert!(kml.contains("<name>uav &lt;1&gt; &amp; co</name>"));
+        assert!(kml.contains("<description>mission end: rtl (return to launch)</description>"));
         assert!(kml.contains("<coordinates>105.62000000,-10.50000000,360.250 105.62500000,-10.49500000,371.500 105.63000000,-10.49000000,355.000</coordinates>"));
         assert_eq!(kml.matches("<extrude>1</extrude>").count(), 1);
         assert_eq!(

@@ -6,7 +6,12 @@
 //! - MAVLink `QGC WPL 110` `.waypoints` ([`wpl`]): Mission Planner, MAVProxy
 //!   and QGC read it; it cannot carry a geofence;
 //! - KML ([`kml`]): paths and threats as extruded circles for Google Earth;
-//! - GeoJSON (RFC 7946, [`geojson`]): lon/lat/alt for GIS tools.
+//! - GeoJSON (RFC 7946, [`geojson`]): lon/lat/alt for GIS tools;
+//! - DJI WPML waylines `.kmz` ([`dji_kmz`]): DJI Pilot 2 / FlightHub 2, heights relative to
+//!   the take-off point.
+//!
+//! Every format ends the mission the same way ([`MissionEnd`]: return to launch, land,
+//! loiter or nothing).
 //!
 //! The crate knows nothing of terrain or optimizers: it takes a
 //! [`FlightPlan`] in WGS84 with altitudes above mean sea level (AMSL) and
@@ -15,16 +20,20 @@
 //! the real files and notes in `shared/data/mission-examples/README.md`
 //! (QGC's `PlanMasterController`/`MissionItem` readers and writers).
 
+pub mod dji_kmz;
 pub mod error;
 pub mod geo;
 pub mod geojson;
 mod json;
 pub mod kml;
+pub mod mission_end;
 pub mod qgc_plan;
 pub mod wpl;
 
+pub use dji_kmz::DjiDrone;
 pub use error::MissionError;
 pub use geo::GeoPoint;
+pub use mission_end::MissionEnd;
 
 /// A 3-D waypoint: WGS84 position and altitude above mean sea level.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -59,12 +68,24 @@ pub struct FlightPlan {
     pub home: Waypoint,
     /// The path: the first point is the take-off point (home position at
     /// its flight altitude), the last is the goal. At least two points.
+    /// Altitudes share one datum with `home` (both from the same DEM), so
+    /// differences to `home` are heights above the take-off point.
     pub path: Vec<Waypoint>,
     /// No-fly zones written as exclusion fences (`.plan`) and drawn (KML,
     /// GeoJSON).
     pub no_fly: Vec<NoFlyCircle>,
     /// Planned horizontal speed, m/s (QGC `hoverSpeed`/`cruiseSpeed`).
     pub speed_mps: f64,
+    /// What the drone does after the goal.
+    pub end: MissionEnd,
+    /// Ground altitude under the goal (AMSL, metres, same datum as the path): where
+    /// [`MissionEnd::Land`] lands.
+    pub goal_ground_amsl_m: f64,
+    /// Height above the take-off point at which the drone flies home for
+    /// [`MissionEnd::Rtl`] (DJI `wpml:globalRTHHeight`; MAVLink autopilots take it from
+    /// their own parameter, `RTL_ALT` / `RTL_RETURN_ALT`). The caller makes it clear the
+    /// terrain under the straight line from the goal home.
+    pub return_height_m: f64,
 }
 
 impl FlightPlan {
@@ -104,6 +125,20 @@ impl FlightPlan {
                 });
             }
         }
+        if !(self.return_height_m.is_finite() && self.return_height_m >= 0.0) {
+            return Err(MissionError::InvalidValue {
+                field: format!("{}.return_height_m", self.name),
+                value: self.return_height_m.to_string(),
+                expected: "a finite height above the take-off point, at least 0 m".into(),
+            });
+        }
+        if !self.goal_ground_amsl_m.is_finite() {
+            return Err(MissionError::InvalidValue {
+                field: format!("{}.goal_ground_amsl_m", self.name),
+                value: self.goal_ground_amsl_m.to_string(),
+                expected: "a finite altitude in metres".into(),
+            });
+        }
         if !(self.speed_mps.is_finite() && self.speed_mps > 0.0) {
             return Err(MissionError::InvalidValue {
                 field: format!("{}.speed_mps", self.name),
@@ -140,6 +175,9 @@ pub(crate) mod fixture {
                 top_amsl_m: 450.0,
             }],
             speed_mps: 15.0,
+            end: MissionEnd::Rtl,
+            goal_ground_amsl_m: 205.0,
+            return_height_m: 180.0,
         }
     }
 }

@@ -9,9 +9,14 @@
 //!
 //! Our missions: NAV_TAKEOFF (22) at the start, then NAV_WAYPOINT (16) for
 //! every free node and the goal, all with `MAV_FRAME_GLOBAL` (0) and
-//! `AltitudeMode` 2 (absolute, AMSL). There is no landing or RTL item: a
-//! firefighting drone holds at the goal (PX4 and ArduCopter both hold
-//! position when a mission ends). Threats become exclusion circles.
+//! `AltitudeMode` 2 (absolute, AMSL), then the mission end
+//! ([`crate::MissionEnd`]): RETURN_TO_LAUNCH (20) as QGC and PX4 write it
+//! (frame 2 `MAV_FRAME_MISSION`, seven zero params, no altitude keys: the
+//! RTL items of the PX4 and MAVSDK example plans), or LAND (21) / LOITER_UNLIM
+//! (17) at the goal in the same absolute frame as the waypoints (LAND at the
+//! ground altitude there, yaw `null` = keep heading), or nothing for `none`
+//! (PX4 and ArduCopter hold position when a mission ends). Threats become
+//! exclusion circles.
 
 use serde::Deserialize;
 
@@ -25,6 +30,8 @@ pub const NAV_WAYPOINT: u16 = 16;
 pub const NAV_TAKEOFF: u16 = 22;
 /// `MAV_FRAME_GLOBAL`: altitude above mean sea level.
 pub const FRAME_GLOBAL: u8 = 0;
+/// `MAV_FRAME_MISSION`: an item without a position (QGC's RTL).
+pub const FRAME_MISSION: u8 = 2;
 /// QGC `AltitudeMode` "Absolute".
 pub const ALT_MODE_ABSOLUTE: u8 = 2;
 /// `MAV_AUTOPILOT_GENERIC` (works for PX4 and ArduPilot plans alike).
@@ -38,10 +45,11 @@ pub const VEHICLE_QUADROTOR: u8 = 2;
 /// # use mission::{FlightPlan, GeoPoint, Waypoint};
 /// let w = |lat, lon, alt| Waypoint { position: GeoPoint::new(lat, lon), altitude_amsl_m: alt };
 /// let plan = FlightPlan { name: "uav-1".into(), home: w(-10.5, 105.62, 200.0),
-///     path: vec![w(-10.5, 105.62, 350.0), w(-10.49, 105.63, 360.0)], no_fly: vec![], speed_mps: 15.0 };
+///     path: vec![w(-10.5, 105.62, 350.0), w(-10.49, 105.63, 360.0)], no_fly: vec![], speed_mps: 15.0,
+///     end: mission::MissionEnd::Rtl, goal_ground_amsl_m: 210.0, return_height_m: 170.0 };
 /// let text = mission::qgc_plan::to_qgc_plan(&plan).unwrap();
 /// let back = mission::qgc_plan::parse_qgc_plan(&text, "mem").unwrap();
-/// assert_eq!(back.mission.items.len(), 2);
+/// assert_eq!(back.mission.items.len(), 3); // take-off, goal, return to launch
 /// ```
 pub fn to_qgc_plan(plan: &FlightPlan) -> Result<String, MissionError> {
     Ok(write_plan_file(&plan_file_of(plan)?))
@@ -50,7 +58,7 @@ pub fn to_qgc_plan(plan: &FlightPlan) -> Result<String, MissionError> {
 /// The typed `.plan` document of one drone's mission.
 pub fn plan_file_of(plan: &FlightPlan) -> Result<PlanFile, MissionError> {
     plan.validate()?;
-    let items = plan
+    let mut items: Vec<PlanItem> = plan
         .path
         .iter()
         .enumerate()
@@ -75,6 +83,9 @@ pub fn plan_file_of(plan: &FlightPlan) -> Result<PlanFile, MissionError> {
             })
         })
         .collect();
+    if let Some(end) = end_item(plan, items.len() as u32 + 1) {
+        items.push(PlanItem::SimpleItem(end));
+    }
     let circles = plan
         .no_fly
         .iter()
@@ -113,6 +124,44 @@ pub fn plan_file_of(plan: &FlightPlan) -> Result<PlanFile, MissionError> {
         rally_points: RallyPoints {
             version: 2,
             points: Vec::new(),
+        },
+    })
+}
+
+/// The final item of `plan.end` with jump id `seq` (module docs), `None` for `none`.
+fn end_item(plan: &FlightPlan, seq: u32) -> Option<SimpleItem> {
+    let goal = plan.path.last()?;
+    let command = plan.end.mav_cmd()?;
+    let at = |alt: f64| SimpleItem {
+        command,
+        frame: FRAME_GLOBAL,
+        params: [
+            Some(0.0),
+            Some(0.0),
+            Some(0.0),
+            None,
+            Some(goal.position.lat_deg),
+            Some(goal.position.lon_deg),
+            Some(alt),
+        ],
+        auto_continue: true,
+        do_jump_id: Some(seq),
+        altitude_mode: Some(ALT_MODE_ABSOLUTE),
+        altitude: Some(alt),
+        amsl_alt_above_terrain: None,
+    };
+    Some(match plan.end {
+        crate::MissionEnd::Land => at(plan.goal_ground_amsl_m),
+        crate::MissionEnd::Loiter => at(goal.altitude_amsl_m),
+        _ => SimpleItem {
+            command,
+            frame: FRAME_MISSION,
+            params: [Some(0.0); 7],
+            auto_continue: true,
+            do_jump_id: Some(seq),
+            altitude_mode: None,
+            altitude: None,
+            amsl_alt_above_terrain: None,
         },
     })
 }
@@ -432,7 +481,7 @@ mod tests {
         let plan = crate::fixture::plan();
         let text = to_qgc_plan(&plan).unwrap();
         let back = parse_qgc_plan(&text, "fixture").unwrap();
-        assert_eq!(back.mission.items.len(), 3);
+        assert_eq!(back.mission.items.len(), 4);
         let PlanItem::SimpleItem(first) = &back.mission.items[0] else {
             panic!("expected a simple item")
         };
@@ -442,6 +491,45 @@ mod tests {
         assert_eq!(back.geo_fence.circles.len(), 1);
         assert!(!back.geo_fence.circles[0].inclusion);
         assert_eq!(back.mission.planned_home_position, [-10.5, 105.62, 210.25]);
+        let PlanItem::SimpleItem(rtl) = &back.mission.items[3] else {
+            panic!("expected a simple item")
+        };
+        assert_eq!((rtl.command, rtl.frame), (20, FRAME_MISSION));
+        assert_eq!(rtl.do_jump_id, Some(4));
+    }
+
+    #[test]
+    fn every_mission_end_writes_its_item() {
+        let last = |end| {
+            let mut plan = crate::fixture::plan();
+            plan.end = end;
+            let back = parse_qgc_plan(&to_qgc_plan(&plan).unwrap(), "fixture").unwrap();
+            let n = back.mission.items.len();
+            match back.mission.items.into_iter().last() {
+                Some(PlanItem::SimpleItem(s)) => (n, s),
+                other => panic!("{other:?}"),
+            }
+        };
+        let (n, land) = last(crate::MissionEnd::Land);
+        assert_eq!(n, 4);
+        assert_eq!((land.command, land.frame), (21, FRAME_GLOBAL));
+        assert_eq!(
+            land.params,
+            [
+                Some(0.0),
+                Some(0.0),
+                Some(0.0),
+                None,
+                Some(-10.49),
+                Some(105.63),
+                Some(205.0)
+            ]
+        );
+        assert_eq!(land.altitude, Some(205.0));
+        let (_, loiter) = last(crate::MissionEnd::Loiter);
+        assert_eq!((loiter.command, loiter.params[6]), (17, Some(355.0)));
+        let (n, goal) = last(crate::MissionEnd::None);
+        assert_eq!((n, goal.command), (3, NAV_WAYPOINT));
     }
 
     #[test]

@@ -8,6 +8,11 @@
 //! TABs, CRLF line ends like Mission Planner and the QGC test files, no
 //! comments and no blank lines (QGC rejects both), latitude/longitude with 8
 //! decimals (finer than MISSION_ITEM_INT's 1e-7°) and altitudes with 6.
+//! The mission end ([`crate::MissionEnd`]) is the last line: RETURN_TO_LAUNCH
+//! (20) as ArduPilot's `copter_mission.txt` writes it (frame 3, every number
+//! 0: an RTL has no position), LAND (21) / LOITER_UNLIM (17) at the goal in
+//! frame 0 (LAND at the ground altitude there), or no line for `none`. The
+//! format has no NaN, so LOITER's and LAND's yaw (param4) is 0.
 //! The reader accepts LF or CRLF, a missing final newline, and tabs or
 //! whitespace between fields (pymavlink and Mission Planner do).
 
@@ -15,6 +20,9 @@ use std::fmt::Write;
 
 use crate::error::MissionError;
 use crate::qgc_plan::{FRAME_GLOBAL, NAV_TAKEOFF, NAV_WAYPOINT};
+
+/// `MAV_FRAME_GLOBAL_RELATIVE_ALT`: the frame of ArduPilot's RTL lines.
+pub const FRAME_GLOBAL_RELATIVE_ALT: u8 = 3;
 use crate::FlightPlan;
 
 /// One line of a WPL file.
@@ -73,6 +81,34 @@ pub fn to_wpl(plan: &FlightPlan) -> Result<String, MissionError> {
             lat_deg: w.position.lat_deg,
             lon_deg: w.position.lon_deg,
             altitude_m: w.altitude_amsl_m,
+            autocontinue: true,
+        });
+    }
+    if let (Some(command), Some(goal)) = (plan.end.mav_cmd(), plan.path.last()) {
+        let (frame, lat_deg, lon_deg, altitude_m) = match plan.end {
+            crate::MissionEnd::Land => (
+                FRAME_GLOBAL,
+                goal.position.lat_deg,
+                goal.position.lon_deg,
+                plan.goal_ground_amsl_m,
+            ),
+            crate::MissionEnd::Loiter => (
+                FRAME_GLOBAL,
+                goal.position.lat_deg,
+                goal.position.lon_deg,
+                goal.altitude_amsl_m,
+            ),
+            _ => (FRAME_GLOBAL_RELATIVE_ALT, 0.0, 0.0, 0.0),
+        };
+        items.push(WplItem {
+            index: items.len() as u32,
+            current: false,
+            frame,
+            command,
+            params: [0.0; 4],
+            lat_deg,
+            lon_deg,
+            altitude_m,
             autocontinue: true,
         });
     }
@@ -204,10 +240,41 @@ mod tests {
         let text = to_wpl(&plan).unwrap();
         assert!(text.starts_with("QGC WPL 110\r\n0\t1\t0\t16\t"));
         let back = parse_wpl(&text, "fixture").unwrap();
-        assert_eq!(back.items.len(), 4);
+        assert_eq!(back.items.len(), 5);
+        assert_eq!(
+            (
+                back.items[4].index,
+                back.items[4].frame,
+                back.items[4].command
+            ),
+            (4, FRAME_GLOBAL_RELATIVE_ALT, 20)
+        );
         assert_eq!(back.items[1].command, NAV_TAKEOFF);
         assert_eq!(back.items[3].altitude_m, 355.0);
         assert_eq!(back.items[2].lat_deg, -10.495);
+    }
+
+    #[test]
+    fn land_loiter_and_none_end_lines() {
+        let mut plan = crate::fixture::plan();
+        plan.end = crate::MissionEnd::Land;
+        let back = parse_wpl(&to_wpl(&plan).unwrap(), "f").unwrap();
+        let land = back.items[4];
+        assert_eq!((land.command, land.frame), (21, FRAME_GLOBAL));
+        assert_eq!(
+            (land.lat_deg, land.lon_deg, land.altitude_m),
+            (-10.49, 105.63, 205.0)
+        );
+        plan.end = crate::MissionEnd::Loiter;
+        let back = parse_wpl(&to_wpl(&plan).unwrap(), "f").unwrap();
+        assert_eq!(
+            (back.items[4].command, back.items[4].altitude_m),
+            (17, 355.0)
+        );
+        plan.end = crate::MissionEnd::None;
+        let back = parse_wpl(&to_wpl(&plan).unwrap(), "f").unwrap();
+        assert_eq!(back.items.len(), 4);
+        assert_eq!(back.items[3].command, NAV_WAYPOINT);
     }
 
     #[test]

@@ -29,6 +29,9 @@ fn plans() -> Vec<FlightPlan> {
             ],
             no_fly: threats.clone(),
             speed_mps: 15.0,
+            end: mission::MissionEnd::Rtl,
+            goal_ground_amsl_m: 205.0,
+            return_height_m: 180.0,
         },
         FlightPlan {
             name: "uav-2".into(),
@@ -36,6 +39,9 @@ fn plans() -> Vec<FlightPlan> {
             path: vec![w(-10.501, 105.64, 340.0), w(-10.489, 105.618, 345.125)],
             no_fly: threats,
             speed_mps: 12.5,
+            end: mission::MissionEnd::Land,
+            goal_ground_amsl_m: 195.5,
+            return_height_m: 160.0,
         },
     ]
 }
@@ -81,5 +87,18 @@ fn geojson_golden() {
     check(
         "fleet.geojson",
         &mission::geojson::to_geojson(&plans()).unwrap(),
+    );
+}
+
+#[test]
+fn dji_waylines_golden() {
+    let plan = &plans()[0];
+    check(
+        "uav-1.waylines.wpml",
+        &mission::dji_kmz::waylines_wpml(plan, mission::DjiDrone::M30T).unwrap(),
+    );
+    check(
+        "uav-1.template.kml",
+        &mission::dji_kmz::template_kml(plan, mission::DjiDrone::M30T).unwrap(),
     );
 }

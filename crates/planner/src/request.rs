@@ -50,6 +50,9 @@ pub struct PlanRequest {
     /// Initial solutions from the map (`--seeding`; `None`: the scenario's `[optimizer]
     /// seeding`, default `graph`).
     pub seeding: Option<uav::SeedingMode>,
+    /// How the mission files end (`--mission-end`; `None`: the scenario's `[mission] end`,
+    /// default `rtl`).
+    pub mission_end: Option<mission::MissionEnd>,
 }
 
 impl PlanRequest {
@@ -73,6 +76,7 @@ impl PlanRequest {
             band: None,
             cancel: None,
             seeding: None,
+            mission_end: None,
         }
     }
 
@@ -109,6 +113,7 @@ impl PlanRequest {
             nodata: self.nodata,
             band: self.band,
             seeding: self.seeding.map(|m| m.name().to_string()),
+            mission_end: self.mission_end.map(|m| m.name().to_string()),
             algorithm: self
                 .algorithm
                 .clone()
@@ -154,6 +159,9 @@ pub struct PlanSettings {
     /// `--seeding`, if given (`none`, `line` or `graph`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub seeding: Option<String>,
+    /// `--mission-end`, if given (`rtl`, `land`, `loiter` or `none`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mission_end: Option<String>,
     /// Optimizer name.
     pub algorithm: String,
     /// Run seed.
@@ -212,6 +220,9 @@ impl PlanSettings {
         s += &format!(" --select {}", self.select);
         if self.allow_infeasible {
             s += " --allow-infeasible";
+        }
+        if let Some(m) = &self.mission_end {
+            s += &format!(" --mission-end {m}");
         }
         s
     }
@@ -284,6 +295,11 @@ impl ResolvedPlan {
         if let Some(t) = s.threads {
             limit("--threads", t, "threads", request.max_threads)?;
         }
+        if let Some(end) = request.mission_end {
+            scenario.file.mission.end = Some(end.name().to_string());
+        }
+        // The mission files' options are checked now, not after the optimization.
+        crate::artefacts::mission::mission_options(&scenario)?;
         let o = &mut scenario.optimizer;
         if let Some(m) = request.seeding {
             o.seeding = m;

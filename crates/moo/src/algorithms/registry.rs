@@ -677,6 +677,12 @@ fn suggest(wanted: &str) -> Option<&'static str> {
         .find(|n| n.contains(wanted) || wanted.contains(n))
 }
 
+/// Levenshtein edit distance over characters (public for the other "did you mean"s of the
+/// workspace, e.g. bundled scenario names).
+pub fn edit_distance(a: &str, b: &str) -> usize {
+    levenshtein(a, b)
+}
+
 /// Levenshtein edit distance over characters.
 fn levenshtein(a: &str, b: &str) -> usize {
     let b: Vec<char> = b.chars().collect();

@@ -9,6 +9,7 @@
 //! <uav>/chosen.json        the chosen member in detail (spso object in the parity model)
 //! <uav>/<uav>.plan         QGroundControl plan (geographic scenarios only)
 //! <uav>/<uav>.waypoints    QGC WPL 110 (geographic scenarios only)
+//! <uav>/<uav>.kmz          DJI WPML waylines for Pilot 2 / FlightHub 2 (geographic, 1–15 m/s)
 //! <uav>/front.svg          Pareto-front projections (paper Fig. 14)
 //! mission.kml, mission.geojson   the fleet (geographic scenarios only)
 //! convergence.csv          per UAV and iteration, the normalised HV (or best cost)
@@ -16,7 +17,7 @@
 //! report.html              the interactive report
 //! ```
 //!
-//! Flight-plan files (`.plan`, `.waypoints`) are withheld for a UAV whose chosen path is
+//! Flight-plan files (`.plan`, `.waypoints`, `.kmz`) are withheld for a UAV whose chosen path is
 //! infeasible unless the settings allow it (`allow_infeasible`); KML/GeoJSON show every path.
 //! [`write_artefacts`] writes each file atomically (`outfile`).
 
@@ -128,6 +129,14 @@ impl PlanOutcome {
                         name("waypoints"),
                         ::mission::wpl::to_wpl(fp)?,
                     ));
+                    // DJI Pilot 2 / FlightHub 2 waylines, when the speed is one WPML allows.
+                    if mission::dji_kmz_possible(fp) {
+                        let (_, drone) = mission::mission_options(scenario)?;
+                        files.push(Artefact::new(
+                            name("kmz"),
+                            ::mission::dji_kmz::to_dji_kmz(fp, drone)?,
+                        ));
+                    }
                 }
             }
         }

@@ -46,6 +46,37 @@ pub fn get(name: &str) -> Option<(&'static str, &'static str)> {
         .map(|(n, t)| (*n, t))
 }
 
+/// The bundled name closest to `name` (case ignored; edit distance at most a third of the
+/// longer name, at least 2), if any: `cristmas-island` → `christmas-island`, `Default` →
+/// `default`.
+///
+/// ```
+/// use uav::scenario::bundled::suggestion;
+/// assert_eq!(suggestion("cristmas-island"), Some("christmas-island"));
+/// assert_eq!(suggestion("Default"), Some("default"));
+/// assert_eq!(suggestion("PAPER-RUN-2"), Some("paper-run-2"));
+/// assert_eq!(suggestion("my-mission.toml"), None);
+/// ```
+pub fn suggestion(name: &str) -> Option<&'static str> {
+    let wanted = name.trim().to_lowercase();
+    if wanted.is_empty() {
+        return None;
+    }
+    let (best, distance) = NAMES
+        .iter()
+        .map(|n| (*n, moo::algorithms::registry::edit_distance(&wanted, n)))
+        .min_by_key(|&(_, d)| d)?;
+    let longer = wanted.chars().count().max(best.len());
+    (distance <= (longer / 3).max(2)).then_some(best)
+}
+
+/// ` (did you mean `NAME`?)` for [`suggestion`], else empty.
+pub fn did_you_mean(name: &str) -> String {
+    suggestion(name)
+        .map(|s| format!(" (did you mean `{s}`?)"))
+        .unwrap_or_default()
+}
+
 /// True when the bundled scenario's terrain is a DEM file (it needs `--dem`/`FIREPATH_DEM`).
 pub fn needs_dem_file(name: &str) -> bool {
     get(name).is_some_and(|(_, t)| t.contains("\ndem = "))

@@ -98,13 +98,17 @@ pub enum ScenarioError {
     },
     /// No bundled scenario has this name and no such file exists.
     #[error(
-        "unknown scenario `{name}`: not a bundled scenario ({available}) and no file at that path"
+        "unknown scenario `{name}`: not a bundled scenario ({available}) and no file at that \
+         path{hint}"
     )]
     UnknownScenario {
         /// What was asked for.
         name: String,
         /// The bundled names, comma separated.
         available: String,
+        /// ` (did you mean `default`?)` when a bundled name is close (edit distance, case
+        /// ignored), else empty.
+        hint: String,
     },
     /// The scenario has no UAV with this id.
     #[error("{file}: no UAV with id `{id}`; expected one of {available}")]
@@ -141,7 +145,8 @@ pub enum ScenarioError {
 }
 
 impl ScenarioError {
-    pub(crate) fn invalid(
+    /// A field's value is out of its domain: `file`, `field` = `value`, expected `expected`.
+    pub fn invalid(
         file: &str,
         field: impl Into<String>,
         value: impl std::fmt::Display,

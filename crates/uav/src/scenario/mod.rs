@@ -267,6 +267,7 @@ impl Scenario {
         let (name, text) = bundled::get(name).ok_or_else(|| ScenarioError::UnknownScenario {
             name: name.to_string(),
             available: bundled::NAMES.join(", "),
+            hint: bundled::did_you_mean(name),
         })?;
         validate::from_text(
             text,
@@ -300,6 +301,7 @@ impl Scenario {
         Err(ScenarioError::UnknownScenario {
             name: name_or_path.to_string(),
             available: bundled::NAMES.join(", "),
+            hint: bundled::did_you_mean(name_or_path),
         })
     }
 

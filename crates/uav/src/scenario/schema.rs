@@ -27,6 +27,7 @@
 //! | `[smoothness]` | `turn` a1 (1), `climb` a2 (1) |
 //! | `[optimizer]` | `algorithm` (`pvde-mojs`) (`mojs`, `mojs-tuned`, `mopso`, `nsga2`, `js`), `population` (100), `iterations` (50) or `evaluations`, `seed` (1), `seeding` (`graph`; `line`, `none`) |
 //! | `[encoding]` | `azimuth_half_width_deg` (45, at most 90) |
+//! | `[mission]` | `end` (`rtl`; `land`, `loiter`, `none`): the mission files' last item; `dji_drone` (`m30t`; `m30`, `m300-rtk`, `m350-rtk`, `m3e`, `m3t`): the aircraft of the DJI `.kmz` (checked by the `planner`, which writes the files) |
 
 use serde::{Deserialize, Serialize};
 pub use terrain::synthetic::SyntheticParams;
@@ -73,6 +74,27 @@ pub struct ScenarioFile {
     /// `[encoding]`: the decision-vector encoding's options.
     #[serde(default)]
     pub encoding: EncodingSpec,
+    /// `[mission]`: how the mission files end and which DJI aircraft they are for.
+    #[serde(default, skip_serializing_if = "MissionSpec::is_empty")]
+    pub mission: MissionSpec,
+}
+
+/// `[mission]`: options of the written mission files (issue #17). The names are checked
+/// where the files are written (the `planner` crate, before the optimization starts).
+#[derive(Debug, Clone, PartialEq, Eq, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct MissionSpec {
+    /// What the drone does after the goal: `rtl` (default), `land`, `loiter` or `none`.
+    pub end: Option<String>,
+    /// The DJI aircraft of the `.kmz` waylines (`m30t` default).
+    pub dji_drone: Option<String>,
+}
+
+impl MissionSpec {
+    /// True when nothing is set (the section is then not written back).
+    pub fn is_empty(&self) -> bool {
+        self.end.is_none() && self.dji_drone.is_none()
+    }
 }
 
 /// `cost_model = "firepath" | "paper" | "spso-parity"`.

@@ -14,7 +14,8 @@
 //! - [`observe`]: per-UAV progress; [`convergence`]: the archive recorder and its curve;
 //! - [`artefacts`]: run.json / chosen.json (serde structs), the CSV tables, mission and
 //!   figure adapters, atomic writing; [`georef`]: model frame ⇄ WGS84;
-//! - [`plan_folder`]: earlier UAVs' chosen paths read back from a plan folder.
+//! - [`plan_folder`]: earlier UAVs' chosen paths read back from a plan folder;
+//! - [`summary`]: the end of a run for a terminal (80-column tables, warnings, next steps).
 //!
 //! The fleet orchestration itself stays in `uav::fleet` for now (see the crate README entry
 //! in the CHANGELOG): it is generic over the algorithm and the choice rule already, and the
@@ -38,6 +39,7 @@ pub mod observe;
 pub mod outcome;
 pub mod plan_folder;
 pub mod request;
+pub mod summary;
 
 pub use artefacts::{write_artefacts, Artefact, Figures};
 pub use convergence::{convergence_curve, Curve, Recorder, Snapshot};

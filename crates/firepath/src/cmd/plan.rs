@@ -152,6 +152,11 @@ pub struct Args {
     /// Without it those files are withheld: a ground-control station would fly them as given.
     #[arg(long)]
     pub allow_infeasible: bool,
+    /// How the mission files (.plan, .waypoints, .kmz) end after the goal: `rtl` (return to
+    /// launch), `land` (at the goal), `loiter` (over the goal) or `none` (default: the
+    /// scenario's `[mission] end`, else `rtl`).
+    #[arg(long, value_name = "END", value_parser = parse_mission_end)]
+    pub mission_end: Option<mission::MissionEnd>,
     /// Static figures' format (`none` also skips report.html).
     #[arg(long, value_enum, default_value = "svg")]
     pub figures: Figures,
@@ -172,6 +177,7 @@ fn request_of(args: &Args, scenario_name: &str, limits: &Limits) -> PlanRequest 
         band: args.band,
         cancel: Some(crate::signals::cancel_token()),
         seeding: args.seeding,
+        mission_end: args.mission_end,
         algorithm: args.algorithm.clone(),
         seed: args.seed,
         threads: args.threads,
@@ -201,21 +207,48 @@ pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
     let load_time = t0.elapsed();
     // Claimed before the work; dropped on any error, which removes whatever it staged.
     let out = output::OutputDir::create(args.out.clone(), &resolved.scenario.name)?;
-    let mut bars = progress::FleetProgress::new();
+    let mut bars = progress::FleetProgress::new(
+        resolved
+            .scenario
+            .uavs
+            .iter()
+            .map(|u| u.id.clone())
+            .collect(),
+    );
     let mut outcome = resolved.run(&mut bars)?;
     outcome.timings.load_scenario = load_time;
     let t1 = Instant::now();
     let files = outcome.artefacts(args.figures.planner())?;
     let build_time = t1.elapsed();
     let path = out.write_all(&files)?;
-    print!("{}", outcome.summary(build_time));
-    println!("wrote {}", path.display());
+    print!(
+        "{}",
+        outcome.end_of_run(&files, build_time, &path, terminal_width())
+    );
     Ok(())
+}
+
+/// The width the end-of-run text is fitted to: stdout's terminal width (at most 120
+/// columns), `None` when stdout is not a terminal (lines then stay whole, for `grep`).
+fn terminal_width() -> Option<usize> {
+    let term = console::Term::stdout();
+    if !term.is_term() {
+        return None;
+    }
+    let cols = term.size_checked().map_or(80, |(_, c)| usize::from(c));
+    Some(cols.clamp(40, 120))
 }
 
 /// `--nodata RULE` (clap value parser): the terrain crate's rule names.
 pub(crate) fn parse_nodata(s: &str) -> Result<terrain::NodataRule, String> {
     s.parse().map_err(|e: terrain::DemError| e.to_string())
+}
+
+/// `--mission-end END` (clap value parser; case-insensitive).
+fn parse_mission_end(s: &str) -> Result<mission::MissionEnd, String> {
+    s.to_ascii_lowercase()
+        .parse()
+        .map_err(|_| format!("\"{s}\"; expected one of rtl, land, loiter, none"))
 }
 
 /// `--seeding MODE` (clap value parser).

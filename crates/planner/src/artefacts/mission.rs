@@ -73,7 +73,12 @@ pub fn return_leg(scenario: &Scenario, e: &PathEvaluation) -> ReturnLeg {
     let (a, b) = (last.local, first.local);
     let (dx, dy) = (a.x_m - b.x_m, a.y_m - b.y_m);
     let length = dx.hypot(dy);
-    let step = (scenario.dem.cell_width_m().min(scenario.dem.cell_height_m()) / 2.0).max(0.5);
+    let step = (scenario
+        .dem
+        .cell_width_m()
+        .min(scenario.dem.cell_height_m())
+        / 2.0)
+        .max(0.5);
     let n = ((length / step).ceil() as usize).clamp(1, 100_000);
     let mut highest = f64::NEG_INFINITY;
     for k in 0..=n {

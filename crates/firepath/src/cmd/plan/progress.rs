@@ -1,7 +1,9 @@
 //! The progress display of `firepath plan` (issue #7; `architecture.md` "observers"): a
 //! [`planner::PlanObserver`] that draws an `indicatif` bar per UAV (iterations, evaluations,
 //! archive size, ETA) when stderr is a terminal; otherwise plain log lines at the start, every
-//! tenth of the budget and the end, so a log file stays short.
+//! tenth of the budget and the end, so a log file stays short. A bar fits the terminal's
+//! width (`wide_bar` takes what the text leaves, issue #17) and names the UAVs still waiting
+//! for their turn (the fleet is planned in priority order).
 
 use std::io::IsTerminal as _;
 
@@ -17,16 +19,33 @@ pub struct FleetProgress {
     terminal: bool,
     /// Last tenth of the budget logged (plain mode).
     logged_tenth: usize,
+    /// The fleet's ids in priority order.
+    ids: Vec<String>,
+    /// Index of the UAV being planned.
+    current: usize,
 }
 
 impl FleetProgress {
-    /// A display with bars when stderr is a terminal.
-    pub fn new() -> Self {
+    /// A display for the fleet `ids` (priority order) with bars when stderr is a terminal.
+    pub fn new(ids: Vec<String>) -> Self {
         Self {
             bar: None,
             terminal: std::io::stderr().is_terminal(),
             logged_tenth: 0,
+            ids,
+            current: 0,
         }
+    }
+
+    /// The bar's message: the archive size and who waits (`uav2 waits`, `2 UAVs wait`).
+    fn short_status(&self, p: &Progress<'_>) -> String {
+        let waiting = self.ids.len().saturating_sub(self.current + 1);
+        let waits = match waiting {
+            0 => String::new(),
+            1 => format!(", {} waits", self.ids[self.current + 1]),
+            n => format!(", {n} UAVs wait"),
+        };
+        format!("archive {}{waits}", p.pareto_set.len())
     }
 }
 
@@ -39,8 +58,9 @@ fn status(p: &Progress<'_>) -> String {
 }
 
 impl PlanObserver for FleetProgress {
-    fn on_uav_start(&mut self, _index: usize, uav: &str, p: &Progress<'_>) {
+    fn on_uav_start(&mut self, index: usize, uav: &str, p: &Progress<'_>) {
         self.logged_tenth = 0;
+        self.current = index;
         if self.terminal {
             let bar = ProgressBar::with_draw_target(
                 Some(p.max_iterations as u64),
@@ -48,13 +68,14 @@ impl PlanObserver for FleetProgress {
             );
             // A fixed template: it cannot fail to parse, and the default style is a fine fallback.
             let style = ProgressStyle::with_template(
-                "{prefix:>12} [{bar:30}] {pos}/{len} it  {msg}  ETA {eta}",
+                "{prefix} [{wide_bar}] {pos}/{len} it, {msg}, ETA {eta}",
             )
             .map(|s| s.progress_chars("=> "))
             .unwrap_or_else(|_| ProgressStyle::default_bar());
+            let of = self.ids.len().max(index + 1);
+            bar.set_prefix(format!("{uav} ({}/{of})", index + 1));
+            bar.set_message(self.short_status(p));
             bar.set_style(style);
-            bar.set_prefix(uav.to_string());
-            bar.set_message(status(p));
             self.bar = Some(bar);
         } else {
             eprintln!(
@@ -70,7 +91,7 @@ impl PlanObserver for FleetProgress {
     fn on_uav_iteration(&mut self, _index: usize, uav: &str, p: &Progress<'_>) {
         if let Some(bar) = &self.bar {
             bar.set_position(p.iteration as u64);
-            bar.set_message(status(p));
+            bar.set_message(self.short_status(p));
         } else if !self.terminal {
             let tenth = (p.fraction * 10.0).floor() as usize;
             if tenth > self.logged_tenth && tenth < 10 {
@@ -96,7 +117,17 @@ impl PlanObserver for FleetProgress {
         match self.bar.take() {
             Some(bar) => {
                 bar.set_position(r.iterations as u64);
-                bar.finish_with_message(msg);
+                // A finished bar keeps the short form: it must still fit the terminal.
+                bar.set_style(
+                    ProgressStyle::with_template("{prefix} [{wide_bar}] {pos}/{len} it, {msg}")
+                        .map(|s| s.progress_chars("=> "))
+                        .unwrap_or_else(|_| ProgressStyle::default_bar()),
+                );
+                bar.finish_with_message(format!(
+                    "Pareto set {}, {:.2} s",
+                    r.pareto_set.len(),
+                    r.elapsed.as_secs_f64()
+                ));
             }
             None => eprintln!("{uav}: done, {} iterations, {msg}", r.iterations),
         }

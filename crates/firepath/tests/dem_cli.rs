@@ -23,6 +23,11 @@ fn info_on_the_shared_dem_text_and_json() {
     assert!(text.contains("PixelIsArea"), "{text}");
     assert!(text.contains("min 48.92 m, max 296.04 m"), "{text}");
     assert!(text.contains("0 cells"), "{text}");
+    // Map coordinates at the cells' precision (not 566710.0000000009).
+    assert!(
+        text.contains("map extent:  x 566710 .. 571935, y 8838245 .. 8842640"),
+        "{text}"
+    );
 
     let out = command()
         .args(["dem", "info", "--json"])

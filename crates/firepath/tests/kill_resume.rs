@@ -93,6 +93,12 @@ fn csv_fields(line: &str) -> usize {
 fn assert_complete(path: &Path) {
     let what = path.display();
     let bytes = std::fs::read(path).unwrap();
+    if path.extension().is_some_and(|e| e == "kmz") {
+        // A DJI .kmz is a ZIP: complete when both WPML documents read back.
+        mission::dji_kmz::read_dji_kmz(&bytes, &what.to_string())
+            .unwrap_or_else(|e| panic!("{what}: incomplete: {e}"));
+        return;
+    }
     let text = String::from_utf8(bytes).unwrap_or_else(|_| panic!("{what}: not UTF-8"));
     assert!(!text.is_empty(), "{what}: empty");
     let name = path.file_name().unwrap().to_string_lossy().into_owned();

@@ -194,7 +194,11 @@ iterations = 5
     // 1 mm ≈ 9e-9° of latitude, 1.3e-8° of longitude at 47°N.
     for ((lat, lon), (want_lat, want_lon)) in [
         (at(&items[0]), proj(20.0, 15.0)),
-        (at(items.last().unwrap()), proj(7.25, 22.75)),
+        // The goal: the last waypoint (a return-to-launch item follows it).
+        (
+            at(items.iter().rev().find(|i| i["command"] == 16).unwrap()),
+            proj(7.25, 22.75),
+        ),
     ] {
         let north_m = (lat - want_lat).abs() * 111_200.0;
         let east_m = (lon - want_lon).abs() * 111_200.0 * want_lat.to_radians().cos();

@@ -270,11 +270,15 @@ fn no_argument_plan_writes_every_file_consistent_with_the_libraries() {
         let wpl_text = read(&dir.join(format!("{}.waypoints", uav.id)));
         let wpl = mission::wpl::parse_wpl(&wpl_text, "test.waypoints").unwrap();
         assert_eq!(wpl.version, 110);
-        for item in &wpl.items {
+        // The mission ends with a return to launch (the default `[mission] end`), which has
+        // no position; every other item is on the map.
+        let (rtl, items) = wpl.items.split_last().unwrap();
+        assert_eq!((rtl.command, rtl.frame), (20, 3), "{rtl:?}");
+        for item in items {
             assert!(inside(item.lat_deg, item.lon_deg), "{item:?}");
         }
         // The last waypoint is the goal at its AMSL altitude (ground + AGL).
-        let last = wpl.items.last().unwrap();
+        let last = items.last().unwrap();
         let goal_ground = scenario.dem.sample_bilinear(uav.goal.local).unwrap();
         assert!(
             (last.altitude_m - (goal_ground + uav.goal.agl_m)).abs() < 1e-3,

@@ -293,12 +293,13 @@ impl PlanOutcome {
         if let Some(first) = self.uavs.first() {
             let _ = writeln!(s, "chosen paths' objectives (minimised):");
             let mut header = vec!["UAV".to_string()];
+            // The names of front.csv's columns, units included (`F1_length_m`).
             header.extend(
                 first
                     .problem
                     .objective_names()
                     .iter()
-                    .map(|n| n.replace('_', " ")),
+                    .map(|n| n.to_string()),
             );
             let rows: Vec<Vec<String>> = self
                 .uavs

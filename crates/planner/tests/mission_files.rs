@@ -224,7 +224,7 @@ fn end_of_run_fits_80_columns_and_points_to_the_files() {
         );
         assert!(text.contains("uav2/uav2.kmz (DJI Pilot 2)"), "{text}");
         assert!(
-            text.contains("length m") && text.contains("F1 length m"),
+            text.contains("length m") && text.contains("F1_length_m"),
             "{text}"
         );
     }

@@ -187,6 +187,31 @@ fn info(args: InfoArgs, limits: &Limits) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// `v` with `decimals` decimals, trailing zeros (and a bare point) removed: `566710.0000000009`
+/// at 3 decimals is `566710`, `5.25` stays `5.25`.
+fn trimmed(v: f64, decimals: usize) -> String {
+    let s = format!("{v:.decimals$}");
+    let s = if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    };
+    if s == "-0" {
+        "0".to_string()
+    } else {
+        s
+    }
+}
+
+/// Decimals that resolve a thousandth of `cell` (a map coordinate's sensible precision:
+/// millimetres for 5 m cells, 1e-7° for 3″ cells), 0–10.
+fn decimals_for(cell: f64) -> usize {
+    if !(cell.is_finite() && cell > 0.0) {
+        return 3;
+    }
+    (-(cell / 1000.0).log10()).ceil().clamp(0.0, 10.0) as usize
+}
+
 fn hemi(v: f64, pos: char, neg: char) -> String {
     format!("{:.5}°{}", v.abs(), if v < 0.0 { neg } else { pos })
 }
@@ -209,7 +234,11 @@ fn text(i: &Info) -> String {
     }
     line(
         "cell size:",
-        format!("{} m x {} m", i.cell_width_m, i.cell_height_m),
+        format!(
+            "{} m x {} m",
+            trimmed(i.cell_width_m, 6),
+            trimmed(i.cell_height_m, 6)
+        ),
     );
     line(
         "CRS:",
@@ -235,13 +264,26 @@ fn text(i: &Info) -> String {
     }
     line(
         "extent:",
-        format!("{} m x {} m (model frame)", i.width_m, i.height_m),
+        format!(
+            "{} m x {} m (model frame)",
+            trimmed(i.width_m, 3),
+            trimmed(i.height_m, 3)
+        ),
     );
     if let Some(m) = &i.map_extent {
-        line(
-            "map extent:",
-            format!("x {} .. {}, y {} .. {}", m.min_x, m.max_x, m.min_y, m.max_y),
-        );
+        line("map extent:", {
+            // The map units' cell: the extent over the raster size.
+            let cell = ((m.max_x - m.min_x) / i.cols.max(1) as f64)
+                .min((m.max_y - m.min_y) / i.rows.max(1) as f64);
+            let d = decimals_for(cell);
+            format!(
+                "x {} .. {}, y {} .. {}",
+                trimmed(m.min_x, d),
+                trimmed(m.max_x, d),
+                trimmed(m.min_y, d),
+                trimmed(m.max_y, d)
+            )
+        });
     }
     if let Some(g) = &i.wgs84_extent {
         line(
@@ -270,4 +312,22 @@ fn text(i: &Info) -> String {
         },
     );
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn coordinates_print_at_the_cells_precision() {
+        assert_eq!(trimmed(566_710.000_000_000_9, decimals_for(5.0)), "566710");
+        assert_eq!(trimmed(8_838_245.25, decimals_for(5.0)), "8838245.25");
+        assert_eq!(decimals_for(5.0), 3);
+        // 3-arc-second cells in degrees: 1e-7 degree.
+        assert_eq!(decimals_for(1.0 / 1200.0), 7);
+        assert_eq!(trimmed(105.000_000_04, 7), "105");
+        assert_eq!(trimmed(-0.000_000_01, 3), "0");
+        assert_eq!(decimals_for(f64::NAN), 3);
+        assert_eq!(trimmed(5.0, 6), "5");
+    }
 }

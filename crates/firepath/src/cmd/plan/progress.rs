@@ -62,10 +62,6 @@ impl PlanObserver for FleetProgress {
         self.logged_tenth = 0;
         self.current = index;
         if self.terminal {
-            let bar = ProgressBar::with_draw_target(
-                Some(p.max_iterations as u64),
-                ProgressDrawTarget::stderr(),
-            );
             // A fixed template: it cannot fail to parse, and the default style is a fine fallback.
             let style = ProgressStyle::with_template(
                 "{prefix} [{wide_bar}] {pos}/{len} it, {msg}, ETA {eta}",
@@ -73,9 +69,14 @@ impl PlanObserver for FleetProgress {
             .map(|s| s.progress_chars("=> "))
             .unwrap_or_else(|_| ProgressStyle::default_bar());
             let of = self.ids.len().max(index + 1);
-            bar.set_prefix(format!("{uav} ({}/{of})", index + 1));
-            bar.set_message(self.short_status(p));
-            bar.set_style(style);
+            // Styled while hidden, then shown: the first frame already has the template (a
+            // default-styled frame would be drawn full width after the cursor).
+            let bar = ProgressBar::hidden()
+                .with_style(style)
+                .with_prefix(format!("{uav} ({}/{of})", index + 1))
+                .with_message(self.short_status(p));
+            bar.set_length(p.max_iterations as u64);
+            bar.set_draw_target(ProgressDrawTarget::stderr());
             self.bar = Some(bar);
         } else {
             eprintln!(
@@ -128,6 +129,9 @@ impl PlanObserver for FleetProgress {
                     r.pareto_set.len(),
                     r.elapsed.as_secs_f64()
                 ));
+                // indicatif leaves the cursor on the finished bar: end its line so the next
+                // UAV's bar (or the summary) starts below it instead of overwriting it.
+                eprintln!();
             }
             None => eprintln!("{uav}: done, {} iterations, {msg}", r.iterations),
         }

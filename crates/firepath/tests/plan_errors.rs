@@ -136,3 +136,23 @@ fn unknown_flags_and_values_are_refused_by_the_parser() {
         ],
     );
 }
+
+#[test]
+fn misspelt_scenarios_get_a_did_you_mean() {
+    assert_error(
+        &["plan", "cristmas-island"],
+        &[
+            "unknown scenario `cristmas-island`",
+            "(did you mean `christmas-island`?)",
+        ],
+    );
+    assert_error(&["plan", "Default"], &["(did you mean `default`?)"]);
+}
+
+#[test]
+fn a_bad_mission_end_is_refused_by_the_flag() {
+    assert_error(
+        &["plan", "--mission-end", "hover"],
+        &["\"hover\"", "rtl, land, loiter, none"],
+    );
+}

@@ -8,13 +8,17 @@
 //! [`RngStreams`](crate::rng::RngStreams) stream, a run is bit-identical for
 //! any thread count.
 
+use std::borrow::Cow;
+
 use crate::error::MooError;
 use crate::problem::Problem;
 use crate::rng::RngStreams;
 use crate::solution::Solution;
 
 /// What an algorithm may read while it runs: the problem, the run's random
-/// streams and the iteration count T fixed from the budget before the run.
+/// streams, the iteration count T fixed from the budget before the run, and
+/// the lifecycle the executor keeps for it (whether the initial population is
+/// complete, how many main-loop iterations are done).
 #[derive(Clone, Copy)]
 pub struct Context<'a> {
     /// The problem being optimized.
@@ -23,6 +27,43 @@ pub struct Context<'a> {
     pub streams: RngStreams,
     /// T: the number of main-loop iterations the schedules are built for.
     pub max_iterations: usize,
+    /// Completed main-loop iterations (0 while initialising); the iteration an
+    /// `ask` builds, or a `tell` receives, is `iteration + 1`.
+    pub iteration: usize,
+    /// False while the executor is still asking for initial batches.
+    pub initialized: bool,
+}
+
+impl<'a> Context<'a> {
+    /// The context of a run that has not started: iteration 0, not initialised.
+    pub fn new(problem: &'a dyn Problem, streams: RngStreams, max_iterations: usize) -> Self {
+        Self {
+            problem,
+            streams,
+            max_iterations,
+            iteration: 0,
+            initialized: false,
+        }
+    }
+
+    /// Advances the lifecycle by what a `tell` reported: a [`Step::Complete`]
+    /// during initialisation marks the population initialised, afterwards it
+    /// counts one more main-loop iteration. Returns true when the lifecycle
+    /// moved. (The executor does this; it is public for drivers that step an
+    /// algorithm by hand, e.g. tests.)
+    pub fn advance(&mut self, step: Step) -> bool {
+        match (step, self.initialized) {
+            (Step::Partial, _) => false,
+            (Step::Complete, false) => {
+                self.initialized = true;
+                true
+            }
+            (Step::Complete, true) => {
+                self.iteration += 1;
+                true
+            }
+        }
+    }
 }
 
 impl std::fmt::Debug for Context<'_> {
@@ -31,17 +72,32 @@ impl std::fmt::Debug for Context<'_> {
             .field("problem", &self.problem.name())
             .field("streams", &self.streams)
             .field("max_iterations", &self.max_iterations)
+            .field("iteration", &self.iteration)
+            .field("initialized", &self.initialized)
             .finish()
     }
 }
 
+/// What a `tell` completed, as the executor counts it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Step {
+    /// Part of the current phase: another initial batch is needed
+    /// (PVDE-MOJS's constraint-driven replacements), or the batch was one
+    /// child of a main-loop iteration (MOEA/D's steady-state generations).
+    Partial,
+    /// The phase's unit is complete: during initialisation, the first
+    /// population is ready; afterwards, one main-loop iteration is done.
+    Complete,
+}
+
 /// An ask/tell optimizer.
 ///
-/// Life cycle, driven by the executor: `validate`, then repeatedly `ask` →
-/// (parallel evaluation) → `tell`. The algorithm counts its own completed
-/// main-loop iterations ([`Algorithm::iteration`]); batches told before
-/// [`Algorithm::is_initialized`] turns true belong to the initialisation
-/// (e.g. PVDE-MOJS's constraint-driven replacements).
+/// Life cycle, driven by the executor, which owns it: `validate`, then
+/// repeatedly `ask` → (parallel evaluation) → `tell`. The executor keeps the
+/// initialised flag and the iteration count in the [`Context`]: while
+/// `ctx.initialized` is false the algorithm asks for initial batches, and each
+/// `tell` says with its [`Step`] whether the initial population (or, later, a
+/// main-loop iteration) is complete. The algorithm keeps no copy of either.
 ///
 /// Seeds ([`Problem::seeds`], issue 14): the executor overwrites the **last** `k ≤ ⌊fraction·N⌋`
 /// vectors of the first initial batch before evaluating it, so `tell` must take positions from
@@ -70,36 +126,30 @@ pub trait Algorithm: Send {
     /// on a multi-objective problem).
     fn validate(&self, problem: &dyn Problem) -> Result<(), MooError>;
 
-    /// The next batch of decision vectors to evaluate. An empty batch means
-    /// the algorithm has nothing more to do.
+    /// The next batch of decision vectors to evaluate: an initial batch while
+    /// `ctx.initialized` is false, else (part of) iteration `ctx.iteration + 1`.
+    /// An empty batch means the algorithm has nothing more to do.
     fn ask(&mut self, ctx: &Context<'_>) -> Vec<Vec<f64>>;
 
-    /// The evaluated batch, in the order it was asked. Under an evaluation
+    /// The evaluated batch, in the order it was asked, and whether it
+    /// completed the initialisation or the iteration. Under an evaluation
     /// budget the batch that would overshoot is cut (budgets are exact), so
     /// the last `tell` of a run — initial batches included — may hold only a
-    /// prefix of what `ask` returned; algorithms accept that.
-    fn tell(&mut self, ctx: &Context<'_>, evaluated: Vec<Solution>);
-
-    /// True once the initial population has been evaluated and accepted;
-    /// until then the executor keeps asking for initial batches.
-    fn is_initialized(&self) -> bool;
-
-    /// Completed main-loop iterations (0 while initialising). A main-loop
-    /// `tell` advances it by one, or by none when the batch was only part of
-    /// an iteration (MOEA/D's one-child batches); the executor records history
-    /// and calls observers when it advances.
-    fn iteration(&self) -> usize;
+    /// prefix of what `ask` returned; algorithms accept that. The executor
+    /// records history and calls observers after each [`Step::Complete`].
+    fn tell(&mut self, ctx: &Context<'_>, evaluated: Vec<Solution>) -> Step;
 
     /// The current population (swarm, elite population).
     fn population(&self) -> &[Solution];
 
-    /// The current approximation of the Pareto set: the archive, or the
-    /// population's non-dominated members for archive-less algorithms.
-    fn pareto_set(&self) -> Vec<Solution>;
+    /// The current approximation of the Pareto set: the archive (borrowed),
+    /// or the population's non-dominated members for archive-less algorithms.
+    fn pareto_set(&self) -> Cow<'_, [Solution]>;
 
-    /// Parameters as `(name, value)` pairs for manifests and logs.
-    fn parameters(&self) -> Vec<(String, String)> {
-        Vec::new()
+    /// Parameters for manifests and logs: the algorithm's parameter struct
+    /// (which derives `Serialize`) as a JSON object; empty by default.
+    fn parameters(&self) -> serde_json::Value {
+        serde_json::Value::Object(serde_json::Map::new())
     }
 }
 
@@ -121,22 +171,23 @@ impl<A: Algorithm + ?Sized> Algorithm for Box<A> {
     fn ask(&mut self, ctx: &Context<'_>) -> Vec<Vec<f64>> {
         (**self).ask(ctx)
     }
-    fn tell(&mut self, ctx: &Context<'_>, evaluated: Vec<Solution>) {
+    fn tell(&mut self, ctx: &Context<'_>, evaluated: Vec<Solution>) -> Step {
         (**self).tell(ctx, evaluated)
-    }
-    fn is_initialized(&self) -> bool {
-        (**self).is_initialized()
-    }
-    fn iteration(&self) -> usize {
-        (**self).iteration()
     }
     fn population(&self) -> &[Solution] {
         (**self).population()
     }
-    fn pareto_set(&self) -> Vec<Solution> {
+    fn pareto_set(&self) -> Cow<'_, [Solution]> {
         (**self).pareto_set()
     }
-    fn parameters(&self) -> Vec<(String, String)> {
+    fn parameters(&self) -> serde_json::Value {
         (**self).parameters()
     }
+}
+
+/// The parameters of an algorithm as a JSON object: what
+/// [`Algorithm::parameters`] implementations return for their `Serialize`
+/// parameter struct.
+pub fn parameters_of<T: serde::Serialize>(params: &T) -> serde_json::Value {
+    serde_json::to_value(params).unwrap_or_else(|e| serde_json::Value::String(e.to_string()))
 }

@@ -9,13 +9,14 @@
 //! (`architecture.md`, Conventions). Only a wall-time stop breaks that, and
 //! the result says so (`reproducible = false`).
 
+use std::borrow::Cow;
 use std::time::{Duration, Instant};
 
 use rayon::prelude::*;
 
 use crate::algorithm::{Algorithm, Context};
 use crate::error::MooError;
-use crate::observer::{Observer, Progress};
+use crate::observer::{Observer, ObserverMode, Progress};
 use crate::problem::{evaluate_checked, validate_problem, Evaluation, Problem};
 use crate::rng::RngStreams;
 use crate::solution::Solution;
@@ -71,6 +72,34 @@ pub struct RunResult {
     pub seeding_elapsed: Duration,
 }
 
+/// An observer with its mode and, for [`ObserverMode::NewBest`], the ideal
+/// point it was last shown.
+struct Registered<'a> {
+    observer: &'a mut dyn Observer,
+    mode: ObserverMode,
+    best: Vec<f64>,
+}
+
+impl Registered<'_> {
+    /// Whether `on_iteration` is due after `iteration` with this ideal point
+    /// (and, for `NewBest`, remembers it).
+    fn due(&mut self, iteration: usize, ideal: &[f64]) -> bool {
+        match self.mode {
+            ObserverMode::Always => true,
+            ObserverMode::Never => false,
+            ObserverMode::Every(k) => k > 0 && iteration.is_multiple_of(k),
+            ObserverMode::NewBest => {
+                let improved = self.best.len() != ideal.len()
+                    || ideal.iter().zip(&self.best).any(|(new, old)| new < old);
+                if improved {
+                    self.best = ideal.to_vec();
+                }
+                improved
+            }
+        }
+    }
+}
+
 /// Default share of the population N that problem seeds may take (10 %).
 pub const DEFAULT_SEED_FRACTION: f64 = 0.1;
 
@@ -102,7 +131,7 @@ pub struct Executor<'a, A: Algorithm> {
     seed: u64,
     termination: Termination,
     threads: Option<usize>,
-    observers: Vec<&'a mut dyn Observer>,
+    observers: Vec<Registered<'a>>,
     cancel: Option<crate::CancelToken>,
     seed_fraction: f64,
 }
@@ -171,14 +200,39 @@ impl<'a, A: Algorithm> Executor<'a, A> {
         self
     }
 
-    /// Adds an observer.
-    pub fn observe(mut self, observer: &'a mut dyn Observer) -> Self {
-        self.observers.push(observer);
+    /// Adds an observer called after every completed iteration
+    /// ([`ObserverMode::Always`]).
+    pub fn observe(self, observer: &'a mut dyn Observer) -> Self {
+        self.observe_with(observer, ObserverMode::Always)
+    }
+
+    /// Adds an observer called as `mode` says (argmin's `ObserverMode`): its
+    /// `on_start` and `on_finish` are always called, `on_iteration` after every
+    /// completed iteration, never, every k-th iteration, or when the ideal
+    /// point improves. `Every(0)` is rejected by [`Executor::run`].
+    pub fn observe_with(mut self, observer: &'a mut dyn Observer, mode: ObserverMode) -> Self {
+        self.observers.push(Registered {
+            observer,
+            mode,
+            best: Vec::new(),
+        });
         self
     }
 
     /// Runs to termination and returns the result.
     pub fn run(self) -> Result<RunResult, MooError> {
+        if self
+            .observers
+            .iter()
+            .any(|o| o.mode == ObserverMode::Every(0))
+        {
+            return Err(MooError::InvalidParameter {
+                algorithm: "executor".into(),
+                name: "observer mode".into(),
+                value: "Every(0)".into(),
+                expected: "Every(k) with k >= 1 (Never to silence an observer)".into(),
+            });
+        }
         if !(0.0..=1.0).contains(&self.seed_fraction) {
             return Err(MooError::InvalidParameter {
                 algorithm: "executor".into(),
@@ -227,11 +281,9 @@ impl<'a, A: Algorithm> Executor<'a, A> {
         let n = self.algorithm.population_size();
         let per_iteration = self.algorithm.evaluations_per_iteration();
         let max_iterations = self.termination.validate(n, per_iteration)?;
-        let ctx = Context {
-            problem,
-            streams: RngStreams::new(self.seed),
-            max_iterations,
-        };
+        // The lifecycle (initialised flag, iteration count) lives here, in the context the
+        // algorithm reads; `tell`'s `Step` advances it.
+        let mut ctx = Context::new(problem, RngStreams::new(self.seed), max_iterations);
         let start = Instant::now();
         let mut seeds = if self.seed_fraction > 0.0 {
             checked_seeds(problem)?
@@ -250,7 +302,7 @@ impl<'a, A: Algorithm> Executor<'a, A> {
         // as the end of their budget).
         let cancelled =
             |c: &Option<crate::CancelToken>| c.as_ref().is_some_and(|t| t.is_cancelled());
-        while !self.algorithm.is_initialized() {
+        while !ctx.initialized {
             if cancelled(&self.cancel) {
                 return Ok(self.cancelled_before_start(threads, max_iterations, start));
             }
@@ -259,6 +311,7 @@ impl<'a, A: Algorithm> Executor<'a, A> {
                 // algorithm wanted more (PVDE-MOJS's replacements): an empty batch is the short
                 // batch that tells it so, and it finishes with what it has.
                 self.algorithm.tell(&ctx, Vec::new());
+                ctx.initialized = true;
                 break;
             }
             let mut batch = self.algorithm.ask(&ctx);
@@ -290,12 +343,16 @@ impl<'a, A: Algorithm> Executor<'a, A> {
             }
             let evaluated = evaluate(batch)?;
             evaluations += evaluated.len();
-            self.algorithm.tell(&ctx, evaluated);
+            let step = self.algorithm.tell(&ctx, evaluated);
+            ctx.advance(step);
         }
+        let mut stopped_by = None;
         {
-            // One copy of the Pareto set per iteration serves the history and the observers.
-            let pareto = self.pareto_set();
-            history.push(self.record(0, evaluations, start.elapsed(), &pareto));
+            // The Pareto set is borrowed from the algorithm where it keeps one (an archive);
+            // one view per iteration serves the history and the observers.
+            let pareto = distinct_objectives_of(self.algorithm.pareto_set());
+            let ideal = ideal_point(&pareto, problem.n_obj());
+            history.push(record(0, evaluations, start.elapsed(), &pareto, &ideal));
             let progress = Progress {
                 algorithm: self.algorithm.name(),
                 problem: problem.name(),
@@ -307,11 +364,18 @@ impl<'a, A: Algorithm> Executor<'a, A> {
                 pareto_set: &pareto,
             };
             for o in self.observers.iter_mut() {
-                o.on_start(&progress);
+                o.best = ideal.clone();
+                o.observer.on_start(&progress);
+                if o.observer.should_stop() {
+                    stopped_by = Some(StopReason::Observer);
+                }
             }
         }
         let stopped_by = loop {
-            let iteration = self.algorithm.iteration();
+            if let Some(reason) = stopped_by {
+                break reason;
+            }
+            let iteration = ctx.iteration;
             let budget = Budget {
                 iteration,
                 evaluations,
@@ -334,16 +398,20 @@ impl<'a, A: Algorithm> Executor<'a, A> {
             }
             let evaluated = evaluate(batch)?;
             evaluations += evaluated.len();
-            self.algorithm.tell(&ctx, evaluated);
-            let after = self.algorithm.iteration();
-            if after == iteration {
+            let step = self.algorithm.tell(&ctx, evaluated);
+            if !ctx.advance(step) {
                 // A batch inside an iteration (one child of a MOEA/D generation): history and
                 // observers see completed iterations only.
                 continue;
             }
-            let pareto = self.pareto_set();
-            history.push(self.record(after, evaluations, start.elapsed(), &pareto));
+            let after = ctx.iteration;
+            let pareto = distinct_objectives_of(self.algorithm.pareto_set());
+            let ideal = ideal_point(&pareto, problem.n_obj());
             let elapsed = start.elapsed();
+            history.push(record(after, evaluations, elapsed, &pareto, &ideal));
+            if self.observers.is_empty() {
+                continue;
+            }
             let budget = Budget {
                 iteration: after,
                 evaluations,
@@ -360,7 +428,12 @@ impl<'a, A: Algorithm> Executor<'a, A> {
                 pareto_set: &pareto,
             };
             for o in self.observers.iter_mut() {
-                o.on_iteration(&progress);
+                if o.due(after, &ideal) {
+                    o.observer.on_iteration(&progress);
+                    if o.observer.should_stop() {
+                        stopped_by = Some(StopReason::Observer);
+                    }
+                }
             }
         };
         // A budget that ends inside an iteration (one child of a MOEA/D generation, a cut
@@ -369,9 +442,15 @@ impl<'a, A: Algorithm> Executor<'a, A> {
             .last()
             .is_some_and(|h: &IterationRecord| h.evaluations != evaluations)
         {
-            let pareto = self.pareto_set();
-            let iteration = self.algorithm.iteration();
-            history.push(self.record(iteration, evaluations, start.elapsed(), &pareto));
+            let pareto = distinct_objectives_of(self.algorithm.pareto_set());
+            let ideal = ideal_point(&pareto, problem.n_obj());
+            history.push(record(
+                ctx.iteration,
+                evaluations,
+                start.elapsed(),
+                &pareto,
+                &ideal,
+            ));
         }
         let result = RunResult {
             algorithm: self.algorithm.name().to_string(),
@@ -379,27 +458,21 @@ impl<'a, A: Algorithm> Executor<'a, A> {
             seed: self.seed,
             threads,
             population: self.algorithm.population().to_vec(),
-            pareto_set: self.pareto_set(),
+            pareto_set: distinct_objectives_of(self.algorithm.pareto_set()).into_owned(),
             evaluations,
-            iterations: self.algorithm.iteration(),
+            iterations: ctx.iteration,
             max_iterations,
             history,
             elapsed: start.elapsed(),
             stopped_by,
-            reproducible: !matches!(stopped_by, StopReason::WallTime | StopReason::Cancelled),
+            reproducible: stopped_by.is_reproducible(),
             seeded,
             seeding_elapsed,
         };
         for o in self.observers.iter_mut() {
-            o.on_finish(&result);
+            o.observer.on_finish(&result);
         }
         Ok(result)
-    }
-
-    /// The algorithm's Pareto set without repeated objective vectors: what
-    /// every history row, observer and result sees.
-    fn pareto_set(&self) -> Vec<Solution> {
-        distinct_objectives(self.algorithm.pareto_set())
     }
 
     /// The result of a run cancelled during initialisation: nothing evaluated is kept.
@@ -427,22 +500,6 @@ impl<'a, A: Algorithm> Executor<'a, A> {
             seeding_elapsed: Duration::ZERO,
         }
     }
-
-    fn record(
-        &self,
-        iteration: usize,
-        evaluations: usize,
-        elapsed: Duration,
-        pareto: &[Solution],
-    ) -> IterationRecord {
-        IterationRecord {
-            iteration,
-            evaluations,
-            pareto_set_size: pareto.len(),
-            ideal_point: ideal_point(pareto, self.problem.n_obj()),
-            elapsed_s: elapsed.as_secs_f64(),
-        }
-    }
 }
 
 /// `set` without members whose objective vector equals an earlier
@@ -462,8 +519,34 @@ impl<'a, A: Algorithm> Executor<'a, A> {
 /// assert_eq!(kept, vec![1.0, 2.0]);
 /// ```
 pub fn distinct_objectives(set: Vec<Solution>) -> Vec<Solution> {
+    match duplicates(&set) {
+        None => set,
+        Some(keep) => set
+            .into_iter()
+            .zip(keep)
+            .filter_map(|(s, k)| k.then_some(s))
+            .collect(),
+    }
+}
+
+/// [`distinct_objectives`] of a borrowed or owned set: a borrowed set without
+/// repeated objective vectors stays borrowed (no copy).
+pub fn distinct_objectives_of(set: Cow<'_, [Solution]>) -> Cow<'_, [Solution]> {
+    match duplicates(&set) {
+        None => set,
+        Some(keep) => Cow::Owned(
+            set.iter()
+                .zip(keep)
+                .filter_map(|(s, k)| k.then(|| s.clone()))
+                .collect(),
+        ),
+    }
+}
+
+/// Which members [`distinct_objectives`] keeps, or `None` when it keeps all.
+fn duplicates(set: &[Solution]) -> Option<Vec<bool>> {
     if set.len() < 2 {
-        return set;
+        return None;
     }
     let key = |s: &Solution| -> Vec<f64> { s.objectives.iter().map(|v| v + 0.0).collect() };
     let keys: Vec<Vec<f64>> = set.iter().map(key).collect();
@@ -485,12 +568,27 @@ pub fn distinct_objectives(set: Vec<Solution>) -> Vec<Solution> {
         }
     }
     if keep.iter().all(|&k| k) {
-        return set;
+        None
+    } else {
+        Some(keep)
     }
-    set.into_iter()
-        .zip(keep)
-        .filter_map(|(s, k)| k.then_some(s))
-        .collect()
+}
+
+/// One history row.
+fn record(
+    iteration: usize,
+    evaluations: usize,
+    elapsed: Duration,
+    pareto: &[Solution],
+    ideal: &[f64],
+) -> IterationRecord {
+    IterationRecord {
+        iteration,
+        evaluations,
+        pareto_set_size: pareto.len(),
+        ideal_point: ideal.to_vec(),
+        elapsed_s: elapsed.as_secs_f64(),
+    }
 }
 
 /// Component-wise minimum of the objectives (empty set → empty vector).

@@ -27,10 +27,11 @@ pub mod sorting;
 pub mod termination;
 pub mod testing;
 
-pub use algorithm::{Algorithm, Context};
+pub use algorithm::{Algorithm, Context, Step};
 pub use cancel::CancelToken;
 pub use error::MooError;
 pub use executor::{Executor, RunResult};
+pub use observer::{Observer, ObserverMode};
 pub use problem::{evaluate_checked, validate_problem, Bounds, Evaluation, Problem};
 pub use solution::Solution;
 pub use termination::{StopReason, Termination};

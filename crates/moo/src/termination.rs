@@ -49,6 +49,17 @@ pub enum StopReason {
     WallTime,
     /// The run's [`crate::CancelToken`] was cancelled (result not reproducible).
     Cancelled,
+    /// An observer asked to stop ([`crate::observer::Observer::should_stop`]);
+    /// reproducible as long as the observer decides from the run's state, not
+    /// from the wall time.
+    Observer,
+}
+
+impl StopReason {
+    /// False for the reasons that depend on timing (wall time, cancellation).
+    pub fn is_reproducible(self) -> bool {
+        !matches!(self, StopReason::WallTime | StopReason::Cancelled)
+    }
 }
 
 /// How far a run is, as the executor sees it.

@@ -3,7 +3,9 @@
 //! hand from `algorithms.md` §1–§3, not against the code's own output.
 
 use moo::algorithm::{Algorithm, Context};
-use moo::algorithms::jellyfish::{time_control, JellyfishParams, JellyfishSearch, Scalarization};
+use moo::algorithms::jellyfish::{
+    time_control, JellyfishConstants, JellyfishParams, JellyfishSearch, Scalarization,
+};
 use moo::algorithms::mojs::{opposite_point, Mojs, MojsParams};
 use moo::algorithms::operators::boundary::{clamp, periodic_wrap, wrap_value};
 use moo::algorithms::operators::chaotic::{
@@ -108,14 +110,15 @@ impl Problem for AlwaysInfeasible {
 
 /// Drives an algorithm's initialisation by hand, returning every batch it
 /// evaluated.
-fn initialise<A: Algorithm>(alg: &mut A, ctx: &Context<'_>) -> Vec<Vec<Solution>> {
+fn initialise<A: Algorithm>(alg: &mut A, ctx: &mut Context<'_>) -> Vec<Vec<Solution>> {
     let mut batches = Vec::new();
-    while !alg.is_initialized() {
+    while !ctx.initialized {
         let batch = alg.ask(ctx);
         assert!(!batch.is_empty());
         let evaluated = evaluate_batch(ctx.problem, batch).unwrap();
         batches.push(evaluated.clone());
-        alg.tell(ctx, evaluated);
+        let step = alg.tell(ctx, evaluated);
+        ctx.advance(step);
     }
     batches
 }
@@ -350,18 +353,15 @@ fn tuned_mojs_mutates_one_coordinate_per_candidate_in_iteration_one() {
         mutation_rate: Some(0.15),
         ..base.clone()
     };
-    let ctx = Context {
-        problem: &problem,
-        streams: RngStreams::new(77),
-        max_iterations: 3,
-    };
+    let mut ca = Context::new(&problem, RngStreams::new(77), 3);
+    let mut cb = ca;
     let mut a = Mojs::new(base).unwrap();
     let mut b = Mojs::new(mutated).unwrap();
-    initialise(&mut a, &ctx);
-    initialise(&mut b, &ctx);
+    initialise(&mut a, &mut ca);
+    initialise(&mut b, &mut cb);
     for t in 1..=3 {
-        let xa = a.ask(&ctx);
-        let xb = b.ask(&ctx);
+        let xa = a.ask(&ca);
+        let xb = b.ask(&cb);
         for (i, (u, v)) in xa.iter().zip(&xb).enumerate() {
             let differing = u.iter().zip(v).filter(|(p, q)| p != q).count();
             match t {
@@ -373,8 +373,8 @@ fn tuned_mojs_mutates_one_coordinate_per_candidate_in_iteration_one() {
         }
         // keep the two runs in step: both tell the unmutated batch
         let evaluated = evaluate_batch(&problem, xa).unwrap();
-        a.tell(&ctx, evaluated.clone());
-        b.tell(&ctx, evaluated);
+        ca.advance(a.tell(&ca, evaluated.clone()));
+        cb.advance(b.tell(&cb, evaluated));
     }
     assert!(b.name() == "mojs-tuned" && a.name() == "mojs");
 }
@@ -519,19 +519,15 @@ fn pvde_selection_uses_the_archive_frozen_at_iteration_start() {
             ..Default::default()
         })
         .unwrap();
-        let ctx = Context {
-            problem: &problem,
-            streams: RngStreams::new(11),
-            max_iterations: 30,
-        };
-        initialise(&mut alg, &ctx);
+        let mut ctx = Context::new(&problem, RngStreams::new(11), 30);
+        initialise(&mut alg, &mut ctx);
         let mut changed = 0;
         for _ in 0..30 {
             let before = alg.population().to_vec();
             let crowding = ArchiveCrowding::new(alg.archive().members());
             let batch = alg.ask(&ctx);
             let evaluated = evaluate_batch(&problem, batch).unwrap();
-            alg.tell(&ctx, evaluated.clone());
+            ctx.advance(alg.tell(&ctx, evaluated.clone()));
             let now = alg.population();
             if de_mode == DeMode::ReplaceActive {
                 assert_eq!(evaluated.len(), 24);
@@ -568,12 +564,8 @@ fn initial_elimination_removes_only_infeasible_and_counts_evaluations() {
     let mut total_eliminated = 0;
     for seed in 0..6 {
         let mut alg = PvdeMojs::new(params.clone()).unwrap();
-        let ctx = Context {
-            problem: &problem,
-            streams: RngStreams::new(seed),
-            max_iterations: 5,
-        };
-        let batches = initialise(&mut alg, &ctx);
+        let mut ctx = Context::new(&problem, RngStreams::new(seed), 5);
+        let batches = initialise(&mut alg, &mut ctx);
         let first = &batches[0];
         assert_eq!(first.len(), 100);
         let extra: usize = batches[1..].iter().map(Vec::len).sum();
@@ -927,7 +919,10 @@ fn bad_configurations_are_typed_errors() {
     assert!(e.to_string().contains("`cr` = 1.5"), "{e}");
     for bad in [
         PvdeMojsParams {
-            beta: -3.0,
+            jellyfish: JellyfishConstants {
+                beta: -3.0,
+                ..Default::default()
+            },
             ..Default::default()
         },
         PvdeMojsParams {
@@ -943,7 +938,10 @@ fn bad_configurations_are_typed_errors() {
             ..Default::default()
         },
         PvdeMojsParams {
-            eta: 4.5,
+            jellyfish: JellyfishConstants {
+                eta: 4.5,
+                ..Default::default()
+            },
             ..Default::default()
         },
     ] {
@@ -954,7 +952,10 @@ fn bad_configurations_are_typed_errors() {
     }
     assert!(matches!(
         JellyfishSearch::new(JellyfishParams {
-            beta: -1.0,
+            jellyfish: JellyfishConstants {
+                beta: -1.0,
+                ..Default::default()
+            },
             ..Default::default()
         }),
         Err(MooError::InvalidParameter { .. })
@@ -1030,7 +1031,12 @@ fn both_mode_never_overruns_an_evaluation_budget() {
 #[test]
 fn parameters_are_reported_for_manifests() {
     let names = |alg: &dyn Algorithm| -> Vec<String> {
-        alg.parameters().into_iter().map(|(k, _)| k).collect()
+        let p = alg.parameters();
+        p.as_object()
+            .expect("parameters are a JSON object")
+            .keys()
+            .cloned()
+            .collect()
     };
     let pvde = PvdeMojs::new(PvdeMojsParams::default()).unwrap();
     let n = names(&pvde);
@@ -1055,12 +1061,23 @@ fn parameters_are_reported_for_manifests() {
         (
             defaults.population_size,
             defaults.archive_size,
-            defaults.beta,
+            defaults.jellyfish.beta,
             defaults.gamma
         ),
         (100, 100, 3.0, 0.1)
     );
-    assert_eq!((defaults.c0, defaults.eta, defaults.cr), (0.5, 4.0, 0.9));
+    assert_eq!(
+        (defaults.jellyfish.c0, defaults.jellyfish.eta, defaults.cr),
+        (0.5, 4.0, 0.9)
+    );
+    // the shared jellyfish constants are one struct, with one default and one check
+    assert_eq!(defaults.jellyfish, MojsParams::untuned().jellyfish);
+    assert_eq!(defaults.jellyfish, JellyfishParams::default().jellyfish);
+    // typed values, not strings: numbers stay numbers, enums are snake_case names
+    let report = pvde.parameters();
+    assert_eq!(report["beta"], 3.0);
+    assert_eq!(report["de_mode"], "replace_active");
+    assert_eq!(report["initial_replacements"], 0);
     assert_eq!(defaults.resample_cap(), 1000);
     let untuned = MojsParams::untuned();
     assert_eq!(

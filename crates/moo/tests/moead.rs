@@ -251,11 +251,7 @@ fn competition_weight_files_are_read_when_named() {
     })
     .unwrap();
     use moo::Algorithm;
-    let ctx = moo::Context {
-        problem: &*problem,
-        streams: moo::rng::RngStreams::new(1),
-        max_iterations: 1,
-    };
+    let ctx = moo::Context::new(&*problem, moo::rng::RngStreams::new(1), 1);
     let first = m.ask(&ctx);
     assert_eq!(first.len(), 600);
     assert_eq!(

@@ -158,7 +158,7 @@ fn deletion_takes_only_from_the_most_crowded_cell() {
 
 // ----------------------------------------------------------- operators ----
 
-use moo::algorithm::{Algorithm, Context};
+use moo::algorithm::{Algorithm, Context, Step};
 use moo::algorithms::mopso::{clamp_and_reverse, Mopso, MopsoParams};
 use moo::algorithms::nsga2::{survival, Nsga2, Nsga2Params};
 use moo::algorithms::operators::mutation::{
@@ -305,25 +305,24 @@ fn drive<A: Algorithm>(
     iterations: usize,
     mut check: impl FnMut(&A, &[Vec<f64>], &[Solution], &[Solution]),
 ) {
-    let ctx = Context {
-        problem,
-        streams: RngStreams::new(seed),
-        max_iterations: iterations,
-    };
+    let mut ctx = Context::new(problem, RngStreams::new(seed), iterations);
     alg.validate(problem).unwrap();
-    while !alg.is_initialized() {
+    while !ctx.initialized {
         let batch = alg.ask(&ctx);
         let evaluated = evaluate_batch(problem, batch).unwrap();
-        alg.tell(&ctx, evaluated);
+        let step = alg.tell(&ctx, evaluated);
+        ctx.advance(step);
     }
     for _ in 0..iterations {
         let before = alg.population().to_vec();
         let batch = alg.ask(&ctx);
         let evaluated = evaluate_batch(problem, batch.clone()).unwrap();
-        alg.tell(&ctx, evaluated.clone());
+        let step = alg.tell(&ctx, evaluated.clone());
+        assert_eq!(step, Step::Complete, "one batch is one iteration");
+        ctx.advance(step);
         check(alg, &batch, &evaluated, &before);
     }
-    assert_eq!(alg.iteration(), iterations);
+    assert_eq!(ctx.iteration, iterations);
 }
 
 /// f1 = x0 + Σ_{d>0} x_d, f2 = 1 − x0 + Σ_{d>0} x_d on [0, 1]^D: every

@@ -64,7 +64,8 @@ use crate::error::MooError;
 
 /// How an objective value is mapped to its cell coordinate (see the module
 /// documentation).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum GridRule {
     /// `⌊(f − lo)/w⌋` clamped to `[0, ndiv − 1]` (MOPSO, PlatEMO).
     #[default]

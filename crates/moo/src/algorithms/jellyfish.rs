@@ -48,9 +48,11 @@
 //! non-finite coordinates from `(t, i, Boundary)`; the logistic sequence from
 //! `(0, POPULATION, Init)`.
 
+use std::borrow::Cow;
+
 use rand::Rng;
 
-use crate::algorithm::{Algorithm, Context};
+use crate::algorithm::{parameters_of, Algorithm, Context, Step};
 use crate::algorithms::operators::boundary::periodic_wrap;
 use crate::algorithms::operators::chaotic::logistic_init;
 use crate::error::MooError;
@@ -76,7 +78,8 @@ pub fn time_control(t: usize, t_max: usize, r: f64) -> f64 {
 }
 
 /// How JS turns a problem's objectives into the scalar it minimizes.
-#[derive(Debug, Clone, PartialEq, Default)]
+#[derive(Debug, Clone, PartialEq, Default, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Scalarization {
     /// The problem must have exactly one objective (the default).
     #[default]
@@ -119,19 +122,70 @@ impl Scalarization {
     }
 }
 
+/// The constants the three jellyfish algorithms share — JS (§1), MOJS (§2)
+/// and PVDE-MOJS (§3) of `algorithms.md` — with one range check. Each
+/// algorithm's parameter struct holds one (`jellyfish`, flattened when
+/// serialized, so manifests list `beta`, `c0`, `eta` beside the others).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct JellyfishConstants {
+    /// Distribution coefficient β of the ocean current (JS Eq. 9), > 0.
+    pub beta: f64,
+    /// Time-control threshold C0 (ocean current when `c ≥ C0`), in [0, 1].
+    pub c0: f64,
+    /// Logistic-map coefficient η of the chaotic initialisation (JS Eq. 18),
+    /// in (0, 4].
+    pub eta: f64,
+}
+
+impl Default for JellyfishConstants {
+    /// Chou & Truong's β = 3, C0 = 0.5, η = 4.
+    fn default() -> Self {
+        Self {
+            beta: 3.0,
+            c0: 0.5,
+            eta: 4.0,
+        }
+    }
+}
+
+impl JellyfishConstants {
+    /// Checks the three ranges; errors name `algorithm` and the parameter.
+    ///
+    /// ```
+    /// use moo::algorithms::jellyfish::JellyfishConstants;
+    /// assert!(JellyfishConstants::default().validate("js").is_ok());
+    /// let bad = JellyfishConstants { c0: 1.5, ..Default::default() };
+    /// assert!(bad.validate("js").unwrap_err().to_string().contains("c0"));
+    /// ```
+    pub fn validate(&self, algorithm: &str) -> Result<(), MooError> {
+        if !(self.beta.is_finite() && self.beta > 0.0) {
+            return Err(invalid(algorithm, "beta", self.beta, "a finite number > 0"));
+        }
+        if !(0.0..=1.0).contains(&self.c0) {
+            return Err(invalid(algorithm, "c0", self.c0, "a threshold in [0, 1]"));
+        }
+        if !(self.eta > 0.0 && self.eta <= 4.0) {
+            return Err(invalid(
+                algorithm,
+                "eta",
+                self.eta,
+                "a logistic coefficient in (0, 4]",
+            ));
+        }
+        Ok(())
+    }
+}
+
 /// Parameters of [`JellyfishSearch`] (`algorithms.md` §1 table).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct JellyfishParams {
     /// Population size N (≥ 2; the authors' demo uses 50).
     pub population_size: usize,
-    /// Distribution coefficient β of the ocean current (Eq. 9), > 0.
-    pub beta: f64,
+    /// β, C0 and η.
+    #[serde(flatten)]
+    pub jellyfish: JellyfishConstants,
     /// Motion coefficient γ of passive motion (Eq. 12), ≥ 0.
     pub gamma: f64,
-    /// Time-control threshold C0 (ocean current when `c ≥ C0`), in [0, 1].
-    pub c0: f64,
-    /// Logistic-map coefficient η (Eq. 18), in (0, 4].
-    pub eta: f64,
     /// How the objectives become one scalar.
     pub scalarization: Scalarization,
 }
@@ -140,10 +194,8 @@ impl Default for JellyfishParams {
     fn default() -> Self {
         Self {
             population_size: 50,
-            beta: 3.0,
+            jellyfish: JellyfishConstants::default(),
             gamma: 0.1,
-            c0: 0.5,
-            eta: 4.0,
             scalarization: Scalarization::Single,
         }
     }
@@ -169,22 +221,9 @@ impl JellyfishParams {
                 got: self.population_size,
             });
         }
-        if !(self.beta.is_finite() && self.beta > 0.0) {
-            return Err(invalid(NAME, "beta", self.beta, "a finite number > 0"));
-        }
+        self.jellyfish.validate(NAME)?;
         if !(self.gamma.is_finite() && self.gamma >= 0.0) {
             return Err(invalid(NAME, "gamma", self.gamma, "a finite number >= 0"));
-        }
-        if !(0.0..=1.0).contains(&self.c0) {
-            return Err(invalid(NAME, "c0", self.c0, "a threshold in [0, 1]"));
-        }
-        if !(self.eta > 0.0 && self.eta <= 4.0) {
-            return Err(invalid(
-                NAME,
-                "eta",
-                self.eta,
-                "a logistic coefficient in (0, 4]",
-            ));
         }
         if let Scalarization::WeightedSum(w) = &self.scalarization {
             if let Some(&bad) = w.iter().find(|v| !(v.is_finite() && **v >= 0.0)) {
@@ -243,7 +282,6 @@ fn better(violation_a: f64, cost_a: f64, violation_b: f64, cost_b: f64) -> bool 
 #[derive(Debug, Clone)]
 pub struct JellyfishSearch {
     params: JellyfishParams,
-    iteration: usize,
     population: Vec<Solution>,
     costs: Vec<f64>,
     best: Option<Scored>,
@@ -255,7 +293,6 @@ impl JellyfishSearch {
         params.validate()?;
         Ok(Self {
             params,
-            iteration: 0,
             population: Vec::new(),
             costs: Vec::new(),
             best: None,
@@ -286,12 +323,14 @@ impl JellyfishSearch {
         let r_tc: f64 = ctx.streams.stream(t64, who, Purpose::TimeControl).random();
         let c = time_control(t, ctx.max_iterations, r_tc);
         let mut rng = ctx.streams.stream(t64, who, Purpose::Move);
-        let mut y: Vec<f64> = if c >= p.c0 {
+        let mut y: Vec<f64> = if c >= p.jellyfish.c0 {
             let r: f64 = rng.random();
             x.iter()
                 .zip(best)
                 .zip(mean)
-                .map(|((&xd, &bd), &md)| xd + rng.random::<f64>() * (bd - p.beta * r * md))
+                .map(|((&xd, &bd), &md)| {
+                    xd + rng.random::<f64>() * (bd - p.jellyfish.beta * r * md)
+                })
                 .collect()
         } else if rng.random::<f64>() > 1.0 - c {
             let r: f64 = rng.random();
@@ -358,20 +397,26 @@ impl Algorithm for JellyfishSearch {
 
     fn ask(&mut self, ctx: &Context<'_>) -> Vec<Vec<f64>> {
         let bounds = ctx.problem.bounds();
-        if self.best.is_none() {
+        if !ctx.initialized {
             let rng = ctx.streams.population(0, Purpose::Init);
-            return logistic_init(self.params.population_size, bounds, self.params.eta, rng).0;
+            return logistic_init(
+                self.params.population_size,
+                bounds,
+                self.params.jellyfish.eta,
+                rng,
+            )
+            .0;
         }
-        let t = self.iteration + 1;
+        let t = ctx.iteration + 1;
         let mean = mean_position(&self.population, bounds.len());
         (0..self.population.len())
             .map(|i| self.build_candidate(ctx, t, &mean, i))
             .collect()
     }
 
-    fn tell(&mut self, _ctx: &Context<'_>, evaluated: Vec<Solution>) {
+    fn tell(&mut self, ctx: &Context<'_>, evaluated: Vec<Solution>) -> Step {
         let scalar = &self.params.scalarization;
-        if self.best.is_none() {
+        if !ctx.initialized {
             self.costs = evaluated
                 .iter()
                 .map(|s| scalar.apply(&s.objectives))
@@ -389,7 +434,7 @@ impl Algorithm for JellyfishSearch {
                 solution: self.population[best].clone(),
                 cost: self.costs[best],
             });
-            return;
+            return Step::Complete;
         }
         for (i, solution) in evaluated.into_iter().enumerate() {
             let cost = scalar.apply(&solution.objectives);
@@ -408,35 +453,22 @@ impl Algorithm for JellyfishSearch {
                 self.costs[i] = cost;
             }
         }
-        self.iteration += 1;
-    }
-
-    fn is_initialized(&self) -> bool {
-        self.best.is_some()
-    }
-
-    fn iteration(&self) -> usize {
-        self.iteration
+        Step::Complete
     }
 
     fn population(&self) -> &[Solution] {
         &self.population
     }
 
-    fn pareto_set(&self) -> Vec<Solution> {
-        self.best.iter().map(|b| b.solution.clone()).collect()
+    fn pareto_set(&self) -> Cow<'_, [Solution]> {
+        Cow::Borrowed(
+            self.best
+                .as_ref()
+                .map_or(&[], |b| std::slice::from_ref(&b.solution)),
+        )
     }
 
-    fn parameters(&self) -> Vec<(String, String)> {
-        let p = &self.params;
-        vec![
-            ("population_size".into(), p.population_size.to_string()),
-            ("beta".into(), p.beta.to_string()),
-            ("gamma".into(), p.gamma.to_string()),
-            ("c0".into(), p.c0.to_string()),
-            ("eta".into(), p.eta.to_string()),
-            ("scalarization".into(), format!("{:?}", p.scalarization)),
-            ("iterations".into(), "synchronous".into()),
-        ]
+    fn parameters(&self) -> serde_json::Value {
+        parameters_of(&self.params)
     }
 }

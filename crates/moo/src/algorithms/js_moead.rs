@@ -50,6 +50,7 @@ use std::collections::VecDeque;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
+use crate::algorithm::parameters_of;
 use crate::algorithms::moead::{tchebycheff, Mating, Moead, MoeadParams, Reproduction};
 use crate::algorithms::operators::boundary::uniform_in;
 use crate::algorithms::operators::mutation::polynomial_mutation;
@@ -57,7 +58,8 @@ use crate::algorithms::operators::sbx::sbx;
 use crate::error::MooError;
 
 /// One variation operator of the pool.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Operator {
     /// `x + F(a − b)`.
     DeRand1,
@@ -118,7 +120,8 @@ impl Operator {
 }
 
 /// How an operator is picked per child.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Selection {
     /// FRRMAB (Li et al. 2014).
     Frrmab,
@@ -127,7 +130,7 @@ pub enum Selection {
 }
 
 /// Parameters of `js-moead`.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct JsMoeadParams {
     /// The MOEA/D frame (DRA on by default).
     pub frame: MoeadParams,
@@ -276,26 +279,35 @@ impl Pool {
 }
 
 impl Reproduction for Pool {
-    fn parameters(&self) -> Vec<(String, String)> {
+    fn parameters(&self) -> serde_json::Value {
+        /// The operator pool's settings (the frame's are the MOEA/D report's).
+        #[derive(serde::Serialize)]
+        struct Report<'a> {
+            operators: &'a [Operator],
+            selection: Selection,
+            #[serde(rename = "F")]
+            f: f64,
+            beta: f64,
+            gamma: f64,
+            eta_m: f64,
+            #[serde(rename = "C")]
+            c: f64,
+            #[serde(rename = "D")]
+            decay: f64,
+            window: usize,
+        }
         let p = &self.params;
-        let ops: Vec<&str> = p.operators.iter().map(|o| o.name()).collect();
-        vec![
-            ("operators".into(), ops.join(",")),
-            (
-                "selection".into(),
-                match p.selection {
-                    Selection::Frrmab => "frrmab".into(),
-                    Selection::Uniform => "uniform".into(),
-                },
-            ),
-            ("F".into(), p.f.to_string()),
-            ("beta".into(), p.beta.to_string()),
-            ("gamma".into(), p.gamma.to_string()),
-            ("eta_m".into(), p.eta_m.to_string()),
-            ("C".into(), p.c.to_string()),
-            ("D".into(), p.decay.to_string()),
-            ("window".into(), self.window_size.to_string()),
-        ]
+        parameters_of(&Report {
+            operators: &p.operators,
+            selection: p.selection,
+            f: p.f,
+            beta: p.beta,
+            gamma: p.gamma,
+            eta_m: p.eta_m,
+            c: p.c,
+            decay: p.decay,
+            window: self.window_size,
+        })
     }
 
     fn offspring(&mut self, mate: &Mating<'_>, rng: &mut ChaCha8Rng) -> Vec<f64> {

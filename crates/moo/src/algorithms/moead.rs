@@ -41,6 +41,8 @@
 //! ([`js_moead`](crate::algorithms::js_moead)) reuses this frame with its
 //! operator pool.
 
+use std::borrow::Cow;
+
 use std::collections::HashSet;
 use std::fmt::Debug;
 use std::path::PathBuf;
@@ -48,7 +50,7 @@ use std::path::PathBuf;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
-use crate::algorithm::{Algorithm, Context};
+use crate::algorithm::{parameters_of, Algorithm, Context, Step};
 use crate::algorithms::operators::boundary::uniform_in;
 use crate::algorithms::operators::mutation::polynomial_mutation;
 use crate::algorithms::weights::weight_vectors;
@@ -61,7 +63,7 @@ use crate::solution::Solution;
 const ZERO_WEIGHT: f64 = 1e-4;
 
 /// Parameters of the MOEA/D frame.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct MoeadParams {
     /// Population size N = number of subproblems.
     pub population_size: usize,
@@ -246,8 +248,8 @@ impl Mating<'_> {
 /// How a decomposition frame makes one child (the variation step).
 pub trait Reproduction: Send + Debug {
     /// Parameters for manifests.
-    fn parameters(&self) -> Vec<(String, String)> {
-        Vec::new()
+    fn parameters(&self) -> serde_json::Value {
+        serde_json::Value::Object(serde_json::Map::new())
     }
 
     /// A child for `mate.subproblem`, inside the box.
@@ -260,7 +262,7 @@ pub trait Reproduction: Send + Debug {
 
 /// MOEA/D-DRA's variation: DE/rand/1 with MOEA/D-DE's repair, then
 /// polynomial mutation.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct DeVariation {
     /// Scale factor F.
     pub f: f64,
@@ -331,17 +333,8 @@ pub fn repair_towards_parent(y: &mut [f64], parent: &[f64], bounds: &Bounds, rng
 }
 
 impl Reproduction for DeVariation {
-    fn parameters(&self) -> Vec<(String, String)> {
-        vec![
-            ("F".into(), self.f.to_string()),
-            ("CR".into(), self.cr.to_string()),
-            ("eta_m".into(), self.eta_m.to_string()),
-            (
-                "mutation_probability".into(),
-                self.mutation_probability
-                    .map_or_else(|| "1/n".into(), |p| p.to_string()),
-            ),
-        ]
+    fn parameters(&self) -> serde_json::Value {
+        parameters_of(self)
     }
 
     fn offspring(&mut self, mate: &Mating<'_>, rng: &mut ChaCha8Rng) -> Vec<f64> {
@@ -383,8 +376,6 @@ pub struct Moead {
     queue: Vec<usize>,
     cursor: usize,
     pending: Option<(usize, bool)>,
-    iteration: usize,
-    initialized: bool,
 }
 
 impl Moead {
@@ -416,8 +407,6 @@ impl Moead {
             queue: Vec::new(),
             cursor: 0,
             pending: None,
-            iteration: 0,
-            initialized: false,
         })
     }
 
@@ -593,7 +582,7 @@ impl Algorithm for Moead {
 
     fn ask(&mut self, ctx: &Context<'_>) -> Vec<Vec<f64>> {
         let bounds = ctx.problem.bounds();
-        if !self.initialized {
+        if !ctx.initialized {
             if self.weights.is_empty() && self.setup(ctx.problem.n_obj()).is_err() {
                 // `validate` accepted these weights; a file changed since gets generated ones.
                 self.params.weights_dir = None;
@@ -610,7 +599,7 @@ impl Algorithm for Moead {
                 })
                 .collect();
         }
-        let g = self.iteration + 1;
+        let g = ctx.iteration + 1;
         if self.cursor == 0 {
             self.queue = self.schedule(ctx, g);
         }
@@ -639,8 +628,8 @@ impl Algorithm for Moead {
         vec![child]
     }
 
-    fn tell(&mut self, ctx: &Context<'_>, evaluated: Vec<Solution>) {
-        if !self.initialized {
+    fn tell(&mut self, ctx: &Context<'_>, evaluated: Vec<Solution>) -> Step {
+        if !ctx.initialized {
             let m = ctx.problem.n_obj();
             self.ideal = vec![f64::INFINITY; m];
             for s in &evaluated {
@@ -650,13 +639,12 @@ impl Algorithm for Moead {
             }
             self.saved = evaluated.iter().map(|s| s.objectives.clone()).collect();
             self.population = evaluated;
-            self.initialized = true;
-            return;
+            return Step::Complete;
         }
         let Some((i, whole)) = self.pending.take() else {
-            return;
+            return Step::Partial;
         };
-        let g = self.iteration + 1;
+        let g = ctx.iteration + 1;
         for child in evaluated {
             for (z, f) in self.ideal.iter_mut().zip(&child.objectives) {
                 *z = z.min(*f);
@@ -667,51 +655,40 @@ impl Algorithm for Moead {
         self.cursor += 1;
         if self.cursor == self.queue.len() {
             self.cursor = 0;
-            self.iteration += 1;
-            if self.params.dra && self.iteration.is_multiple_of(self.params.utility_period) {
+            if self.params.dra && (ctx.iteration + 1).is_multiple_of(self.params.utility_period) {
                 self.update_utility();
             }
+            return Step::Complete;
         }
-    }
-
-    fn is_initialized(&self) -> bool {
-        self.initialized
-    }
-
-    fn iteration(&self) -> usize {
-        self.iteration
+        Step::Partial
     }
 
     fn population(&self) -> &[Solution] {
         &self.population
     }
 
-    fn pareto_set(&self) -> Vec<Solution> {
-        distinct_nondominated(&self.population)
+    fn pareto_set(&self) -> Cow<'_, [Solution]> {
+        Cow::Owned(distinct_nondominated(&self.population))
     }
 
-    fn parameters(&self) -> Vec<(String, String)> {
-        let p = &self.params;
-        let mut out = vec![
-            ("population_size".into(), p.population_size.to_string()),
-            ("T".into(), p.resolved_neighbourhood().to_string()),
-            ("delta".into(), p.neighbourhood_probability.to_string()),
-            ("nr".into(), p.resolved_replacements().to_string()),
-            ("dra".into(), p.dra.to_string()),
-        ];
-        if p.dra {
-            out.push(("utility_period".into(), p.utility_period.to_string()));
-            out.push(("tournament_size".into(), p.tournament_size.to_string()));
+    fn parameters(&self) -> serde_json::Value {
+        /// The frame's parameters, the neighbourhood size T and replacement
+        /// cap nr they resolve to for this N, and the variation step's.
+        #[derive(serde::Serialize)]
+        struct Report<'a> {
+            #[serde(flatten)]
+            frame: &'a MoeadParams,
+            #[serde(rename = "T")]
+            t: usize,
+            nr: usize,
+            variation: serde_json::Value,
         }
-        out.push((
-            "weights".into(),
-            p.weights_dir.as_ref().map_or_else(
-                || "generated".into(),
-                |d| format!("{} (W{{M}}D_{{N}}.dat if present)", d.display()),
-            ),
-        ));
-        out.extend(self.reproduction.parameters());
-        out
+        parameters_of(&Report {
+            frame: &self.params,
+            t: self.params.resolved_neighbourhood(),
+            nr: self.params.resolved_replacements(),
+            variation: self.reproduction.parameters(),
+        })
     }
 }
 

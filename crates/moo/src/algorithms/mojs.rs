@@ -63,11 +63,13 @@
 //! re-draws `(t, i, Boundary)`, mutation `(t, i, Mutation)`, elite coin
 //! `(t, i, Replacement)`; initial logistic sequence `(0, POPULATION, Init)`.
 
+use std::borrow::Cow;
+
 use rand::Rng;
 
-use crate::algorithm::{Algorithm, Context};
+use crate::algorithm::{parameters_of, Algorithm, Context, Step};
 use crate::algorithms::grid::{Grid, GridRule};
-use crate::algorithms::jellyfish::{invalid, mean_position, time_control};
+use crate::algorithms::jellyfish::{invalid, mean_position, time_control, JellyfishConstants};
 use crate::algorithms::operators::boundary::{clamp, periodic_wrap};
 use crate::algorithms::operators::chaotic::logistic_init;
 use crate::algorithms::operators::levy::Levy;
@@ -98,7 +100,7 @@ pub fn opposite_point(x: &mut [f64], bounds: &Bounds) {
 }
 
 /// Parameters of [`Mojs`] (`algorithms.md` §2 table and §2.1).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct MojsParams {
     /// Population size Np (≥ 2: type-B motion needs a partner `j ≠ i`).
     pub population_size: usize,
@@ -107,12 +109,10 @@ pub struct MojsParams {
     /// Hypercube divisions per objective (PlatEMO's 20; the demo's `nVar` is
     /// quirk q4).
     pub ngrid: usize,
-    /// Ocean-current distribution coefficient β (3).
-    pub beta: f64,
-    /// Time-control threshold C0 (0.5).
-    pub c0: f64,
-    /// Logistic-map coefficient η (4).
-    pub eta: f64,
+    /// Ocean-current distribution coefficient β (3), time-control threshold
+    /// C0 (0.5), logistic-map coefficient η (4).
+    #[serde(flatten)]
+    pub jellyfish: JellyfishConstants,
     /// Lévy stability index β_L (1.5).
     pub levy_beta: f64,
     /// Lévy step scale (0.01).
@@ -138,9 +138,7 @@ impl MojsParams {
             population_size: 100,
             archive_size: None,
             ngrid: 20,
-            beta: 3.0,
-            c0: 0.5,
-            eta: 4.0,
+            jellyfish: JellyfishConstants::default(),
             levy_beta: 1.5,
             levy_scale: 0.01,
             attraction: 1.0,
@@ -178,20 +176,7 @@ impl MojsParams {
         if self.ngrid == 0 {
             return Err(invalid(NAME, "ngrid", 0.0, "at least 1 division"));
         }
-        if !(self.beta.is_finite() && self.beta > 0.0) {
-            return Err(invalid(NAME, "beta", self.beta, "a finite number > 0"));
-        }
-        if !(0.0..=1.0).contains(&self.c0) {
-            return Err(invalid(NAME, "c0", self.c0, "a threshold in [0, 1]"));
-        }
-        if !(self.eta > 0.0 && self.eta <= 4.0) {
-            return Err(invalid(
-                NAME,
-                "eta",
-                self.eta,
-                "a logistic coefficient in (0, 4]",
-            ));
-        }
+        self.jellyfish.validate(NAME)?;
         Levy::new(self.levy_beta, self.levy_scale).map_err(|e| match e {
             MooError::InvalidParameter {
                 name,
@@ -238,10 +223,8 @@ impl MojsParams {
 pub struct Mojs {
     params: MojsParams,
     levy: Levy,
-    iteration: usize,
     elite: Vec<Solution>,
     archive: Archive,
-    initialized: bool,
 }
 
 impl Mojs {
@@ -253,10 +236,8 @@ impl Mojs {
         Ok(Self {
             params,
             levy,
-            iteration: 0,
             elite: Vec::new(),
             archive,
-            initialized: false,
         })
     }
 
@@ -293,8 +274,8 @@ impl Mojs {
         let p = &self.params;
         let eli = &self.elite[i].x;
         let mut rng = ctx.streams.stream(t, i as u64, Purpose::Move);
-        if c >= p.c0 {
-            let pull = p.beta * p.attraction;
+        if c >= p.jellyfish.c0 {
+            let pull = p.jellyfish.beta * p.attraction;
             return eli
                 .iter()
                 .zip(leader)
@@ -351,11 +332,17 @@ impl Algorithm for Mojs {
 
     fn ask(&mut self, ctx: &Context<'_>) -> Vec<Vec<f64>> {
         let bounds = ctx.problem.bounds();
-        if !self.initialized {
+        if !ctx.initialized {
             let rng = ctx.streams.population(0, Purpose::Init);
-            return logistic_init(self.params.population_size, bounds, self.params.eta, rng).0;
+            return logistic_init(
+                self.params.population_size,
+                bounds,
+                self.params.jellyfish.eta,
+                rng,
+            )
+            .0;
         }
-        let t = self.iteration + 1;
+        let t = ctx.iteration + 1;
         let t64 = t as u64;
         let t_max = ctx.max_iterations.max(1);
         let leader = self.leader(ctx, t64);
@@ -390,14 +377,13 @@ impl Algorithm for Mojs {
         batch
     }
 
-    fn tell(&mut self, ctx: &Context<'_>, evaluated: Vec<Solution>) {
-        if !self.initialized {
+    fn tell(&mut self, ctx: &Context<'_>, evaluated: Vec<Solution>) -> Step {
+        if !ctx.initialized {
             self.elite = evaluated;
             self.archive.insert_all(self.elite.iter().cloned());
-            self.initialized = true;
-            return;
+            return Step::Complete;
         }
-        let t = (self.iteration + 1) as u64;
+        let t = (ctx.iteration + 1) as u64;
         for (i, candidate) in evaluated.into_iter().enumerate() {
             let replace = match compare(&candidate, &self.elite[i]) {
                 Dominance::Dominates => true,
@@ -414,44 +400,19 @@ impl Algorithm for Mojs {
             }
         }
         self.archive.insert_all(self.elite.iter().cloned());
-        self.iteration += 1;
-    }
-
-    fn is_initialized(&self) -> bool {
-        self.initialized
-    }
-
-    fn iteration(&self) -> usize {
-        self.iteration
+        Step::Complete
     }
 
     fn population(&self) -> &[Solution] {
         &self.elite
     }
 
-    fn pareto_set(&self) -> Vec<Solution> {
-        self.archive.members().to_vec()
+    fn pareto_set(&self) -> Cow<'_, [Solution]> {
+        Cow::Borrowed(self.archive.members())
     }
 
-    fn parameters(&self) -> Vec<(String, String)> {
-        let p = &self.params;
-        vec![
-            ("population_size".into(), p.population_size.to_string()),
-            ("archive_size".into(), p.archive_capacity().to_string()),
-            ("ngrid".into(), p.ngrid.to_string()),
-            ("beta".into(), p.beta.to_string()),
-            ("c0".into(), p.c0.to_string()),
-            ("eta".into(), p.eta.to_string()),
-            ("levy_beta".into(), p.levy_beta.to_string()),
-            ("levy_scale".into(), p.levy_scale.to_string()),
-            ("attraction".into(), p.attraction.to_string()),
-            (
-                "mutation_rate".into(),
-                p.mutation_rate.map_or("none".into(), |r| r.to_string()),
-            ),
-            ("archive_truncation".into(), "one-shot crowding".into()),
-            ("constraints".into(), "constrained domination".into()),
-        ]
+    fn parameters(&self) -> serde_json::Value {
+        parameters_of(&self.params)
     }
 }
 

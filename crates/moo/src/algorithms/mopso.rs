@@ -59,9 +59,11 @@
 //! assert!(!r.pareto_set.is_empty() && r.pareto_set.len() <= 20);
 //! ```
 
+use std::borrow::Cow;
+
 use rand::Rng;
 
-use crate::algorithm::{Algorithm, Context};
+use crate::algorithm::{parameters_of, Algorithm, Context, Step};
 use crate::algorithms::grid::{Grid, GridRule};
 use crate::algorithms::operators::boundary::uniform_in;
 use crate::algorithms::operators::mutation::{coello_mutation, mopso_mutation_probability};
@@ -75,7 +77,7 @@ use crate::solution::Solution;
 const NAME: &str = "mopso";
 
 /// MOPSO parameters (`algorithms.md` §4 table).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct MopsoParams {
     /// Swarm size N (≥ 2).
     pub swarm_size: usize,
@@ -225,8 +227,6 @@ pub fn clamp_and_reverse(x: &mut [f64], v: &mut [f64], bounds: &Bounds) -> usize
 #[derive(Debug, Clone)]
 pub struct Mopso {
     params: MopsoParams,
-    iteration: usize,
-    initialized: bool,
     swarm: Vec<Solution>,
     velocities: Vec<Vec<f64>>,
     pbest: Vec<Solution>,
@@ -240,8 +240,6 @@ impl Mopso {
     pub fn new(params: MopsoParams) -> Self {
         Self {
             params,
-            iteration: 0,
-            initialized: false,
             swarm: Vec::new(),
             velocities: Vec::new(),
             pbest: Vec::new(),
@@ -335,7 +333,7 @@ impl Mopso {
             x[d] += vd;
         }
         if let Some(rate) = p.mutation_rate {
-            let prob = mopso_mutation_probability(self.iteration, ctx.max_iterations, rate);
+            let prob = mopso_mutation_probability(ctx.iteration, ctx.max_iterations, rate);
             let mut rng = streams.stream(iteration, i as u64, Purpose::Mutation);
             coello_mutation(&mut x, bounds, prob, &mut rng);
         }
@@ -359,7 +357,7 @@ impl Algorithm for Mopso {
 
     fn ask(&mut self, ctx: &Context<'_>) -> Vec<Vec<f64>> {
         let bounds = ctx.problem.bounds();
-        if !self.initialized {
+        if !ctx.initialized {
             return (0..self.params.swarm_size)
                 .map(|i| {
                     let mut rng = ctx.streams.stream(0, i as u64, Purpose::Init);
@@ -369,22 +367,21 @@ impl Algorithm for Mopso {
                 })
                 .collect();
         }
-        let iteration = self.iteration as u64 + 1;
+        let iteration = ctx.iteration as u64 + 1;
         (0..self.params.swarm_size)
             .map(|i| self.move_particle(i, ctx, iteration))
             .collect()
     }
 
-    fn tell(&mut self, ctx: &Context<'_>, evaluated: Vec<Solution>) {
-        if !self.initialized {
+    fn tell(&mut self, ctx: &Context<'_>, evaluated: Vec<Solution>) -> Step {
+        if !ctx.initialized {
             self.velocities = vec![vec![0.0; ctx.problem.n_var()]; evaluated.len()];
             self.pbest = evaluated.clone();
             self.update_repository(&evaluated, ctx, 0);
             self.swarm = evaluated;
-            self.initialized = true;
-            return;
+            return Step::Complete;
         }
-        let iteration = self.iteration as u64 + 1;
+        let iteration = ctx.iteration as u64 + 1;
         self.update_repository(&evaluated, ctx, iteration);
         for (i, new) in evaluated.iter().enumerate() {
             let replace = match compare(new, &self.pbest[i]) {
@@ -406,39 +403,18 @@ impl Algorithm for Mopso {
         for (i, new) in evaluated.into_iter().enumerate() {
             self.swarm[i] = new;
         }
-        self.iteration += 1;
-    }
-
-    fn is_initialized(&self) -> bool {
-        self.initialized
-    }
-
-    fn iteration(&self) -> usize {
-        self.iteration
+        Step::Complete
     }
 
     fn population(&self) -> &[Solution] {
         &self.swarm
     }
 
-    fn pareto_set(&self) -> Vec<Solution> {
-        self.repository.clone()
+    fn pareto_set(&self) -> Cow<'_, [Solution]> {
+        Cow::Borrowed(&self.repository)
     }
 
-    fn parameters(&self) -> Vec<(String, String)> {
-        let p = &self.params;
-        let opt = |v: Option<f64>| v.map_or_else(|| "off".to_string(), |v| v.to_string());
-        vec![
-            ("swarm_size".into(), p.swarm_size.to_string()),
-            ("repository_size".into(), p.repository_size.to_string()),
-            ("ndiv".into(), p.ndiv.to_string()),
-            ("grid_rule".into(), format!("{:?}", p.grid_rule)),
-            ("grid_inflation".into(), p.grid_inflation.to_string()),
-            ("inertia".into(), p.inertia.to_string()),
-            ("c1".into(), p.c1.to_string()),
-            ("c2".into(), p.c2.to_string()),
-            ("mutation_rate".into(), opt(p.mutation_rate)),
-            ("velocity_clamp".into(), opt(p.velocity_clamp)),
-        ]
+    fn parameters(&self) -> serde_json::Value {
+        parameters_of(&self.params)
     }
 }

@@ -48,9 +48,11 @@
 //! assert!(!r.pareto_set.is_empty());
 //! ```
 
+use std::borrow::Cow;
+
 use rand::Rng;
 
-use crate::algorithm::{Algorithm, Context};
+use crate::algorithm::{parameters_of, Algorithm, Context, Step};
 use crate::algorithms::operators::boundary::uniform_in;
 use crate::algorithms::operators::mutation::polynomial_mutation;
 use crate::algorithms::operators::sbx::sbx;
@@ -64,7 +66,7 @@ use crate::sorting::{fronts, rank};
 const NAME: &str = "nsga2";
 
 /// NSGA-II parameters.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Nsga2Params {
     /// Population size N (≥ 2; odd sizes are allowed).
     pub population_size: usize,
@@ -142,8 +144,6 @@ impl Nsga2Params {
 #[derive(Debug, Clone)]
 pub struct Nsga2 {
     params: Nsga2Params,
-    iteration: usize,
-    initialized: bool,
     population: Vec<Solution>,
     ranks: Vec<usize>,
     crowding: Vec<f64>,
@@ -155,8 +155,6 @@ impl Nsga2 {
     pub fn new(params: Nsga2Params) -> Self {
         Self {
             params,
-            iteration: 0,
-            initialized: false,
             population: Vec::new(),
             ranks: Vec::new(),
             crowding: Vec::new(),
@@ -262,7 +260,7 @@ impl Algorithm for Nsga2 {
     fn ask(&mut self, ctx: &Context<'_>) -> Vec<Vec<f64>> {
         let bounds = ctx.problem.bounds();
         let n = self.params.population_size;
-        if !self.initialized {
+        if !ctx.initialized {
             return (0..n)
                 .map(|i| {
                     let mut rng = ctx.streams.stream(0, i as u64, Purpose::Init);
@@ -272,7 +270,7 @@ impl Algorithm for Nsga2 {
                 })
                 .collect();
         }
-        let generation = self.iteration as u64 + 1;
+        let generation = ctx.iteration as u64 + 1;
         let p = &self.params;
         let p_m = p
             .mutation_probability
@@ -307,7 +305,7 @@ impl Algorithm for Nsga2 {
         offspring
     }
 
-    fn tell(&mut self, ctx: &Context<'_>, evaluated: Vec<Solution>) {
+    fn tell(&mut self, ctx: &Context<'_>, evaluated: Vec<Solution>) -> Step {
         let constrained = ctx.problem.n_constraints() > 0;
         let mut combined = std::mem::take(&mut self.population);
         combined.extend(evaluated);
@@ -327,53 +325,25 @@ impl Algorithm for Nsga2 {
             self.ranks.push(r);
             self.crowding.push(d);
         }
-        if self.initialized {
-            self.iteration += 1;
-        } else {
-            self.initialized = true;
-        }
-    }
-
-    fn is_initialized(&self) -> bool {
-        self.initialized
-    }
-
-    fn iteration(&self) -> usize {
-        self.iteration
+        Step::Complete
     }
 
     fn population(&self) -> &[Solution] {
         &self.population
     }
 
-    fn pareto_set(&self) -> Vec<Solution> {
-        self.population
-            .iter()
-            .zip(&self.ranks)
-            .filter(|(_, &r)| r == 0)
-            .map(|(s, _)| s.clone())
-            .collect()
+    fn pareto_set(&self) -> Cow<'_, [Solution]> {
+        Cow::Owned(
+            self.population
+                .iter()
+                .zip(&self.ranks)
+                .filter(|(_, &r)| r == 0)
+                .map(|(s, _)| s.clone())
+                .collect(),
+        )
     }
 
-    fn parameters(&self) -> Vec<(String, String)> {
-        let p = &self.params;
-        vec![
-            ("population_size".into(), p.population_size.to_string()),
-            (
-                "crossover_probability".into(),
-                p.crossover_probability.to_string(),
-            ),
-            ("crossover_eta".into(), p.crossover_eta.to_string()),
-            (
-                "crossover_variable_probability".into(),
-                p.crossover_variable_probability.to_string(),
-            ),
-            ("mutation_eta".into(), p.mutation_eta.to_string()),
-            (
-                "mutation_probability".into(),
-                p.mutation_probability
-                    .map_or_else(|| "1/D".to_string(), |v| v.to_string()),
-            ),
-        ]
+    fn parameters(&self) -> serde_json::Value {
+        parameters_of(&self.params)
     }
 }

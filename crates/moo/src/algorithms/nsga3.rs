@@ -87,9 +87,11 @@
 //! assert_eq!(r.evaluations, 410);
 //! ```
 
+use std::borrow::Cow;
+
 use rand::Rng;
 
-use crate::algorithm::{Algorithm, Context};
+use crate::algorithm::{parameters_of, Algorithm, Context, Step};
 use crate::algorithms::operators::boundary::uniform_in;
 use crate::algorithms::operators::mutation::polynomial_mutation;
 use crate::algorithms::operators::sbx::sbx;
@@ -114,7 +116,8 @@ pub const INNER_LAYER_SHRINK: f64 = 0.5;
 pub const MAX_DIRECTIONS: usize = 100_000;
 
 /// Which simplex lattice gives the reference directions.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Divisions {
     /// Chosen from N and M (module documentation): one layer for M < 5,
     /// two for M ≥ 5, as many directions as fit in N.
@@ -131,7 +134,7 @@ pub enum Divisions {
 }
 
 /// NSGA-III parameters.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Nsga3Params {
     /// Population size N (≥ 2 and ≥ M).
     pub population_size: usize,
@@ -610,8 +613,6 @@ pub fn niching<R: Rng + ?Sized>(
 #[derive(Debug, Clone)]
 pub struct Nsga3 {
     params: Nsga3Params,
-    iteration: usize,
-    initialized: bool,
     population: Vec<Solution>,
     ranks: Vec<usize>,
     directions: Vec<Vec<f64>>,
@@ -625,8 +626,6 @@ impl Nsga3 {
     pub fn new(params: Nsga3Params) -> Self {
         Self {
             params,
-            iteration: 0,
-            initialized: false,
             population: Vec::new(),
             ranks: Vec::new(),
             directions: Vec::new(),
@@ -807,7 +806,7 @@ impl Algorithm for Nsga3 {
     fn ask(&mut self, ctx: &Context<'_>) -> Vec<Vec<f64>> {
         let bounds = ctx.problem.bounds();
         let n = self.params.population_size;
-        if !self.initialized {
+        if !ctx.initialized {
             self.directions = reference_directions(self.params.divisions, ctx.problem.n_obj(), n);
             return (0..n)
                 .map(|i| {
@@ -818,7 +817,7 @@ impl Algorithm for Nsga3 {
                 })
                 .collect();
         }
-        let generation = self.iteration as u64 + 1;
+        let generation = ctx.iteration as u64 + 1;
         let p = &self.params;
         let p_m = p
             .mutation_probability
@@ -853,70 +852,37 @@ impl Algorithm for Nsga3 {
         offspring
     }
 
-    fn tell(&mut self, ctx: &Context<'_>, evaluated: Vec<Solution>) {
+    fn tell(&mut self, ctx: &Context<'_>, evaluated: Vec<Solution>) -> Step {
         self.update_ideal(&evaluated);
         let mut combined = std::mem::take(&mut self.population);
         combined.extend(evaluated);
-        let generation = if self.initialized {
-            self.iteration as u64 + 1
+        let generation = if ctx.initialized {
+            ctx.iteration as u64 + 1
         } else {
             0
         };
         let survivors = self.survive(ctx, &combined, generation);
         self.adopt(combined, survivors);
-        if self.initialized {
-            self.iteration += 1;
-        } else {
-            self.initialized = true;
-        }
-    }
-
-    fn is_initialized(&self) -> bool {
-        self.initialized
-    }
-
-    fn iteration(&self) -> usize {
-        self.iteration
+        Step::Complete
     }
 
     fn population(&self) -> &[Solution] {
         &self.population
     }
 
-    fn pareto_set(&self) -> Vec<Solution> {
-        self.population
-            .iter()
-            .zip(&self.ranks)
-            .filter(|(_, &r)| r == 0)
-            .map(|(s, _)| s.clone())
-            .collect()
+    fn pareto_set(&self) -> Cow<'_, [Solution]> {
+        Cow::Owned(
+            self.population
+                .iter()
+                .zip(&self.ranks)
+                .filter(|(_, &r)| r == 0)
+                .map(|(s, _)| s.clone())
+                .collect(),
+        )
     }
 
-    fn parameters(&self) -> Vec<(String, String)> {
-        let p = &self.params;
-        vec![
-            ("population_size".into(), p.population_size.to_string()),
-            ("divisions".into(), format!("{:?}", p.divisions)),
-            (
-                "reference_directions".into(),
-                self.directions.len().to_string(),
-            ),
-            (
-                "crossover_probability".into(),
-                p.crossover_probability.to_string(),
-            ),
-            ("crossover_eta".into(), p.crossover_eta.to_string()),
-            (
-                "crossover_variable_probability".into(),
-                p.crossover_variable_probability.to_string(),
-            ),
-            ("mutation_eta".into(), p.mutation_eta.to_string()),
-            (
-                "mutation_probability".into(),
-                p.mutation_probability
-                    .map_or_else(|| "1/D".to_string(), |v| v.to_string()),
-            ),
-        ]
+    fn parameters(&self) -> serde_json::Value {
+        parameters_of(&self.params)
     }
 }
 

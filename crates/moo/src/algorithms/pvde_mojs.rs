@@ -96,11 +96,13 @@
 //! size (Eq. 15) and CPU-load delay controller (Eq. 16). Lévy flights and
 //! opposition jumps are off in PVDE-MOJS (decision 15) and not offered here.
 
+use std::borrow::Cow;
+
 use rand::Rng;
 
-use crate::algorithm::{Algorithm, Context};
+use crate::algorithm::{parameters_of, Algorithm, Context, Step};
 use crate::algorithms::grid::{Grid, GridRule};
-use crate::algorithms::jellyfish::{invalid, mean_position, time_control};
+use crate::algorithms::jellyfish::{invalid, mean_position, time_control, JellyfishConstants};
 use crate::algorithms::operators::boundary::{clamp, periodic_wrap};
 use crate::algorithms::operators::chaotic::LogisticSequence;
 use crate::algorithms::operators::de::{de_rand_1_bin, f_schedule, pick_partners};
@@ -116,7 +118,8 @@ const NAME: &str = "pvde-mojs";
 
 /// Where DE/rand/1/bin sits in the intra-population movement (§3.5
 /// decision 3).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum DeMode {
     /// DE/rand/1/bin replaces type-B (active) motion (the normative choice).
     #[default]
@@ -130,7 +133,8 @@ pub enum DeMode {
 }
 
 /// How the ocean current's leader `X*` is chosen (§3.5 decision 10).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Leader {
     /// Archive member minimizing the normalised weighted sum plus penalty.
     #[default]
@@ -143,7 +147,8 @@ pub enum Leader {
 
 /// Whether `c(t)` is drawn once per iteration or per individual (§3.5
 /// decision 2).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum TimeControlMode {
     /// One draw for the whole population (MOJS; the normative choice).
     #[default]
@@ -153,7 +158,8 @@ pub enum TimeControlMode {
 }
 
 /// How candidates are brought back into the box.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum BoundaryMode {
     /// Periodic wrap (JS Eq. 19; the paper's Eq. 17 as read in §3.2) — the
     /// normative rule.
@@ -165,7 +171,8 @@ pub enum BoundaryMode {
 }
 
 /// Which `H` the Pareto-crowding selection compares.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum SelectionCrowding {
     /// The archive-referenced `H` of §3.4.3 (normative).
     #[default]
@@ -177,20 +184,18 @@ pub enum SelectionCrowding {
 }
 
 /// Parameters of [`PvdeMojs`] (`algorithms.md` §3.3 table).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct PvdeMojsParams {
     /// Population size N (≥ 4: DE needs three distinct partners).
     pub population_size: usize,
     /// Archive capacity A_max.
     pub archive_size: usize,
-    /// Ocean-current distribution coefficient β.
-    pub beta: f64,
+    /// Ocean-current distribution coefficient β, time-control threshold C0,
+    /// logistic-map coefficient η.
+    #[serde(flatten)]
+    pub jellyfish: JellyfishConstants,
     /// Passive-motion coefficient γ (the paper's τ).
     pub gamma: f64,
-    /// Time-control threshold C0.
-    pub c0: f64,
-    /// Logistic-map coefficient η.
-    pub eta: f64,
     /// `F` at iteration 1.
     pub f_start: f64,
     /// `F` at iteration T.
@@ -224,10 +229,8 @@ impl Default for PvdeMojsParams {
         Self {
             population_size: 100,
             archive_size: 100,
-            beta: 3.0,
+            jellyfish: JellyfishConstants::default(),
             gamma: 0.1,
-            c0: 0.5,
-            eta: 4.0,
             f_start: 0.9,
             f_end: 0.1,
             cr: 0.9,
@@ -271,23 +274,10 @@ impl PvdeMojsParams {
                 Err(invalid(NAME, name, v, "a finite number >= 0"))
             }
         };
-        if !(self.beta.is_finite() && self.beta > 0.0) {
-            return Err(invalid(NAME, "beta", self.beta, "a finite number > 0"));
-        }
+        self.jellyfish.validate(NAME)?;
         finite_nonneg("gamma", self.gamma)?;
         finite_nonneg("attraction", self.attraction)?;
         finite_nonneg("penalty", self.penalty)?;
-        if !(0.0..=1.0).contains(&self.c0) {
-            return Err(invalid(NAME, "c0", self.c0, "a threshold in [0, 1]"));
-        }
-        if !(self.eta > 0.0 && self.eta <= 4.0) {
-            return Err(invalid(
-                NAME,
-                "eta",
-                self.eta,
-                "a logistic coefficient in (0, 4]",
-            ));
-        }
         for (name, f) in [("f_start", self.f_start), ("f_end", self.f_end)] {
             if !(f > 0.0 && f <= 2.0) {
                 return Err(invalid(NAME, name, f, "a DE scale factor in (0, 2]"));
@@ -525,8 +515,6 @@ struct InitState {
 #[derive(Debug, Clone)]
 pub struct PvdeMojs {
     params: PvdeMojsParams,
-    iteration: usize,
-    initialized: bool,
     init: InitState,
     population: Vec<Solution>,
     archive: Archive,
@@ -540,8 +528,6 @@ impl PvdeMojs {
         let archive = Archive::new(params.archive_size, Truncation::Iterative)?;
         Ok(Self {
             params,
-            iteration: 0,
-            initialized: false,
             init: InitState {
                 sequence: None,
                 pending: Vec::new(),
@@ -634,7 +620,6 @@ impl PvdeMojs {
     fn finish_init(&mut self) {
         self.archive.insert_all(self.population.iter().cloned());
         self.init.sequence = None;
-        self.initialized = true;
     }
 
     /// Active-motion direction point `P_i + r⃗ ⊙ O_p`, towards `P_j` if
@@ -704,9 +689,9 @@ impl PvdeMojs {
         let x = &self.population[i].x;
         let mut rng = ctx.streams.stream(t64, who, Purpose::Move);
         let start = out.len();
-        if c >= p.c0 {
+        if c >= p.jellyfish.c0 {
             let r: f64 = rng.random();
-            let pull = p.beta * r * p.attraction;
+            let pull = p.jellyfish.beta * r * p.attraction;
             out.push(
                 x.iter()
                     .zip(leader)
@@ -801,9 +786,9 @@ impl Algorithm for PvdeMojs {
 
     fn ask(&mut self, ctx: &Context<'_>) -> Vec<Vec<f64>> {
         let bounds = ctx.problem.bounds();
-        if !self.initialized {
+        if !ctx.initialized {
             let n = self.params.population_size;
-            let eta = self.params.eta;
+            let eta = self.params.jellyfish.eta;
             let seq = self.init.sequence.get_or_insert_with(|| {
                 LogisticSequence::new(bounds.len(), eta, ctx.streams.population(0, Purpose::Init))
             });
@@ -817,7 +802,7 @@ impl Algorithm for PvdeMojs {
                 .map(|_| seq.next_point(bounds))
                 .collect();
         }
-        let t = self.iteration + 1;
+        let t = ctx.iteration + 1;
         let t64 = t as u64;
         let mean = mean_position(&self.population, bounds.len());
         let leader = self.leader(ctx, t64);
@@ -842,8 +827,8 @@ impl Algorithm for PvdeMojs {
         batch
     }
 
-    fn tell(&mut self, ctx: &Context<'_>, evaluated: Vec<Solution>) {
-        if !self.initialized {
+    fn tell(&mut self, ctx: &Context<'_>, evaluated: Vec<Solution>) -> Step {
+        if !ctx.initialized {
             let mut entering = std::mem::take(&mut self.init.pending);
             // A short batch means the evaluation budget is spent (the
             // executor cuts the batch that would overshoot): the slots told
@@ -861,13 +846,14 @@ impl Algorithm for PvdeMojs {
             if budget_spent {
                 self.init.entered += entering.len() as u64;
                 self.finish_init();
-                return;
+                return Step::Complete;
             }
             self.eliminate(ctx, &entering);
             if self.init.pending.is_empty() {
                 self.finish_init();
+                return Step::Complete;
             }
-            return;
+            return Step::Partial;
         }
         let crowding = ArchiveCrowding::new(self.archive.members());
         let members = self.archive.members();
@@ -901,60 +887,29 @@ impl Algorithm for PvdeMojs {
             }
         }
         self.archive.insert_all(evaluated);
-        self.iteration += 1;
-    }
-
-    fn is_initialized(&self) -> bool {
-        self.initialized
-    }
-
-    fn iteration(&self) -> usize {
-        self.iteration
+        Step::Complete
     }
 
     fn population(&self) -> &[Solution] {
         &self.population
     }
 
-    fn pareto_set(&self) -> Vec<Solution> {
-        self.archive.members().to_vec()
+    fn pareto_set(&self) -> Cow<'_, [Solution]> {
+        Cow::Borrowed(self.archive.members())
     }
 
-    fn parameters(&self) -> Vec<(String, String)> {
-        let p = &self.params;
-        vec![
-            ("population_size".into(), p.population_size.to_string()),
-            ("archive_size".into(), p.archive_size.to_string()),
-            ("beta".into(), p.beta.to_string()),
-            ("gamma".into(), p.gamma.to_string()),
-            ("c0".into(), p.c0.to_string()),
-            ("eta".into(), p.eta.to_string()),
-            ("f_start".into(), p.f_start.to_string()),
-            ("f_end".into(), p.f_end.to_string()),
-            ("cr".into(), p.cr.to_string()),
-            ("attraction".into(), p.attraction.to_string()),
-            ("de_mode".into(), format!("{:?}", p.de_mode)),
-            ("leader".into(), format!("{:?}", p.leader)),
-            ("ngrid".into(), p.ngrid.to_string()),
-            (
-                "weights".into(),
-                p.weights
-                    .as_ref()
-                    .map_or("1/M each".into(), |w| format!("{w:?}")),
-            ),
-            ("penalty".into(), p.penalty.to_string()),
-            ("init_resample_cap".into(), p.resample_cap().to_string()),
-            ("time_control".into(), format!("{:?}", p.time_control)),
-            ("boundary".into(), format!("{:?}", p.boundary)),
-            (
-                "selection_crowding".into(),
-                format!("{:?}", p.selection_crowding),
-            ),
-            ("archive_truncation".into(), "iterative crowding".into()),
-            (
-                "initial_replacements".into(),
-                self.init.replacements.to_string(),
-            ),
-        ]
+    fn parameters(&self) -> serde_json::Value {
+        /// The parameters and how many initial members the constraint-driven
+        /// elimination replaced in this run.
+        #[derive(serde::Serialize)]
+        struct Report<'a> {
+            #[serde(flatten)]
+            params: &'a PvdeMojsParams,
+            initial_replacements: usize,
+        }
+        parameters_of(&Report {
+            params: &self.params,
+            initial_replacements: self.init.replacements,
+        })
     }
 }

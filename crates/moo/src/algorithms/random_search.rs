@@ -2,9 +2,11 @@
 //! keeps the constrained-non-dominated set of everything seen. A baseline
 //! (pymoo ships one too) and the executor's simplest real client.
 
+use std::borrow::Cow;
+
 use rand::Rng;
 
-use crate::algorithm::{Algorithm, Context};
+use crate::algorithm::{Algorithm, Context, Step};
 use crate::dominance::{compare, Dominance};
 use crate::error::MooError;
 use crate::problem::Problem;
@@ -15,8 +17,6 @@ use crate::solution::Solution;
 #[derive(Debug, Clone)]
 pub struct RandomSearch {
     population_size: usize,
-    iteration: usize,
-    initialized: bool,
     population: Vec<Solution>,
     nondominated: Vec<Solution>,
 }
@@ -26,8 +26,6 @@ impl RandomSearch {
     pub fn new(population_size: usize) -> Self {
         Self {
             population_size,
-            iteration: 0,
-            initialized: false,
             population: Vec::new(),
             nondominated: Vec::new(),
         }
@@ -73,8 +71,8 @@ impl Algorithm for RandomSearch {
 
     fn ask(&mut self, ctx: &Context<'_>) -> Vec<Vec<f64>> {
         let bounds = ctx.problem.bounds();
-        let iteration = if self.initialized {
-            self.iteration as u64 + 1
+        let iteration = if ctx.initialized {
+            ctx.iteration as u64 + 1
         } else {
             0
         };
@@ -91,29 +89,21 @@ impl Algorithm for RandomSearch {
             .collect()
     }
 
-    fn tell(&mut self, _ctx: &Context<'_>, evaluated: Vec<Solution>) {
+    fn tell(&mut self, _ctx: &Context<'_>, evaluated: Vec<Solution>) -> Step {
         self.merge(&evaluated);
         self.population = evaluated;
-        if self.initialized {
-            self.iteration += 1;
-        } else {
-            self.initialized = true;
-        }
-    }
-
-    fn is_initialized(&self) -> bool {
-        self.initialized
-    }
-
-    fn iteration(&self) -> usize {
-        self.iteration
+        Step::Complete
     }
 
     fn population(&self) -> &[Solution] {
         &self.population
     }
 
-    fn pareto_set(&self) -> Vec<Solution> {
-        self.nondominated.clone()
+    fn pareto_set(&self) -> Cow<'_, [Solution]> {
+        Cow::Borrowed(&self.nondominated)
+    }
+
+    fn parameters(&self) -> serde_json::Value {
+        serde_json::json!({ "population_size": self.population_size })
     }
 }

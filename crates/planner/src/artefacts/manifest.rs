@@ -3,8 +3,6 @@
 //! seeds, threads, evaluations, timings and the files written. Serde structs; the file is
 //! written through `serde_json::Value`, so its keys are sorted (the layout run.json always had).
 
-use std::collections::BTreeMap;
-
 use serde::Serialize;
 use uav::scenario::{Scenario, TerrainSource};
 
@@ -58,8 +56,8 @@ pub struct Manifest<'a> {
 pub struct AlgorithmManifest {
     /// Its name.
     pub name: String,
-    /// Its parameters, as the engine reports them.
-    pub parameters: BTreeMap<String, String>,
+    /// Its parameters, as the engine reports them (its parameter struct, serialized).
+    pub parameters: serde_json::Value,
 }
 
 /// One UAV's run.
@@ -349,7 +347,7 @@ impl PlanOutcome {
             scenario: ScenarioManifest::of(&self.scenario),
             algorithm: AlgorithmManifest {
                 name: algorithm.name().to_string(),
-                parameters: algorithm.parameters().into_iter().collect(),
+                parameters: algorithm.parameters(),
             },
             seed: self.settings.seed,
             threads: self.uavs.first().map(|u| u.run.threads),

@@ -8,6 +8,13 @@
 //! per-site random streams this makes a run bit-identical for 1 or N threads
 //! (`architecture.md`, Conventions). Only a wall-time stop breaks that, and
 //! the result says so (`reproducible = false`).
+//!
+//! The executor owns the run's lifecycle (issue 12 item 4): the initialised
+//! flag and the iteration count live in the [`Context`] it hands to `ask` and
+//! `tell`, and each `tell`'s [`Step`](crate::algorithm::Step) advances them,
+//! so no algorithm keeps its own copy. Observers are called as their
+//! [`ObserverMode`] says and may end the run ([`StopReason::Observer`]); a
+//! [`crate::CancelToken`] ends it at the next batch ([`StopReason::Cancelled`]).
 
 use std::borrow::Cow;
 use std::time::{Duration, Instant};

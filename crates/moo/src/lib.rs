@@ -27,11 +27,16 @@ pub mod sorting;
 pub mod termination;
 pub mod testing;
 
+/// The Rust tutorial, `docs/tutorials/rust-api.md`: a custom problem, a one-call run, an
+/// observer that stops it, cancellation. Its code blocks run as doc tests, so it cannot rot.
+#[doc = include_str!("../../../docs/tutorials/rust-api.md")]
+pub mod tutorial {}
+
 pub use algorithm::{Algorithm, Context, Step};
 pub use cancel::CancelToken;
 pub use error::MooError;
 pub use executor::{Executor, RunResult};
-pub use observer::{Observer, ObserverMode};
+pub use observer::{Observer, ObserverMode, Progress};
 pub use problem::{evaluate_checked, validate_problem, Bounds, Evaluation, Problem};
 pub use solution::Solution;
 pub use termination::{StopReason, Termination};

@@ -174,6 +174,13 @@ impl JellyfishConstants {
         }
         Ok(())
     }
+
+    /// The chaotic initial population of JS and MOJS (JS Eq. 18): `n` points of the logistic
+    /// map with coefficient η, from stream `(0, POPULATION, Init)`.
+    pub fn chaotic_population(&self, n: usize, ctx: &Context<'_>) -> Vec<Vec<f64>> {
+        let rng = ctx.streams.population(0, Purpose::Init);
+        logistic_init(n, ctx.problem.bounds(), self.eta, rng).0
+    }
 }
 
 /// Parameters of [`JellyfishSearch`] (`algorithms.md` §1 table).
@@ -398,14 +405,10 @@ impl Algorithm for JellyfishSearch {
     fn ask(&mut self, ctx: &Context<'_>) -> Vec<Vec<f64>> {
         let bounds = ctx.problem.bounds();
         if !ctx.initialized {
-            let rng = ctx.streams.population(0, Purpose::Init);
-            return logistic_init(
-                self.params.population_size,
-                bounds,
-                self.params.jellyfish.eta,
-                rng,
-            )
-            .0;
+            return self
+                .params
+                .jellyfish
+                .chaotic_population(self.params.population_size, ctx);
         }
         let t = ctx.iteration + 1;
         let mean = mean_position(&self.population, bounds.len());

@@ -7,7 +7,7 @@
 //!
 //! State: the candidate positions `POS`, the **elite population** `ELI`
 //! (per-individual memory, initialised to the logistic-map initial
-//! population, [`logistic_init`]) and the archive `A` (size `Nr`, = N by
+//! population, [`logistic_init`](crate::algorithms::operators::chaotic::logistic_init)) and the archive `A` (size `Nr`, = N by
 //! default as in the authors' demo) with its hypercube grid.
 //!
 //! Per iteration `t = 1..T`:
@@ -71,7 +71,6 @@ use crate::algorithm::{parameters_of, Algorithm, Context, Step};
 use crate::algorithms::grid::{Grid, GridRule};
 use crate::algorithms::jellyfish::{invalid, mean_position, time_control, JellyfishConstants};
 use crate::algorithms::operators::boundary::{clamp, periodic_wrap};
-use crate::algorithms::operators::chaotic::logistic_init;
 use crate::algorithms::operators::levy::Levy;
 use crate::algorithms::operators::mutation::{coello_mutation, mojs_mutation_probability};
 use crate::archive::{Archive, Truncation};
@@ -333,14 +332,10 @@ impl Algorithm for Mojs {
     fn ask(&mut self, ctx: &Context<'_>) -> Vec<Vec<f64>> {
         let bounds = ctx.problem.bounds();
         if !ctx.initialized {
-            let rng = ctx.streams.population(0, Purpose::Init);
-            return logistic_init(
-                self.params.population_size,
-                bounds,
-                self.params.jellyfish.eta,
-                rng,
-            )
-            .0;
+            return self
+                .params
+                .jellyfish
+                .chaotic_population(self.params.population_size, ctx);
         }
         let t = ctx.iteration + 1;
         let t64 = t as u64;

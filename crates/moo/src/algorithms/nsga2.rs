@@ -140,6 +140,16 @@ impl Nsga2Params {
     }
 }
 
+/// The members of rank 0 (NSGA-II's and NSGA-III's Pareto set), in population order.
+pub(crate) fn first_front(population: &[Solution], ranks: &[usize]) -> Vec<Solution> {
+    population
+        .iter()
+        .zip(ranks)
+        .filter(|(_, &r)| r == 0)
+        .map(|(s, _)| s.clone())
+        .collect()
+}
+
 /// The NSGA-II optimizer (see the module documentation).
 #[derive(Debug, Clone)]
 pub struct Nsga2 {
@@ -333,14 +343,7 @@ impl Algorithm for Nsga2 {
     }
 
     fn pareto_set(&self) -> Cow<'_, [Solution]> {
-        Cow::Owned(
-            self.population
-                .iter()
-                .zip(&self.ranks)
-                .filter(|(_, &r)| r == 0)
-                .map(|(s, _)| s.clone())
-                .collect(),
-        )
+        Cow::Owned(first_front(&self.population, &self.ranks))
     }
 
     fn parameters(&self) -> serde_json::Value {

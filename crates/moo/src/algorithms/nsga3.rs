@@ -871,14 +871,10 @@ impl Algorithm for Nsga3 {
     }
 
     fn pareto_set(&self) -> Cow<'_, [Solution]> {
-        Cow::Owned(
-            self.population
-                .iter()
-                .zip(&self.ranks)
-                .filter(|(_, &r)| r == 0)
-                .map(|(s, _)| s.clone())
-                .collect(),
-        )
+        Cow::Owned(crate::algorithms::nsga2::first_front(
+            &self.population,
+            &self.ranks,
+        ))
     }
 
     fn parameters(&self) -> serde_json::Value {

@@ -544,7 +544,8 @@ pub fn distinct_objectives_of(set: Cow<'_, [Solution]>) -> Cow<'_, [Solution]> {
         Some(keep) => Cow::Owned(
             set.iter()
                 .zip(keep)
-                .filter_map(|(s, k)| k.then(|| s.clone()))
+                .filter(|(_, k)| *k)
+                .map(|(s, _)| s.clone())
                 .collect(),
         ),
     }

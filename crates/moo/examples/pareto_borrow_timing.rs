@@ -15,7 +15,7 @@
 //!
 //! It prints the median of `repetitions` runs (default 11) of each, with the
 //! ratios. Every run uses one evaluation thread, which isolates the engine's
-//! own cost.
+//! own cost; the two runs of a seed alternate in order.
 
 use std::time::{Duration, Instant};
 
@@ -63,9 +63,15 @@ fn main() {
             let r = ex.run().unwrap();
             (start.elapsed(), r)
         };
-        let (t_borrowed, a) = run(None);
+        // alternate which goes first, so neither gets the warm caches every time
         let mut copier = Copier(0);
-        let (t_cloned, b) = run(Some(&mut copier));
+        let ((t_borrowed, a), (t_cloned, b)) = if seed % 2 == 0 {
+            let first = run(None);
+            (first, run(Some(&mut copier)))
+        } else {
+            let first = run(Some(&mut copier));
+            (run(None), first)
+        };
         assert_eq!(
             a.pareto_set, b.pareto_set,
             "an observer never changes a run"

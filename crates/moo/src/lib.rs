@@ -34,3 +34,9 @@ pub use executor::{Executor, RunResult};
 pub use problem::{evaluate_checked, validate_problem, Bounds, Evaluation, Problem};
 pub use solution::Solution;
 pub use termination::{StopReason, Termination};
+
+/// The Rust tutorial (`docs/tutorials/rust-custom-problem.md`: a custom problem and an observer
+/// that cancels the run), compiled and run as a doc test so that it cannot go stale.
+#[cfg(doctest)]
+#[doc = include_str!("../../../docs/tutorials/rust-custom-problem.md")]
+pub struct TutorialRustCustomProblem;

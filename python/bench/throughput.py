@@ -7,7 +7,8 @@ The Rust side is `Problem._rust_evaluate_batch_seconds`: `moo::executor::evaluat
 timed in Rust on rows converted before the clock starts. The Python side is the whole
 `prob.evaluate(X)` call as a user makes it (numpy in, checks, conversion, GIL release, numpy
 out). Both use rayon's global pool (all cores). Prints medians and the ratio; exits 1 when the
-ratio is below 0.8.
+ratio is below 0.8. Then, for information, a whole NSGA-II run on ZDT1 in Rust and on the same
+function written in Python (one callback per evaluation).
 """
 
 import argparse
@@ -26,6 +27,7 @@ def main():
     ap.add_argument("--uav", default="uav1")
     ap.add_argument("--rows", type=int, default=10_000)
     ap.add_argument("--repeats", type=int, default=7)
+    ap.add_argument("--run-evaluations", type=int, default=20_000)
     args = ap.parse_args()
 
     prob = firepath.Scenario.load(args.scenario).problem(args.uav)
@@ -52,6 +54,24 @@ def main():
     print(f"rust evaluate_batch : median {r * 1e3:8.2f} ms  ({args.rows / r:10.0f} evaluations/s)")
     print(f"python prob.evaluate: median {p * 1e3:8.2f} ms  ({args.rows / p:10.0f} evaluations/s)")
     print(f"throughput ratio python/rust = {ratio:.3f} (goal >= 0.8)")
+
+    # For information (no goal): a whole run on a Python-defined problem, where every
+    # evaluation calls back into Python, against the same problem in Rust.
+    zdt1 = firepath.benchmarks.get("ZDT1")
+
+    def zdt1_py(x):
+        g = 1.0 + 9.0 * x[1:].sum() / (len(x) - 1)
+        return (x[0], g * (1.0 - np.sqrt(x[0] / g)))
+
+    runs = {}
+    for label, problem, extra in (
+        ("rust ZDT1      ", zdt1, {}),
+        ("python callable", zdt1_py, {"bounds": zdt1.bounds, "n_obj": 2}),
+    ):
+        t = time.perf_counter()
+        firepath.minimize(problem, algorithm="nsga2", evaluations=args.run_evaluations, seed=1, threads=1, **extra)
+        runs[label] = time.perf_counter() - t
+        print(f"minimize nsga2, {args.run_evaluations} evaluations, {label}: {runs[label]:.3f} s")
     return 0 if ratio >= 0.8 else 1
 
 

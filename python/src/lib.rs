@@ -146,6 +146,23 @@ fn matrix(
 }
 
 fn vector(py: Python<'_>, x: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<f64>> {
+    // Fast paths (a callable's return value, once per evaluation): a float64 vector, or a list
+    // or tuple of numbers.
+    let fast = if let Ok(a) = x.cast::<PyArray1<f64>>() {
+        a.readonly().as_slice().ok().map(<[f64]>::to_vec)
+    } else if x.is_instance_of::<PyList>() || x.is_instance_of::<PyTuple>() {
+        x.extract::<Vec<f64>>().ok()
+    } else {
+        None
+    };
+    if let Some(v) = fast {
+        if let Some((j, bad)) = v.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            return Err(value_error(format!(
+                "{what}: value {j} is {bad}: expected finite values"
+            )));
+        }
+        return Ok(v);
+    }
     let rows = matrix(py, x, None, what)?;
     match rows.len() {
         1 => Ok(rows.into_iter().next().unwrap_or_default()),

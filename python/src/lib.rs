@@ -106,7 +106,13 @@ fn matrix(
             let ndim: usize = a.getattr("ndim")?.extract()?;
             if ndim == 1 {
                 let n: usize = a.getattr("size")?.extract()?;
-                Ok(a.call_method1("reshape", (1, n))?
+                // An empty vector is no row at all (an empty front).
+                let shape = if n == 0 {
+                    (0, n_cols.unwrap_or(0))
+                } else {
+                    (1, n)
+                };
+                Ok(a.call_method1("reshape", shape)?
                     .cast_into::<PyArray2<f64>>()?)
             } else {
                 Err(value_error(format!(

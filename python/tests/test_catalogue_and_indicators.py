@@ -90,3 +90,9 @@ def test_benchmark_bad_input():
         uf1.evaluate(np.array([["x"] * 30]))
     # integer arrays and one row as a vector are fine
     assert uf1.evaluate(np.zeros(30, dtype=np.int64))["F"].shape == (1, 2)
+
+
+def test_empty_front_has_zero_hypervolume():
+    assert indicators.hypervolume([], [1.0, 1.0]) == 0.0
+    assert indicators.hypervolume(np.zeros((0, 2)), [1.0, 1.0]) == 0.0
+    assert indicators.normalized_hypervolume([], [[0.0, 1.0], [1.0, 0.0]]) == 0.0

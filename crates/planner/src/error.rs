@@ -57,7 +57,7 @@ pub enum PlanError {
     },
     /// The fleet could not be planned (boxed: the fleet's error is large).
     #[error(transparent)]
-    Fleet(Box<uav::fleet::FleetError>),
+    Fleet(Box<crate::fleet::FleetError>),
     /// A chosen path point has no WGS84 position although the scenario is geographic.
     #[error("{uav}: a path point has no WGS84 position")]
     NoWgs84 {
@@ -106,8 +106,8 @@ pub enum PlanError {
     },
 }
 
-impl From<uav::fleet::FleetError> for PlanError {
-    fn from(e: uav::fleet::FleetError) -> Self {
+impl From<crate::fleet::FleetError> for PlanError {
+    fn from(e: crate::fleet::FleetError) -> Self {
         PlanError::Fleet(Box::new(e))
     }
 }

@@ -9,16 +9,16 @@
 //! ```
 //!
 //! - [`request`]: settings resolution against the scenario's `[optimizer]` defaults;
-//! - [`outcome`]: the run (UAVs in priority order with [`uav::fleet::plan_fleet`]; every
+//! - [`outcome`]: the run (UAVs in priority order with [`crate::fleet::plan_fleet`]; every
 //!   Pareto-set member evaluated in detail on the fleet's own problem), the summary;
 //! - [`observe`]: per-UAV progress; [`convergence`]: the archive recorder and its curve;
 //! - [`artefacts`]: run.json / chosen.json (serde structs), the CSV tables, mission and
 //!   figure adapters, atomic writing; [`georef`]: model frame ⇄ WGS84;
 //! - [`plan_folder`]: earlier UAVs' chosen paths read back from a plan folder.
 //!
-//! The fleet orchestration itself stays in `uav::fleet` for now (see the crate README entry
-//! in the CHANGELOG): it is generic over the algorithm and the choice rule already, and the
-//! algorithm factory it holds is being replaced by the engine's catalogue.
+//! - [`fleet`]: the fleet orchestration (UAVs in priority order, each against the earlier
+//!   UAVs' chosen paths; the algorithm from the engine's catalogue; the decision-rule wiring),
+//!   moved up from `uav` (issue #12 item 1), which keeps the model only.
 //!
 //! ```
 //! let mut request = planner::PlanRequest::new("default");
@@ -33,6 +33,7 @@
 pub mod artefacts;
 pub mod convergence;
 mod error;
+pub mod fleet;
 pub mod georef;
 pub mod observe;
 pub mod outcome;

@@ -6,11 +6,11 @@ use std::fmt::Write as _;
 use std::time::{Duration, Instant};
 
 use moo::{RunResult, Solution};
-use uav::fleet::{choose_by_rule, plan_fleet, FleetOptions, PairSeparation};
 use uav::scenario::Scenario;
 use uav::{PathEvaluation, PathProblem, TimedPath};
 
 use crate::convergence::{convergence_curve, Curve, Recorder};
+use crate::fleet::{choose_by_rule, plan_fleet, FleetOptions, PairSeparation, RefineReport};
 use crate::georef::path_length;
 use crate::observe::{PerUav, PlanObserver};
 use crate::{PlanError, PlanSettings, ResolvedPlan};
@@ -20,7 +20,7 @@ use crate::{PlanError, PlanSettings, ResolvedPlan};
 pub struct UavOutcome {
     /// The UAV's id.
     pub id: String,
-    /// The seed its run used ([`uav::fleet::uav_seed`]).
+    /// The seed its run used ([`crate::fleet::uav_seed`]).
     pub seed: u64,
     /// Its multi-objective problem (with the earlier UAVs' chosen paths): the fleet's own.
     pub problem: PathProblem,
@@ -30,8 +30,13 @@ pub struct UavOutcome {
     pub members: Vec<PathEvaluation>,
     /// Index of the chosen member in `run.pareto_set` and `members`.
     pub chosen: usize,
-    /// The chosen member.
+    /// The chosen member (before refinement).
     pub chosen_solution: Solution,
+    /// What refinement did (`None` when it is off; `--refine`).
+    pub refinement: Option<RefineReport>,
+    /// Detailed evaluation of the path flown: the refined one when refinement is on, else
+    /// `members[chosen]`.
+    pub flown: PathEvaluation,
     /// The chosen path as flown (what later UAVs keep away from).
     pub path: TimedPath,
     /// The convergence curve of the run.
@@ -39,9 +44,17 @@ pub struct UavOutcome {
 }
 
 impl UavOutcome {
-    /// The chosen member's detailed evaluation.
+    /// The detailed evaluation of the path to fly: the chosen member's, refined when
+    /// refinement is on.
     pub fn chosen_evaluation(&self) -> &PathEvaluation {
-        &self.members[self.chosen]
+        &self.flown
+    }
+
+    /// The decision vector flown: the refined one, else the chosen member's.
+    pub fn flown_x(&self) -> &[f64] {
+        self.refinement
+            .as_ref()
+            .map_or(&self.chosen_solution.x, |r| &r.x)
     }
 
     /// True when the chosen path violates no constraint.
@@ -75,7 +88,7 @@ pub struct PlanOutcome {
 }
 
 impl ResolvedPlan {
-    /// Plans the fleet in priority order ([`uav::fleet::plan_fleet`] with the scenario's
+    /// Plans the fleet in priority order ([`crate::fleet::plan_fleet`] with the scenario's
     /// optimizer and the settings' choice rule) and evaluates every Pareto-set member in
     /// detail on the fleet's own problems. `observer` sees every UAV's run.
     ///
@@ -92,6 +105,7 @@ impl ResolvedPlan {
         let options = FleetOptions {
             threads: self.settings.threads,
             cancel: self.cancel.clone(),
+            // The scenario's [optimizer] refine, overridden by `--refine` in `ResolvedPlan::new`.
             ..FleetOptions::from_scenario(scenario)
         };
         let mut recorder = Recorder::default();
@@ -103,7 +117,7 @@ impl ResolvedPlan {
         let started = Instant::now();
         let plan = plan_fleet(
             scenario,
-            |_, _| uav::fleet::algorithm_for(scenario),
+            |_, _| crate::fleet::algorithm_for(scenario),
             choose_by_rule(self.settings.rule()?),
             &options,
             &mut [&mut per_uav, &mut recorder],
@@ -125,6 +139,8 @@ impl ResolvedPlan {
                     members,
                     chosen: p.chosen_index,
                     chosen_solution: p.chosen,
+                    refinement: p.refinement,
+                    flown: p.evaluation,
                     path: p.path,
                     convergence: convergence_curve(&snapshots),
                     run: p.run,
@@ -303,9 +319,43 @@ impl PlanOutcome {
             (self.timings.plan_fleet.as_secs_f64() - total) * 1e3,
             outputs.as_secs_f64() * 1e3
         );
+        for line in self.refinement_lines() {
+            let _ = writeln!(s, "{line}");
+        }
         for n in self.notes().iter().skip(1) {
             let _ = writeln!(s, "note: {n}");
         }
         s
+    }
+
+    /// One line per refined UAV (none when refinement is off): `(violation, scalar cost)`
+    /// before → after and the evaluations spent of the budget.
+    pub fn refinement_lines(&self) -> Vec<String> {
+        self.uavs
+            .iter()
+            .filter_map(|u| {
+                let r = u.refinement.as_ref()?;
+                let change = if r.before.1 != 0.0 && r.before.0 == r.after.0 {
+                    format!(
+                        " ({:+.2} %)",
+                        100.0 * (r.after.1 - r.before.1) / r.before.1.abs()
+                    )
+                } else {
+                    String::new()
+                };
+                Some(format!(
+                    "refine {}: violation {} -> {}, cost {:.4} -> {:.4}{change}, {} of {} \
+                     evaluations ({:.1} ms)",
+                    u.id,
+                    r.before.0,
+                    r.after.0,
+                    r.before.1,
+                    r.after.1,
+                    r.evaluations,
+                    r.budget,
+                    r.elapsed.as_secs_f64() * 1e3
+                ))
+            })
+            .collect()
     }
 }

@@ -7,9 +7,9 @@
 use std::path::PathBuf;
 
 use pareto::decision::DecisionRule;
-use uav::fleet::algorithm_for;
 use uav::scenario::{LoadOptions, OptimizerBudget, Scenario, ScenarioLimits};
 
+use crate::fleet::algorithm_for;
 use crate::PlanError;
 
 /// What a front end asks for: a scenario and the settings it overrides (`None`: the
@@ -50,6 +50,9 @@ pub struct PlanRequest {
     /// Initial solutions from the map (`--seeding`; `None`: the scenario's `[optimizer]
     /// seeding`, default `graph`).
     pub seeding: Option<uav::SeedingMode>,
+    /// Refine each chosen path (`--refine on|off`; `None`: the scenario's `[optimizer]
+    /// refine`, default on).
+    pub refine: Option<bool>,
 }
 
 impl PlanRequest {
@@ -73,6 +76,7 @@ impl PlanRequest {
             band: None,
             cancel: None,
             seeding: None,
+            refine: None,
         }
     }
 
@@ -109,6 +113,7 @@ impl PlanRequest {
             nodata: self.nodata,
             band: self.band,
             seeding: self.seeding.map(|m| m.name().to_string()),
+            refine: self.refine.map(on_off),
             algorithm: self
                 .algorithm
                 .clone()
@@ -154,6 +159,9 @@ pub struct PlanSettings {
     /// `--seeding`, if given (`none`, `line` or `graph`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub seeding: Option<String>,
+    /// `--refine`, if given (`on` or `off`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub refine: Option<String>,
     /// Optimizer name.
     pub algorithm: String,
     /// Run seed.
@@ -198,6 +206,9 @@ impl PlanSettings {
         if let Some(m) = &self.seeding {
             s += &format!(" --seeding {m}");
         }
+        if let Some(r) = &self.refine {
+            s += &format!(" --refine {r}");
+        }
         s += &format!(" --algorithm {} --seed {}", self.algorithm, self.seed);
         if let Some(t) = self.threads {
             s += &format!(" --threads {t}");
@@ -215,6 +226,11 @@ impl PlanSettings {
         }
         s
     }
+}
+
+/// `--refine`'s value for a switch.
+fn on_off(on: bool) -> String {
+    if on { "on" } else { "off" }.to_string()
 }
 
 fn shell_word(s: &str) -> String {
@@ -285,6 +301,9 @@ impl ResolvedPlan {
             limit("--threads", t, "threads", request.max_threads)?;
         }
         let o = &mut scenario.optimizer;
+        if let Some(r) = request.refine {
+            o.refine = r;
+        }
         if let Some(m) = request.seeding {
             o.seeding = m;
         }

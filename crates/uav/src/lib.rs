@@ -17,7 +17,7 @@
 //!
 //! Errors are [`ModelError`]s naming the field and the value.
 //!
-//! # Using it (scenario loader, fleets, CLI)
+//! # Using it (scenario loader, the planner's fleets, CLI)
 //! 1. Build a [`PathConfig`] (start from [`PathConfig::new`]; horizontal coordinates are in the
 //!    frame of [`PathConfig::cost_model`] — model-frame metres for [`CostModel::Firepath`],
 //!    SPSO's 1-based raster cells for [`CostModel::SpsoParity`]; see [`config`]).
@@ -34,7 +34,6 @@ pub mod config;
 pub mod constraints;
 pub mod encoding;
 mod error;
-pub mod fleet;
 pub mod flown_path;
 pub mod objectives;
 pub mod problem;

@@ -4,7 +4,8 @@
 //! ```text
 //! firepath plan [SCENARIO] [--algorithm pvde-mojs|mojs|mojs-tuned|mopso|nsga2|js] [--seed N]
 //!               [--threads N] [--population N] [--iterations N | --evaluations N]
-//!               [--select weighted|topsis|knee] [--dem PATH] [--out DIR] [--figures svg|png|none]
+//!               [--select weighted|topsis|knee] [--seeding graph|line|none] [--refine on|off]
+//!               [--dem PATH] [--out DIR] [--figures svg|png|none]
 //! firepath plan --compare pvde-mojs,mojs,mopso --runs 10 [SCENARIO] ...
 //! ```
 //!
@@ -143,6 +144,12 @@ pub struct Args {
     /// Default: the scenario's `[optimizer] seeding`, else `graph`.
     #[arg(long, value_name = "MODE", value_parser = parse_seeding)]
     pub seeding: Option<uav::SeedingMode>,
+    /// Refine each chosen path by a bounded compass search on (violation, scalar cost),
+    /// inside the bounds, with at most 5 % (the scenario's `[optimizer] refine_share`) of the
+    /// run's evaluations on top of them: `on` or `off` (default: the scenario's `[optimizer]
+    /// refine`, else `on`). Before/after are in run.json, chosen.json and the summary.
+    #[arg(long, value_name = "on|off", value_parser = parse_on_off)]
+    pub refine: Option<bool>,
     /// Output folder (default: firepath-out/<scenario>-<UTC timestamp>). Must not exist or be
     /// empty.
     #[arg(long, value_name = "DIR")]
@@ -172,6 +179,7 @@ fn request_of(args: &Args, scenario_name: &str, limits: &Limits) -> PlanRequest 
         band: args.band,
         cancel: Some(crate::signals::cancel_token()),
         seeding: args.seeding,
+        refine: args.refine,
         algorithm: args.algorithm.clone(),
         seed: args.seed,
         threads: args.threads,
@@ -216,6 +224,15 @@ pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
 /// `--nodata RULE` (clap value parser): the terrain crate's rule names.
 pub(crate) fn parse_nodata(s: &str) -> Result<terrain::NodataRule, String> {
     s.parse().map_err(|e: terrain::DemError| e.to_string())
+}
+
+/// `--refine on|off` (clap value parser).
+fn parse_on_off(s: &str) -> Result<bool, String> {
+    match s {
+        "on" => Ok(true),
+        "off" => Ok(false),
+        _ => Err(format!("\"{s}\"; expected \"on\" or \"off\"")),
+    }
 }
 
 /// `--seeding MODE` (clap value parser).

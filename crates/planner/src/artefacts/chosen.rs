@@ -55,6 +55,10 @@ pub struct Chosen<'a> {
     pub warning: Option<&'static str>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub spso: Option<SpsoManifest>,
+    /// Absent when refinement is off; `decision_vector` and everything above are the
+    /// refined path's.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub refinement: Option<super::manifest::RefineManifest>,
 }
 
 /// One constraint group.
@@ -149,7 +153,7 @@ impl PlanOutcome {
             pareto_set_size: u.run.pareto_set.len(),
             chosen_index: u.chosen,
             feasible: e.is_feasible(),
-            decision_vector: &u.chosen_solution.x,
+            decision_vector: u.flown_x(),
             objectives: e
                 .objective_names
                 .iter()
@@ -192,6 +196,10 @@ impl PlanOutcome {
                 J3: Num(t.j3),
                 J4: Num(t.j4),
             }),
+            refinement: u
+                .refinement
+                .as_ref()
+                .map(|r| super::manifest::RefineManifest::of(r, scenario.optimizer.refine_share)),
         }
     }
 }

@@ -79,6 +79,42 @@ pub struct UavManifest<'a> {
     pub pareto_set_size: usize,
     pub chosen_index: usize,
     pub feasible: bool,
+    /// Absent when refinement is off.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub refinement: Option<RefineManifest>,
+}
+
+/// What refinement did for one UAV (issue 14 item 4): `(violation, scalar cost)` of the chosen
+/// member and of the refined path, the evaluations spent (beyond the run's) and the budget.
+#[derive(Debug, Clone, Serialize)]
+#[allow(missing_docs)]
+pub struct RefineManifest {
+    #[serde(serialize_with = "json_f64")]
+    pub violation_before: f64,
+    #[serde(serialize_with = "json_f64")]
+    pub violation_after: f64,
+    #[serde(serialize_with = "json_f64")]
+    pub scalar_cost_before: f64,
+    #[serde(serialize_with = "json_f64")]
+    pub scalar_cost_after: f64,
+    pub evaluations: usize,
+    pub budget_evaluations: usize,
+    pub share: f64,
+}
+
+impl RefineManifest {
+    /// The manifest of a report made with `share`.
+    pub fn of(r: &crate::fleet::RefineReport, share: f64) -> Self {
+        Self {
+            violation_before: r.before.0,
+            violation_after: r.after.0,
+            scalar_cost_before: r.before.1,
+            scalar_cost_after: r.after.1,
+            evaluations: r.evaluations,
+            budget_evaluations: r.budget,
+            share,
+        }
+    }
 }
 
 /// One pair's closest approach.
@@ -103,6 +139,9 @@ pub struct TimingsManifest {
     pub plan_fleet: f64,
     pub optimization_per_uav: Vec<f64>,
     pub optimization_total: f64,
+    /// Refinement wall time per UAV (absent when refinement is off).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub refine_per_uav: Vec<f64>,
 }
 
 /// The resolved scenario (every default filled in).
@@ -330,7 +369,7 @@ impl PlanOutcome {
     /// `run.json` as a value; `files` lists every file of the plan (run.json included).
     pub fn manifest(&self, files: Vec<String>) -> Result<Manifest<'_>, PlanError> {
         let algorithm =
-            uav::fleet::algorithm_for(&self.scenario).map_err(|source| PlanError::Algorithm {
+            crate::fleet::algorithm_for(&self.scenario).map_err(|source| PlanError::Algorithm {
                 population: self.settings.population,
                 algorithm: self.settings.algorithm.clone(),
                 source: Box::new(source),
@@ -373,6 +412,10 @@ impl PlanOutcome {
                         pareto_set_size: r.pareto_set.len(),
                         chosen_index: u.chosen,
                         feasible: u.is_feasible(),
+                        refinement: u
+                            .refinement
+                            .as_ref()
+                            .map(|r| RefineManifest::of(r, self.scenario.optimizer.refine_share)),
                     }
                 })
                 .collect(),
@@ -393,6 +436,11 @@ impl PlanOutcome {
                 plan_fleet: self.timings.plan_fleet.as_secs_f64(),
                 optimization_total: per_uav.iter().sum(),
                 optimization_per_uav: per_uav,
+                refine_per_uav: self
+                    .uavs
+                    .iter()
+                    .filter_map(|u| u.refinement.as_ref().map(|r| r.elapsed.as_secs_f64()))
+                    .collect(),
             },
             files,
         })

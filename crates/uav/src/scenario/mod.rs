@@ -140,7 +140,7 @@ impl OptimizerBudget {
 }
 
 /// Validated optimizer settings.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct OptimizerSettings {
     /// A name of the engine's algorithm catalogue ([`moo::algorithms::registry`]), canonical
     /// (lower case).
@@ -153,6 +153,18 @@ pub struct OptimizerSettings {
     pub seed: u64,
     /// Seeds offered to the optimizer (issue 14; default [`crate::SeedingMode::Graph`]).
     pub seeding: crate::SeedingMode,
+    /// Refine each chosen path ([`crate::refine`], issue 14 item 4; default on).
+    pub refine: bool,
+    /// The refinement's evaluation budget as a share of the evaluations the UAV's run spent
+    /// (default [`OptimizerSettings::DEFAULT_REFINE_SHARE`], in (0, 0.5]).
+    pub refine_share: f64,
+}
+
+impl OptimizerSettings {
+    /// The default refinement share: 5 % of the run's evaluations (issue 14 item 4).
+    pub const DEFAULT_REFINE_SHARE: f64 = 0.05;
+    /// The largest refinement share a scenario may ask for.
+    pub const MAX_REFINE_SHARE: f64 = 0.5;
 }
 
 /// Where the terrain came from.

@@ -25,7 +25,7 @@
 //! | `[[uav]]` | `id` (unique), `start`/`goal` = `{ x, y, agl_m }`, `nodes` (12), `airspeed_mps` (vehicle's); priority = file order |
 //! | `[weights]` | `length` (0.25), `threat` (0.25), `altitude` (0.15), `smoothness` (0.15), `wind` (0.20) |
 //! | `[smoothness]` | `turn` a1 (1), `climb` a2 (1) |
-//! | `[optimizer]` | `algorithm` (`pvde-mojs`) (`mojs`, `mojs-tuned`, `mopso`, `nsga2`, `js`), `population` (100), `iterations` (50) or `evaluations`, `seed` (1), `seeding` (`graph`; `line`, `none`) |
+//! | `[optimizer]` | `algorithm` (`pvde-mojs`) (`mojs`, `mojs-tuned`, `mopso`, `nsga2`, `js`), `population` (100), `iterations` (50) or `evaluations`, `seed` (1), `seeding` (`graph`; `line`, `none`), `refine` (true: refine each chosen path), `refine_share` (0.05 of the run's evaluations, at most 0.5) |
 //! | `[encoding]` | `azimuth_half_width_deg` (45, at most 90) |
 
 use serde::{Deserialize, Serialize};
@@ -263,4 +263,8 @@ pub struct OptimizerSpec {
     pub seed: Option<u64>,
     /// Initial seeds offered to the optimizer: `none`, `line` or `graph` (default `graph`).
     pub seeding: Option<String>,
+    /// Refine each chosen path by a bounded local search (default true; `--refine`).
+    pub refine: Option<bool>,
+    /// The refinement's budget as a share of the run's evaluations (default 0.05, in (0, 0.5]).
+    pub refine_share: Option<f64>,
 }

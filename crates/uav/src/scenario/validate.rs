@@ -694,12 +694,27 @@ impl Validator<'_> {
                 )
             })?,
         };
+        let refine_share = o
+            .refine_share
+            .unwrap_or(OptimizerSettings::DEFAULT_REFINE_SHARE);
+        if !(refine_share > 0.0 && refine_share <= OptimizerSettings::MAX_REFINE_SHARE) {
+            return Err(self.err(
+                "optimizer.refine_share",
+                refine_share,
+                format!(
+                    "a share of the run's evaluations in (0, {}]",
+                    OptimizerSettings::MAX_REFINE_SHARE
+                ),
+            ));
+        }
         Ok(OptimizerSettings {
             algorithm,
             population,
             budget,
             seed: o.seed.unwrap_or(1),
             seeding,
+            refine: o.refine.unwrap_or(true),
+            refine_share,
         })
     }
 

@@ -1,12 +1,21 @@
 //! Fleets: several UAVs planned in priority order (spec `uav-model.md` §6, paper Table 3).
+//! (Moved here from `uav::fleet`, issue #12 item 1: `uav` keeps the model only.)
 //!
 //! UAV k (file order) is optimized with the `separation` constraint against the **chosen**
 //! paths of UAVs 1..k−1: all depart at t = 0, fly their path at their airspeed, and hover at
-//! their goal once arrived; the model ([`crate::separation::closest_approach`]) computes the
+//! their goal once arrived; the model ([`uav::separation::closest_approach`]) computes the
 //! exact closest approach between breakpoints. This module only orchestrates: it builds each
 //! UAV's [`PathProblem`] from the [`Scenario`] with the earlier timed paths, runs the caller's
 //! algorithm on the engine's [`Executor`], lets the caller's rule choose one member of the final
 //! Pareto set, and finally reports the minimum separation achieved by every pair.
+//!
+//! Refinement (issue 14 item 4, [`RefineOptions`]): the chosen member of each UAV is refined by
+//! `uav::refine::refine` (a bounded compass search on `(violation, scalar cost)`, spec
+//! `uav-model.md` §7) with at most `share` × the evaluations its run spent, **in addition to**
+//! the run (so the run and its Pareto set are the same with refinement on or off; the run's
+//! evaluations plus the refinement's are at most (1 + share) × the run's). The refined path is
+//! the one flown: later UAVs keep away from it. Sequential and draw-free, so it gives the same
+//! bits whatever the thread count.
 //!
 //! Seeds: UAV k runs with [`uav_seed`]`(run_seed, k)`, a fixed SplitMix64 derivation, so a fleet
 //! plan is reproducible from the run seed alone and independent of the thread count.
@@ -16,10 +25,9 @@ use moo::observer::Observer;
 use moo::rng::splitmix64;
 use moo::{Algorithm, Executor, MooError, Problem, RunResult, Solution, Termination};
 
-use crate::config::{CostModel, TimedPath};
-use crate::problem::{PathEvaluation, PathProblem, ScalarPathProblem};
-use crate::scenario::{Scenario, ScenarioError, UavSpec};
-use crate::separation::closest_approach;
+use uav::scenario::{Scenario, ScenarioError, UavSpec};
+use uav::separation::closest_approach;
+use uav::{CostModel, PathEvaluation, PathProblem, ScalarPathProblem, TimedPath};
 
 /// Why a fleet could not be planned.
 #[derive(Debug, thiserror::Error)]
@@ -76,6 +84,79 @@ pub struct FleetOptions {
     /// Stop at the next safe point once cancelled ([`moo::CancelToken`]); the fleet plan then
     /// fails with [`FleetError::Cancelled`].
     pub cancel: Option<moo::CancelToken>,
+    /// Refine each chosen path (`None`: fly the chosen member as it is).
+    pub refine: Option<RefineOptions>,
+}
+
+/// How a chosen path is refined (module docs).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RefineOptions {
+    /// The refinement's evaluation budget as a share of the evaluations the UAV's run spent.
+    pub share: f64,
+    /// The compass search's first step, as a share of each variable's range.
+    pub initial_step: f64,
+}
+
+impl RefineOptions {
+    /// The compass search's default first step: 5 % of each variable's range.
+    pub const DEFAULT_INITIAL_STEP: f64 = 0.05;
+
+    /// Refinement with `share` of the run's evaluations and the default first step.
+    pub fn with_share(share: f64) -> Self {
+        Self {
+            share,
+            initial_step: Self::DEFAULT_INITIAL_STEP,
+        }
+    }
+
+    /// The scenario's `[optimizer] refine` / `refine_share` (`None` when refinement is off).
+    pub fn from_scenario(scenario: &Scenario) -> Option<Self> {
+        let o = &scenario.optimizer;
+        o.refine.then(|| Self::with_share(o.refine_share))
+    }
+
+    /// The evaluation budget after a run that spent `run_evaluations`:
+    /// ⌊share × run_evaluations⌋.
+    ///
+    /// ```
+    /// let r = planner::fleet::RefineOptions::with_share(0.05);
+    /// assert_eq!(r.budget(5100), 255);
+    /// assert_eq!(r.budget(10), 0);
+    /// ```
+    pub fn budget(&self, run_evaluations: usize) -> usize {
+        let b = (self.share * run_evaluations as f64).floor();
+        if b.is_finite() && b > 0.0 {
+            b as usize
+        } else {
+            0
+        }
+    }
+}
+
+/// What refinement did for one UAV: `(violation, scalar cost)` before and after (the after key
+/// is never lexicographically worse), the evaluations it spent and its budget.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RefineReport {
+    /// The refined decision vector (inside the bounds): the path flown.
+    pub x: Vec<f64>,
+    /// `(violation, scalar cost)` of the chosen member.
+    pub before: (f64, f64),
+    /// `(violation, scalar cost)` of the refined vector.
+    pub after: (f64, f64),
+    /// Evaluations spent (the start's re-evaluation included; 0 when the budget was below 2).
+    pub evaluations: usize,
+    /// The budget ([`RefineOptions::budget`] of the run's evaluations).
+    pub budget: usize,
+    /// Wall time of the refinement.
+    pub elapsed: std::time::Duration,
+}
+
+impl RefineReport {
+    /// True when the refined key is strictly better than the chosen member's.
+    pub fn improved(&self) -> bool {
+        let (a, b) = (self.after, self.before);
+        a.0 < b.0 || (a.0 == b.0 && a.1 < b.1)
+    }
 }
 
 impl FleetOptions {
@@ -88,6 +169,7 @@ impl FleetOptions {
             termination: scenario.optimizer.budget.termination(),
             scalar: is_single_objective(scenario),
             cancel: None,
+            refine: RefineOptions::from_scenario(scenario),
         }
     }
 }
@@ -95,7 +177,7 @@ impl FleetOptions {
 /// The seed of the UAV at `index` (0-based priority) for a fleet run seeded with `run_seed`.
 ///
 /// ```
-/// use uav::fleet::uav_seed;
+/// use planner::fleet::uav_seed;
 /// assert_eq!(uav_seed(7, 1), uav_seed(7, 1));
 /// assert_ne!(uav_seed(7, 0), uav_seed(7, 1));
 /// assert_ne!(uav_seed(7, 0), uav_seed(8, 0));
@@ -112,7 +194,7 @@ pub fn uav_seed(run_seed: u64, index: usize) -> u64 {
 /// Every other parameter is the algorithm's default.
 ///
 /// ```
-/// use uav::fleet::algorithm_for;
+/// use planner::fleet::algorithm_for;
 /// use uav::scenario::{LoadOptions, Scenario};
 /// let s = Scenario::bundled_with("default", &LoadOptions::default()).unwrap();
 /// let a = algorithm_for(&s).unwrap();
@@ -125,7 +207,7 @@ pub fn algorithm_for(scenario: &Scenario) -> Result<Box<dyn Algorithm>, MooError
         archive_capacity: None,
         leader_weights: Some(match scenario.cost_model {
             CostModel::Firepath | CostModel::Paper => scenario.weights.b.to_vec(),
-            CostModel::SpsoParity => crate::spso_parity::WEIGHTS.to_vec(),
+            CostModel::SpsoParity => uav::spso_parity::WEIGHTS.to_vec(),
         }),
         ..registry::AlgorithmOptions::default()
     };
@@ -149,10 +231,10 @@ pub struct UavPlan {
     pub run: RunResult,
     /// Index of the chosen member in `run.pareto_set`.
     pub chosen_index: usize,
-    /// The chosen member.
+    /// The chosen member (before refinement).
     pub chosen: Solution,
-    /// Detailed evaluation of the chosen path (objectives, breakdown, decoded nodes, closest
-    /// approach to each earlier UAV).
+    /// Detailed evaluation of the path flown — the refined one when refinement is on —
+    /// (objectives, breakdown, decoded nodes, closest approach to each earlier UAV).
     pub evaluation: PathEvaluation,
     /// The chosen path as flown (start at t = 0, at airspeed): what later UAVs keep away from.
     pub path: TimedPath,
@@ -161,10 +243,17 @@ pub struct UavPlan {
     /// Pareto-set members on it instead of building it again.
     pub problem: PathProblem,
     /// What seeding did for this UAV (`None` when the optimizer did not ask for seeds).
-    pub seeding: Option<crate::SeedReport>,
+    pub seeding: Option<uav::SeedReport>,
+    /// What refinement did (`None` when it is off).
+    pub refinement: Option<RefineReport>,
 }
 
 impl UavPlan {
+    /// The decision vector flown: the refined one, else the chosen member's.
+    pub fn flown_x(&self) -> &[f64] {
+        self.refinement.as_ref().map_or(&self.chosen.x, |r| &r.x)
+    }
+
     /// True when the chosen path violates no constraint.
     pub fn is_feasible(&self) -> bool {
         self.evaluation.is_feasible()
@@ -222,7 +311,7 @@ impl FleetPlan {
 /// ```
 /// use moo::algorithms::random_search::RandomSearch;
 /// use moo::Termination;
-/// use uav::fleet::{choose_by_rule, plan_fleet, FleetOptions};
+/// use planner::fleet::{choose_by_rule, plan_fleet, FleetOptions};
 /// use uav::scenario::{LoadOptions, Scenario};
 /// let s = Scenario::bundled_with("default", &LoadOptions::default()).unwrap();
 /// let options = FleetOptions {
@@ -301,14 +390,19 @@ where
                 index,
                 len: run.pareto_set.len(),
             })?;
-        let evaluation = problem.evaluate_detailed(&chosen.x);
-        let path = problem.timed_path(&uav.id, &chosen.x);
+        let refinement = options
+            .refine
+            .map(|r| refine_chosen(&problem, &chosen, r, run.evaluations));
+        let flown = refinement.as_ref().map_or(&chosen.x, |r| &r.x);
+        let evaluation = problem.evaluate_detailed(flown);
+        let path = problem.timed_path(&uav.id, flown);
         let seeding = problem.seed_report();
         if let Some(w) = seeding.as_ref().and_then(|r| r.warning.as_ref()) {
             eprintln!("warning: {w}");
         }
         plans.push(UavPlan {
             seeding,
+            refinement,
             uav_id: uav.id.clone(),
             seed,
             run,
@@ -338,6 +432,39 @@ where
         }
     }
     Ok(FleetPlan { uavs: plans, pairs })
+}
+
+/// Refines `chosen` on `problem` with [`RefineOptions::budget`] of `run_evaluations`.
+fn refine_chosen(
+    problem: &PathProblem,
+    chosen: &Solution,
+    options: RefineOptions,
+    run_evaluations: usize,
+) -> RefineReport {
+    let started = std::time::Instant::now();
+    let budget = options.budget(run_evaluations);
+    if budget < 2 {
+        // Not even one trial beyond the start: fly the member as it is.
+        let e = problem.evaluate_detailed(&chosen.x);
+        let key = (e.violation, e.scalar_cost);
+        return RefineReport {
+            x: chosen.x.clone(),
+            before: key,
+            after: key,
+            evaluations: 0,
+            budget,
+            elapsed: started.elapsed(),
+        };
+    }
+    let r = uav::refine::refine(problem, &chosen.x, budget, options.initial_step);
+    RefineReport {
+        x: r.x,
+        before: r.before,
+        after: r.after,
+        evaluations: r.evaluations,
+        budget,
+        elapsed: started.elapsed(),
+    }
 }
 
 enum Holder {
@@ -408,7 +535,7 @@ pub fn choose_by_rule(
             .collect();
         let weights: Vec<f64> = match problem.cost_model() {
             CostModel::Firepath | CostModel::Paper => problem.config().weights.b.to_vec(),
-            CostModel::SpsoParity => crate::spso_parity::WEIGHTS.to_vec(),
+            CostModel::SpsoParity => uav::spso_parity::WEIGHTS.to_vec(),
         };
         rule.choose(&points, &weights).map(|k| feasible[k])
     }

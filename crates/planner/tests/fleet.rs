@@ -8,7 +8,7 @@ use moo::algorithms::random_search::RandomSearch;
 use moo::observer::{Observer, Progress};
 use moo::Termination;
 use pareto::decision::DecisionRule;
-use uav::fleet::{choose_by_rule, plan_fleet, uav_seed, FleetOptions, FleetPlan};
+use planner::fleet::{choose_by_rule, plan_fleet, uav_seed, FleetOptions, FleetPlan};
 use uav::scenario::{LoadOptions, Scenario};
 use uav::TimedPoint;
 
@@ -23,6 +23,7 @@ fn plan(s: &Scenario, seed: u64, threads: Option<usize>) -> FleetPlan {
         termination: Termination::MaxEvaluations(60),
         scalar: false,
         cancel: None,
+        refine: None,
     };
     plan_fleet(
         s,
@@ -218,6 +219,7 @@ fn observers_see_every_uav_run_and_scalar_mode_works() {
         termination: Termination::MaxEvaluations(40),
         scalar: true,
         cancel: None,
+        refine: None,
     };
     let p = plan_fleet(
         &s,
@@ -269,7 +271,7 @@ fn every_scenario_algorithm_plans_the_default_fleet() {
         assert_eq!(options.scalar, name == "js");
         let p = plan_fleet(
             &s,
-            |_, _| uav::fleet::algorithm_for(&s),
+            |_, _| planner::fleet::algorithm_for(&s),
             choose_by_rule(DecisionRule::Weighted),
             &options,
             &mut [],

@@ -1,11 +1,11 @@
 //! Wall time of graph seeding (Theta* + encoding) against a whole default plan, per UAV
 //! (issue 14 goal "seeding costs under 10 % of a default plan").
 //!
-//! `cargo run --release -p uav --example seed_timing -- SCENARIO [DEM] [SEEDS]`
+//! `cargo run --release -p planner --example seed_timing -- SCENARIO [DEM] [SEEDS]`
 
 use std::time::Instant;
 
-use uav::fleet::{algorithm_for, choose_by_rule, plan_fleet, FleetOptions};
+use planner::fleet::{algorithm_for, choose_by_rule, plan_fleet, FleetOptions};
 use uav::scenario::{LoadOptions, Scenario};
 
 fn main() {

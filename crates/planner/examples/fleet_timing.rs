@@ -1,6 +1,6 @@
 //! Where a fleet plan's time goes (issue #5's speed goal; spec `uav-model.md` §6): the bundled
 //! `paper-run-1` scenario (2 UAVs, PVDE-MOJS N = 100, 50 iterations, firepath model) planned
-//! with [`uav::fleet::plan_fleet`] on 1 and 2 evaluation threads (DEM loading and output
+//! with [`planner::fleet::plan_fleet`] on 1 and 2 evaluation threads (DEM loading and output
 //! excluded), then, single-threaded, the split between path evaluations and the algorithm's own
 //! work (ask/tell, archive truncation, cloning, RNG streams), and finally the 2-thread speed-up
 //! of [`moo::executor::evaluate_batch`] on a batch of 100 paths.
@@ -8,13 +8,13 @@
 //! Figures are minima over repetitions (the least-disturbed run on a shared machine) with
 //! medians beside them, plus this process's CPU time per plan.
 //!
-//! Run: `cargo run --release -p uav --example fleet_timing -- --dem /work/shared/data/ChrismasTerrain.tif`
+//! Run: `cargo run --release -p planner --example fleet_timing -- --dem /work/shared/data/ChrismasTerrain.tif`
 //! Options: `--reps K` (default 7).
 
 use moo::{Evaluation, Executor, Problem};
+use planner::fleet::{algorithm_for, choose_by_rule, plan_fleet, uav_seed, FleetOptions};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Instant;
-use uav::fleet::{algorithm_for, choose_by_rule, plan_fleet, uav_seed, FleetOptions};
 use uav::scenario::{LoadOptions, Scenario};
 use uav::PathProblem;
 

@@ -117,6 +117,7 @@ fn unknown_flags_and_values_are_refused_by_the_parser() {
         &["plan", "--frobnicate"][..],
         &["plan", "--algorithm", "simplex"][..],
         &["plan", "--select", "best"][..],
+        &["plan", "--refine", "maybe"][..],
         &["plan", "--threads", "-1"][..],
         &["plan", "--sed", "3"][..],
         &["plan", "--iterations", "5", "--evaluations", "9"][..],

@@ -236,8 +236,19 @@ fn no_argument_plan_writes_every_file_consistent_with_the_libraries() {
             for (name, v) in e.objective_names.iter().zip(&e.objectives) {
                 assert_eq!(chosen["objectives"][*name].as_f64().unwrap(), *v, "{name}");
             }
-            for (c, v) in e.objectives.iter().enumerate() {
-                assert_eq!(f(&rows[idx][c + 1]), *v);
+            // front.csv lists the member chosen; chosen.json the path flown, refined from it
+            // (`--refine`, default on): the member's scalar cost is the "before".
+            match chosen.get("refinement") {
+                None => {
+                    for (c, v) in e.objectives.iter().enumerate() {
+                        assert_eq!(f(&rows[idx][c + 1]), *v);
+                    }
+                }
+                Some(r) => {
+                    assert_eq!(f(&rows[idx][6]), r["scalar_cost_before"].as_f64().unwrap());
+                    assert_eq!(e.scalar_cost, r["scalar_cost_after"].as_f64().unwrap());
+                    assert!(e.scalar_cost <= f(&rows[idx][6]) || e.violation < f(&rows[idx][7]));
+                }
             }
             assert_eq!(chosen["violation"].as_f64().unwrap(), e.violation);
             assert_eq!(chosen["feasible"].as_bool().unwrap(), e.is_feasible());

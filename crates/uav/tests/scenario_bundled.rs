@@ -91,6 +91,9 @@ fn dem_scenarios_validate_on_the_shared_dem() {
         assert!(!s.is_geographic(), "{name}: no lat/lon with 1 m cells");
         assert_eq!(s.uavs.len(), 2);
         assert!(s.uavs.iter().all(|u| u.n_nodes == 12));
+        // The paper-faithful runs: no seeds from the map, the chosen member flown unrefined.
+        assert_eq!(s.optimizer.seeding, uav::SeedingMode::None, "{name}");
+        assert!(!s.optimizer.refine, "{name}");
         for u in &s.uavs {
             uav::scenario::report::problem_for(&s, u).unwrap();
         }

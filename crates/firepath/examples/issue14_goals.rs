@@ -17,7 +17,8 @@
 //! ```text
 //! cargo run --release -p firepath --example issue14_goals -- \
 //!     [--scenarios default,christmas-island] [--dem PATH] [--seeds 10] \
-//!     [--algorithms pvde-mojs,mojs,mopso,nsga2] [--spso DEM] [--spso-seeds 10] [--threads N]
+//!     [--algorithms pvde-mojs,mojs,mopso,nsga2] [--spso DEM] [--spso-seeds 10] [--threads N] \
+//!     [--refine-step 0.05]
 //! ```
 
 use std::time::Instant;
@@ -37,6 +38,7 @@ struct Args {
     spso: Option<String>,
     spso_seeds: u64,
     threads: Option<usize>,
+    refine_step: f64,
 }
 
 fn parse_args() -> Result<Args, String> {
@@ -50,6 +52,7 @@ fn parse_args() -> Result<Args, String> {
         spso: None,
         spso_seeds: 10,
         threads: None,
+        refine_step: RefineOptions::DEFAULT_INITIAL_STEP,
     };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
@@ -64,6 +67,10 @@ fn parse_args() -> Result<Args, String> {
             "--spso" => a.spso = Some(value()?),
             "--spso-seeds" => a.spso_seeds = number(value()?)?,
             "--threads" => a.threads = Some(number(value()?)? as usize),
+            "--refine-step" => {
+                let v = value()?;
+                a.refine_step = v.parse().map_err(|e| format!("{flag} {v}: {e}"))?;
+            }
             _ => return Err(format!("unknown argument {flag}")),
         }
     }
@@ -239,8 +246,9 @@ fn spso_goal(args: &Args, dem: &str) -> Result<(), String> {
     let options = LoadOptions::default().with_dem(std::path::PathBuf::from(dem));
     let base = Scenario::resolve_with("spso", &options).map_err(|e| e.to_string())?;
     println!(
-        "\n### spso (js, 100500 evaluations, parity cost model, {} seeds)\n",
-        args.spso_seeds
+        "\n### spso (js, 100500 evaluations, parity cost model, {} seeds, refinement's first \
+         step {} of each range)\n",
+        args.spso_seeds, args.refine_step
     );
     println!(
         "| seeding | median cost (refined) | best | worst | median cost before refine | ≤ 4686 |"
@@ -256,9 +264,10 @@ fn spso_goal(args: &Args, dem: &str) -> Result<(), String> {
             let o = FleetOptions {
                 seed,
                 threads: args.threads,
-                refine: Some(RefineOptions::with_share(
-                    uav::scenario::OptimizerSettings::DEFAULT_REFINE_SHARE,
-                )),
+                refine: Some(RefineOptions {
+                    share: uav::scenario::OptimizerSettings::DEFAULT_REFINE_SHARE,
+                    initial_step: args.refine_step,
+                }),
                 ..FleetOptions::from_scenario(&s)
             };
             let plan = plan_fleet(

@@ -263,8 +263,11 @@ pub struct OptimizerSpec {
     pub seed: Option<u64>,
     /// Initial seeds offered to the optimizer: `none`, `line` or `graph` (default `graph`).
     pub seeding: Option<String>,
-    /// Refine each chosen path by a bounded local search (default true; `--refine`).
+    /// Refine each chosen path by a bounded local search (default true; `--refine`). Left out
+    /// of run.json's echo of the file when absent, so plans that do not set it keep their bytes.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub refine: Option<bool>,
     /// The refinement's budget as a share of the run's evaluations (default 0.05, in (0, 0.5]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub refine_share: Option<f64>,
 }

@@ -634,6 +634,7 @@ fn stop_name(r: StopReason) -> &'static str {
         StopReason::MaxEvaluations => "max_evaluations",
         StopReason::WallTime => "wall_time",
         StopReason::Cancelled => "cancelled",
+        StopReason::Observer => "observer",
     }
 }
 

@@ -7,9 +7,9 @@
 use std::path::PathBuf;
 
 use pareto::decision::DecisionRule;
-use uav::fleet::algorithm_for;
 use uav::scenario::{LoadOptions, OptimizerBudget, Scenario, ScenarioLimits};
 
+use crate::fleet::algorithm_for;
 use crate::PlanError;
 
 /// What a front end asks for: a scenario and the settings it overrides (`None`: the
@@ -53,6 +53,9 @@ pub struct PlanRequest {
     /// How the mission files end (`--mission-end`; `None`: the scenario's `[mission] end`,
     /// default `rtl`).
     pub mission_end: Option<mission::MissionEnd>,
+    /// Refine each chosen path (`--refine on|off`; `None`: the scenario's `[optimizer]
+    /// refine`, default on).
+    pub refine: Option<bool>,
 }
 
 impl PlanRequest {
@@ -77,6 +80,7 @@ impl PlanRequest {
             cancel: None,
             seeding: None,
             mission_end: None,
+            refine: None,
         }
     }
 
@@ -114,6 +118,7 @@ impl PlanRequest {
             band: self.band,
             seeding: self.seeding.map(|m| m.name().to_string()),
             mission_end: self.mission_end.map(|m| m.name().to_string()),
+            refine: self.refine.map(on_off),
             algorithm: self
                 .algorithm
                 .clone()
@@ -162,6 +167,9 @@ pub struct PlanSettings {
     /// `--mission-end`, if given (`rtl`, `land`, `loiter` or `none`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub mission_end: Option<String>,
+    /// `--refine`, if given (`on` or `off`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub refine: Option<String>,
     /// Optimizer name.
     pub algorithm: String,
     /// Run seed.
@@ -206,6 +214,9 @@ impl PlanSettings {
         if let Some(m) = &self.seeding {
             s += &format!(" --seeding {m}");
         }
+        if let Some(r) = &self.refine {
+            s += &format!(" --refine {r}");
+        }
         s += &format!(" --algorithm {} --seed {}", self.algorithm, self.seed);
         if let Some(t) = self.threads {
             s += &format!(" --threads {t}");
@@ -226,6 +237,11 @@ impl PlanSettings {
         }
         s
     }
+}
+
+/// `--refine`'s value for a switch.
+fn on_off(on: bool) -> String {
+    if on { "on" } else { "off" }.to_string()
 }
 
 fn shell_word(s: &str) -> String {
@@ -301,6 +317,9 @@ impl ResolvedPlan {
         // The mission files' options are checked now, not after the optimization.
         crate::artefacts::mission::mission_options(&scenario)?;
         let o = &mut scenario.optimizer;
+        if let Some(r) = request.refine {
+            o.refine = r;
+        }
         if let Some(m) = request.seeding {
             o.seeding = m;
         }

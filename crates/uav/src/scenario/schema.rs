@@ -25,7 +25,7 @@
 //! | `[[uav]]` | `id` (unique), `start`/`goal` = `{ x, y, agl_m }`, `nodes` (12), `airspeed_mps` (vehicle's); priority = file order |
 //! | `[weights]` | `length` (0.25), `threat` (0.25), `altitude` (0.15), `smoothness` (0.15), `wind` (0.20) |
 //! | `[smoothness]` | `turn` a1 (1), `climb` a2 (1) |
-//! | `[optimizer]` | `algorithm` (`pvde-mojs`) (`mojs`, `mojs-tuned`, `mopso`, `nsga2`, `js`), `population` (100), `iterations` (50) or `evaluations`, `seed` (1), `seeding` (`graph`; `line`, `none`) |
+//! | `[optimizer]` | `algorithm` (`pvde-mojs`) (`mojs`, `mojs-tuned`, `mopso`, `nsga2`, `js`), `population` (100), `iterations` (50) or `evaluations`, `seed` (1), `seeding` (`graph`; `line`, `none`), `refine` (true: refine each chosen path), `refine_share` (0.05 of the run's evaluations, at most 0.5) |
 //! | `[encoding]` | `azimuth_half_width_deg` (45, at most 90) |
 //! | `[mission]` | `end` (`rtl`; `land`, `loiter`, `none`): the mission files' last item; `dji_drone` (`m30t`; `m30`, `m300-rtk`, `m350-rtk`, `m3e`, `m3t`): the aircraft of the DJI `.kmz` (checked by the `planner`, which writes the files) |
 
@@ -285,4 +285,11 @@ pub struct OptimizerSpec {
     pub seed: Option<u64>,
     /// Initial seeds offered to the optimizer: `none`, `line` or `graph` (default `graph`).
     pub seeding: Option<String>,
+    /// Refine each chosen path by a bounded local search (default true; `--refine`). Left out
+    /// of run.json's echo of the file when absent, so plans that do not set it keep their bytes.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub refine: Option<bool>,
+    /// The refinement's budget as a share of the run's evaluations (default 0.05, in (0, 0.5]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub refine_share: Option<f64>,
 }

@@ -48,6 +48,9 @@ fn real_main() -> Result<(), String> {
             format!("BUDGET = {t}: expected paper, cec2009 or an evaluation count")
         })?,
     };
+    let termination = budget
+        .termination()
+        .ok_or_else(|| "BUDGET = scenario: applies to UAV problems only".to_string())?;
     let problem = benchmarks::lookup(problem_name, None).map_err(|e| e.to_string())?;
     let options = AlgorithmOptions {
         population: budget.population(),
@@ -63,7 +66,7 @@ fn real_main() -> Result<(), String> {
         let result = Executor::new(&problem, algo)
             .seed(seed)
             .threads(Some(1))
-            .termination(budget.termination())
+            .termination(termination.clone())
             .run()
             .map_err(|e| e.to_string())?;
         times_ms.push(start.elapsed().as_secs_f64() * 1e3);

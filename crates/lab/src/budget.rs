@@ -9,6 +9,9 @@
 //!   (2 objectives) or 150 (3 objectives) by crowding, as the competition
 //!   required; archives may hold that many.
 //! - `evaluations N`: exactly N evaluations, archive 100, no cut.
+//! - `scenario`: UAV problems only (`uav:SCENARIO/UAV`, [`crate::uav_problem`]): each
+//!   scenario's own `[optimizer]` population and budget (its evaluations, or its iterations),
+//!   archive 100, no cut — what `firepath plan` spends on that UAV.
 //!
 //! Population: 100 for every algorithm and budget unless
 //! [`POPULATIONS`] names the algorithm — decomposition algorithms take the
@@ -28,6 +31,9 @@ pub enum Budget {
     Cec2009,
     /// A given number of evaluations.
     Evaluations(usize),
+    /// Each UAV problem's own scenario settings (population and budget of its
+    /// `[optimizer]` section); refused for benchmark problems.
+    Scenario,
 }
 
 /// Which budget a [`POPULATIONS`] row applies to.
@@ -39,6 +45,8 @@ pub enum BudgetKind {
     Cec2009,
     /// [`Budget::Evaluations`] of any count.
     Evaluations,
+    /// [`Budget::Scenario`].
+    Scenario,
 }
 
 /// Populations that differ from [`Budget::DEFAULT_POPULATION`]:
@@ -60,13 +68,15 @@ impl Budget {
             Budget::Paper => BudgetKind::Paper,
             Budget::Cec2009 => BudgetKind::Cec2009,
             Budget::Evaluations(_) => BudgetKind::Evaluations,
+            Budget::Scenario => BudgetKind::Scenario,
         }
     }
 
-    /// Parses `paper`, `cec2009` or a positive evaluation count.
+    /// Parses `paper`, `cec2009`, `scenario` or a positive evaluation count.
     pub fn parse(text: &str) -> Option<Budget> {
         match text {
             "paper" => Some(Budget::Paper),
+            "scenario" => Some(Budget::Scenario),
             "cec2009" => Some(Budget::Cec2009),
             other => other
                 .parse::<usize>()
@@ -100,18 +110,21 @@ impl Budget {
             .map_or(Self::DEFAULT_POPULATION, |row| row.3)
     }
 
-    /// The evaluation count of the budget.
-    pub fn evaluations(&self) -> usize {
+    /// The evaluation count of the budget (`None` for [`Budget::Scenario`]: each
+    /// scenario's own).
+    pub fn evaluations(&self) -> Option<usize> {
         match self {
-            Budget::Paper => 5_100,
-            Budget::Cec2009 => 300_000,
-            Budget::Evaluations(n) => *n,
+            Budget::Paper => Some(5_100),
+            Budget::Cec2009 => Some(300_000),
+            Budget::Evaluations(n) => Some(*n),
+            Budget::Scenario => None,
         }
     }
 
-    /// The termination criterion: always exactly [`Budget::evaluations`].
-    pub fn termination(&self) -> Termination {
-        Termination::MaxEvaluations(self.evaluations())
+    /// The termination criterion: always exactly [`Budget::evaluations`] (`None` for
+    /// [`Budget::Scenario`]: each scenario's own).
+    pub fn termination(&self) -> Option<Termination> {
+        self.evaluations().map(Termination::MaxEvaluations)
     }
 
     /// Size of the final set for `n_obj` objectives (`None`: no cut).
@@ -133,6 +146,7 @@ impl Budget {
             Budget::Paper => "paper (5,100 evaluations; N = 100, T = 50)".into(),
             Budget::Cec2009 => "cec2009 (300,000 evaluations)".into(),
             Budget::Evaluations(n) => format!("{n} evaluations"),
+            Budget::Scenario => "each scenario's own population and budget".into(),
         }
     }
 }
@@ -147,24 +161,32 @@ mod tests {
         assert_eq!(Budget::parse("20000"), Some(Budget::Evaluations(20000)));
         assert_eq!(Budget::parse("0"), None);
         assert_eq!(Budget::parse("lots"), None);
+        assert_eq!(Budget::parse("scenario"), Some(Budget::Scenario));
+        assert_eq!(Budget::Scenario.termination(), None);
         assert_eq!(Budget::Cec2009.final_set_size(2), Some(100));
         assert_eq!(Budget::Cec2009.final_set_size(3), Some(150));
         assert_eq!(Budget::Paper.final_set_size(3), None);
         assert_eq!(
-            Budget::Cec2009.termination().max_iterations(100, 100),
+            Budget::Cec2009
+                .termination()
+                .unwrap()
+                .max_iterations(100, 100),
             Some(2999)
         );
         assert_eq!(
             Budget::Paper.termination(),
-            Termination::MaxEvaluations(5_100)
+            Some(Termination::MaxEvaluations(5_100))
         );
         assert_eq!(
-            Budget::Paper.termination().max_iterations(100, 100),
+            Budget::Paper
+                .termination()
+                .unwrap()
+                .max_iterations(100, 100),
             Some(50)
         );
         // a DRA-like algorithm (N = 100, 20 children per generation)
         assert_eq!(
-            Budget::Paper.termination().max_iterations(100, 20),
+            Budget::Paper.termination().unwrap().max_iterations(100, 20),
             Some(250)
         );
         assert_eq!(Budget::Cec2009.population_for("moead", 2), 600);

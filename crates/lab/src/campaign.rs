@@ -1,6 +1,14 @@
 //! Running a campaign: the runs, their seeds, sharding, resumption and the
 //! files each run leaves behind (jMetal's lab layout,
 //! `DIR/data/<algorithm>/<problem>/FUN<run>.csv`).
+//!
+//! Problems are benchmarks (`UF1`, `ZDT1`…, with analytic fronts: IGD, IGD+ and HV are
+//! recorded with each run) or UAV path problems (`uav:SCENARIO/UAV`, [`crate::uav_problem`];
+//! issue #13 item 6). A UAV run also leaves `CV<run>.csv` (each final member's total
+//! violation); its HV and spacing are computed when the report is built, against the union of
+//! every run's feasible points ([`crate::reference`]), so [`RunRecord::hv`] is `None` on disk.
+//! A problem's folder name is [`dir_name`] of its name (`uav:default/uav1` →
+//! `uav_default+uav1`).
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -13,9 +21,11 @@ use serde::{Deserialize, Serialize};
 
 use crate::budget::Budget;
 use crate::error::LabError;
+use crate::reference::{feasible_rows, Reference};
+use crate::uav_problem::{self, UavOptions, UavProblem};
 
 /// What an algorithm factory is told about the run it builds for.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct AlgorithmSetup {
     /// Population size N.
     pub population: usize,
@@ -23,6 +33,109 @@ pub struct AlgorithmSetup {
     pub archive_capacity: usize,
     /// Number of objectives of the problem.
     pub n_obj: usize,
+    /// Weights of the PVDE-MOJS family's weighted-sum leader (`Some` on UAV problems: the
+    /// scenario's weights `b`, as `firepath plan` uses them; `None`: 1/M each).
+    pub leader_weights: Option<Vec<f64>>,
+}
+
+/// A campaign problem, built once when the campaign is set up.
+#[derive(Debug)]
+pub enum CampaignProblem {
+    /// A benchmark with an analytic front (`benchmarks::lookup`).
+    Benchmark(benchmarks::Benchmark),
+    /// A UAV path problem (`uav:SCENARIO/UAV`).
+    Uav(Box<UavProblem>),
+}
+
+impl CampaignProblem {
+    /// Builds the problem `name` (a `uav:` name is a UAV problem, any other a benchmark).
+    pub fn resolve(
+        name: &str,
+        uav: &UavOptions,
+        limits: &benchmarks::ProblemLimits,
+    ) -> Result<Self, LabError> {
+        if uav_problem::is_uav_name(name) {
+            Ok(CampaignProblem::Uav(Box::new(uav_problem::build(
+                name, uav,
+            )?)))
+        } else {
+            Ok(CampaignProblem::Benchmark(benchmarks::lookup_with(
+                name, None, limits,
+            )?))
+        }
+    }
+
+    /// The problem the optimizer sees.
+    pub fn problem(&self) -> &dyn Problem {
+        match self {
+            CampaignProblem::Benchmark(b) => b,
+            CampaignProblem::Uav(u) => &u.problem,
+        }
+    }
+
+    /// True for UAV problems.
+    pub fn is_uav(&self) -> bool {
+        matches!(self, CampaignProblem::Uav(_))
+    }
+
+    /// The algorithm setup and termination of `algorithm`'s runs on this problem under
+    /// `budget` (under [`Budget::Scenario`] a UAV problem's own population and budget).
+    fn setup(
+        &self,
+        budget: &Budget,
+        algorithm: &str,
+    ) -> Result<(AlgorithmSetup, moo::Termination), LabError> {
+        let n_obj = self.problem().n_obj();
+        let mut setup = AlgorithmSetup {
+            population: budget.population_for(algorithm, n_obj),
+            archive_capacity: budget.archive_capacity(n_obj),
+            n_obj,
+            leader_weights: None,
+        };
+        let termination = match (self, budget.termination()) {
+            (CampaignProblem::Uav(u), t) => {
+                setup.leader_weights = Some(u.leader_weights.clone());
+                match t {
+                    Some(t) => t,
+                    None => {
+                        setup.population = u.population;
+                        u.termination.clone()
+                    }
+                }
+            }
+            (CampaignProblem::Benchmark(_), Some(t)) => t,
+            (CampaignProblem::Benchmark(b), None) => {
+                return Err(LabError::InvalidSetting {
+                    field: "--budget".into(),
+                    value: "scenario".into(),
+                    expected: format!(
+                        "paper, cec2009 or an evaluation count for the benchmark {} (`scenario` \
+                         applies to uav:SCENARIO/UAV problems only)",
+                        b.name()
+                    ),
+                })
+            }
+        };
+        Ok((setup, termination))
+    }
+}
+
+/// The folder name of a problem: its name with `:` → `_`, `/` and `\\` → `+` and any other
+/// character outside `[A-Za-z0-9._+-]` → `_` (benchmark names are unchanged).
+///
+/// ```
+/// assert_eq!(lab::campaign::dir_name("UF1"), "UF1");
+/// assert_eq!(lab::campaign::dir_name("uav:default/uav1"), "uav_default+uav1");
+/// ```
+pub fn dir_name(problem: &str) -> String {
+    problem
+        .chars()
+        .map(|c| match c {
+            '/' | '\\' => '+',
+            c if c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '+' | '-') => c,
+            _ => '_',
+        })
+        .collect()
 }
 
 /// Builds an algorithm by name; errors are a message naming what is wrong.
@@ -43,6 +156,9 @@ pub struct CampaignSpec {
     pub budget: Budget,
     /// Seed from which every run's seed is derived.
     pub base_seed: u64,
+    /// Settings of the UAV problems (DEM, seeding); left out of `campaign.json` when unset.
+    #[serde(default, skip_serializing_if = "UavOptions::is_empty")]
+    pub uav: UavOptions,
 }
 
 impl CampaignSpec {
@@ -99,13 +215,22 @@ pub struct RunRecord {
     pub seconds: f64,
     /// Size of the final set.
     pub points: usize,
-    /// IGD of the final set against the problem's reference front (raw objectives).
-    pub igd: f64,
+    /// IGD of the final set against the problem's reference front (raw objectives; `None`
+    /// for UAV problems, which have no analytic front).
+    #[serde(default)]
+    pub igd: Option<f64>,
     /// IGD+ likewise.
-    pub igd_plus: f64,
+    #[serde(default)]
+    pub igd_plus: Option<f64>,
     /// Hypervolume of the final set normalised by the true front's
-    /// ideal/nadir, reference point 1.1 in every objective.
-    pub hv: f64,
+    /// ideal/nadir, reference point 1.1 in every objective. For UAV problems `None` on disk
+    /// and filled in by [`Campaign::records_with_references`] (feasible points, normalised by
+    /// the union of every run's feasible points).
+    #[serde(default)]
+    pub hv: Option<f64>,
+    /// Members of the final set that violate no constraint (UAV problems).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub feasible_points: Option<usize>,
     /// Schott's spacing (`None` for fewer than two points).
     pub spacing: Option<f64>,
 }
@@ -166,8 +291,9 @@ pub struct Campaign<'a> {
     jobs: usize,
     shard: Shard,
     factory: &'a AlgorithmFactory<'a>,
-    limits: CampaignLimits,
     cancel: Option<moo::CancelToken>,
+    /// The problems, in the order of `spec.problems`.
+    problems: Vec<CampaignProblem>,
 }
 
 /// Size limits of a campaign, checked before its run list is built (a
@@ -305,27 +431,26 @@ impl<'a> Campaign<'a> {
         if jobs == 0 {
             return Err(invalid("--jobs", "0".into(), "at least 1 job"));
         }
+        spec.uav.seeding_mode()?;
+        let mut problems = Vec::new();
         for p in &spec.problems {
-            let problem = benchmarks::lookup_with(p, None, &limits.problems)?;
+            let problem = CampaignProblem::resolve(p, &spec.uav, &limits.problems)?;
             for a in &spec.algorithms {
-                let setup = AlgorithmSetup {
-                    population: spec.budget.population_for(a, problem.n_obj()),
-                    archive_capacity: spec.budget.archive_capacity(problem.n_obj()),
-                    n_obj: problem.n_obj(),
-                };
+                let (setup, _) = problem.setup(&spec.budget, a)?;
                 factory(a, &setup).map_err(|known| LabError::UnknownAlgorithm {
                     name: a.clone(),
                     known,
                 })?;
             }
+            problems.push(problem);
         }
         Ok(Self {
+            problems,
             spec,
             out_dir: out_dir.into(),
             jobs,
             shard,
             factory,
-            limits,
             cancel: None,
         })
     }
@@ -378,7 +503,10 @@ impl<'a> Campaign<'a> {
 
     /// The folder of one (algorithm, problem) cell.
     pub fn cell_dir(&self, algorithm: &str, problem: &str) -> PathBuf {
-        self.out_dir.join("data").join(algorithm).join(problem)
+        self.out_dir
+            .join("data")
+            .join(algorithm)
+            .join(dir_name(problem))
     }
 
     /// The record file that marks a run as finished.
@@ -533,13 +661,20 @@ impl<'a> Campaign<'a> {
     /// Runs one (algorithm, problem, run) and writes its files; the record
     /// is written last, so its presence means the run is complete.
     pub fn run_one(&self, key: &RunKey) -> Result<RunRecord, LabError> {
-        let problem = benchmarks::lookup_with(&key.problem, None, &self.limits.problems)?;
+        let index = self
+            .spec
+            .problems
+            .iter()
+            .position(|p| *p == key.problem)
+            .ok_or_else(|| LabError::InvalidSetting {
+                field: "problem".into(),
+                value: key.problem.clone(),
+                expected: "a problem of the campaign".into(),
+            })?;
+        let campaign_problem = &self.problems[index];
+        let problem = campaign_problem.problem();
         let n_obj = problem.n_obj();
-        let setup = AlgorithmSetup {
-            population: self.spec.budget.population_for(&key.algorithm, n_obj),
-            archive_capacity: self.spec.budget.archive_capacity(n_obj),
-            n_obj,
-        };
+        let (setup, termination) = campaign_problem.setup(&self.spec.budget, &key.algorithm)?;
         let algorithm =
             (self.factory)(&key.algorithm, &setup).map_err(|known| LabError::UnknownAlgorithm {
                 name: key.algorithm.clone(),
@@ -547,10 +682,10 @@ impl<'a> Campaign<'a> {
             })?;
         let seed = run_seed(self.spec.base_seed, &key.problem, key.run);
         let start = Instant::now();
-        let mut executor = Executor::new(&problem, algorithm)
+        let mut executor = Executor::new(problem, algorithm)
             .seed(seed)
             .threads(Some(1))
-            .termination(self.spec.budget.termination());
+            .termination(termination);
         if let Some(token) = &self.cancel {
             executor = executor.cancel_on(token.clone());
         }
@@ -567,8 +702,7 @@ impl<'a> Campaign<'a> {
         }
         let seconds = start.elapsed().as_secs_f64();
         let final_set = final_set(result.pareto_set, self.spec.budget.final_set_size(n_obj));
-        let reference = problem.natural_reference_front();
-        let record = RunRecord {
+        let mut record = RunRecord {
             algorithm: key.algorithm.clone(),
             problem: key.problem.clone(),
             run: key.run,
@@ -576,12 +710,29 @@ impl<'a> Campaign<'a> {
             evaluations: result.evaluations,
             seconds,
             points: final_set.len(),
-            igd: igd(&final_set, &reference),
-            igd_plus: igd_plus(&final_set, &reference),
-            hv: normalized_hypervolume(&final_set, &reference),
-            spacing: spacing(&final_set),
+            igd: None,
+            igd_plus: None,
+            hv: None,
+            spacing: None,
+            feasible_points: None,
         };
         let dir = self.cell_dir(&key.algorithm, &key.problem);
+        match campaign_problem {
+            CampaignProblem::Benchmark(b) => {
+                let reference = b.natural_reference_front();
+                record.igd = Some(igd(&final_set, &reference));
+                record.igd_plus = Some(igd_plus(&final_set, &reference));
+                record.hv = Some(normalized_hypervolume(&final_set, &reference));
+                record.spacing = spacing(&final_set);
+            }
+            CampaignProblem::Uav(_) => {
+                record.feasible_points = Some(final_set.iter().filter(|s| s.is_feasible()).count());
+                write_matrix(
+                    &dir.join(format!("CV{}.csv", key.run)),
+                    final_set.iter().map(|s| std::slice::from_ref(&s.violation)),
+                )?;
+            }
+        }
         write_matrix(
             &dir.join(format!("FUN{}.csv", key.run)),
             final_set.iter().map(|s| s.objectives.as_slice()),
@@ -594,6 +745,52 @@ impl<'a> Campaign<'a> {
         let text = serde_json::to_string_pretty(&record).expect("record serializes");
         outfile::write_atomic(&path, text + "\n").map_err(|e| LabError::io(&path, e))?;
         Ok(record)
+    }
+
+    /// [`Campaign::records`] with the HV and spacing of every UAV problem's runs filled in
+    /// against that problem's reference ([`crate::reference`]: the union of the feasible final
+    /// points of every finished run of the campaign), which is written to
+    /// `DIR/reference/<problem>.{json,csv}`. Benchmark records are returned as they are.
+    pub fn records_with_references(&self) -> Result<Vec<RunRecord>, LabError> {
+        let mut records = self.records()?;
+        for (name, problem) in self.spec.problems.iter().zip(&self.problems) {
+            if !problem.is_uav() {
+                continue;
+            }
+            let mut fronts = Vec::new();
+            let mut which = Vec::new();
+            for (i, r) in records.iter().enumerate() {
+                if r.problem != *name {
+                    continue;
+                }
+                let dir = self.cell_dir(&r.algorithm, &r.problem);
+                let objectives = read_matrix(&dir.join(format!("FUN{}.csv", r.run)))?;
+                let violations: Vec<f64> = read_matrix(&dir.join(format!("CV{}.csv", r.run)))?
+                    .into_iter()
+                    .filter_map(|row| row.first().copied())
+                    .collect();
+                if violations.len() != objectives.len() {
+                    return Err(LabError::CorruptRecord {
+                        path: dir.join(format!("CV{}.csv", r.run)),
+                        detail: format!(
+                            "{} violations for {} rows of FUN{}.csv",
+                            violations.len(),
+                            objectives.len(),
+                            r.run
+                        ),
+                    });
+                }
+                fronts.push(feasible_rows(objectives, Some(&violations)));
+                which.push(i);
+            }
+            let reference = Reference::of(name, &fronts);
+            for (front, &i) in fronts.iter().zip(&which) {
+                records[i].hv = Some(reference.hv(front));
+                records[i].spacing = reference.spacing(front);
+            }
+            reference.write(&self.out_dir.join("reference"), &dir_name(name))?;
+        }
+        Ok(records)
     }
 
     /// Every finished record of the whole campaign (all shards), in the
@@ -662,6 +859,28 @@ fn final_set(mut set: Vec<Solution>, size: Option<usize>) -> Vec<Solution> {
         }
     }
     set
+}
+
+/// Reads a CSV matrix written by [`write_matrix`] (a bad number is a corrupt record naming
+/// the file and line).
+pub(crate) fn read_matrix(path: &Path) -> Result<Vec<Vec<f64>>, LabError> {
+    let text = fs::read_to_string(path).map_err(|e| LabError::io(path, e))?;
+    text.lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty())
+        .map(|(n, line)| {
+            line.split(',')
+                .map(|v| {
+                    v.trim()
+                        .parse::<f64>()
+                        .map_err(|_| LabError::CorruptRecord {
+                            path: path.to_path_buf(),
+                            detail: format!("line {}: {v:?} is not a number", n + 1),
+                        })
+                })
+                .collect()
+        })
+        .collect()
 }
 
 /// Writes rows as CSV with the shortest round-trip decimals.

@@ -52,6 +52,14 @@ pub enum LabError {
         /// What is wrong.
         detail: String,
     },
+    /// A UAV problem (`uav:SCENARIO/UAV`) could not be built.
+    #[error("problem {name}: {message}")]
+    Problem {
+        /// The problem name as given.
+        name: String,
+        /// What is wrong.
+        message: String,
+    },
     /// A problem name is unknown or invalid.
     #[error(transparent)]
     Benchmark(#[from] benchmarks::BenchmarkError),

@@ -11,12 +11,19 @@
 //! (`summary.csv`, long format) and `tables.md` (mean ± sd, median and a
 //! two-sided Wilcoxon rank-sum test of every algorithm against the first)
 //! are rebuilt from every `RUN` file present.
+//!
+//! Problems are benchmarks or UAV path problems (`uav:SCENARIO/UAV`,
+//! [`uav_problem`]), whose HV is taken against the union of all runs'
+//! feasible fronts ([`reference`]).
 
 pub mod budget;
 pub mod campaign;
+pub mod compare;
 pub mod error;
+pub mod reference;
 pub mod report;
 pub mod stats;
+pub mod uav_problem;
 
 pub use budget::Budget;
 pub use campaign::{Campaign, CampaignLimits, RunKey, RunRecord, Shard};

@@ -19,9 +19,9 @@ pub const ALPHA: f64 = 0.05;
 type Column = (&'static str, bool, fn(&RunRecord) -> Option<f64>);
 
 const INDICATORS: [Column; 6] = [
-    ("IGD", true, |r| Some(r.igd)),
-    ("IGD+", true, |r| Some(r.igd_plus)),
-    ("HV", false, |r| Some(r.hv)),
+    ("IGD", true, |r| r.igd),
+    ("IGD+", true, |r| r.igd_plus),
+    ("HV", false, |r| r.hv),
     ("spacing", true, |r| r.spacing),
     ("evaluations", true, |r| Some(r.evaluations as f64)),
     ("seconds", true, |r| Some(r.seconds)),
@@ -56,7 +56,7 @@ fn fmt(v: f64) -> String {
 
 /// The Markdown tables.
 pub fn tables_md(spec: &CampaignSpec, records: &[RunRecord]) -> String {
-    let mut by_cell: BTreeMap<(&str, &str), Vec<&RunRecord>> = BTreeMap::new();
+    let mut by_cell: Cells<'_> = BTreeMap::new();
     for r in records {
         by_cell
             .entry((r.problem.as_str(), r.algorithm.as_str()))
@@ -138,6 +138,77 @@ pub fn tables_md(spec: &CampaignSpec, records: &[RunRecord]) -> String {
         }
         out.push_str("\n\n");
     }
+    if spec
+        .problems
+        .iter()
+        .any(|p| crate::uav_problem::is_uav_name(p))
+    {
+        out.push_str(&median_iqr_table(spec, &by_cell, "HV", |r| r.hv));
+    }
+    out
+}
+
+/// Records per (problem, algorithm).
+type Cells<'r> = BTreeMap<(&'r str, &'r str), Vec<&'r RunRecord>>;
+
+/// One table of `median [Q1, Q3]` per problem × algorithm, with each algorithm's median as a
+/// ratio of the problem's best median (UAV campaigns: HV against the union reference).
+fn median_iqr_table(
+    spec: &CampaignSpec,
+    by_cell: &Cells<'_>,
+    name: &str,
+    get: fn(&RunRecord) -> Option<f64>,
+) -> String {
+    let mut out =
+        format!("## {name}: median [Q1, Q3] (ratio to the best median of the row)\n\n| problem |");
+    for a in &spec.algorithms {
+        let _ = write!(out, " {a} |");
+    }
+    out.push_str("\n|---|");
+    for _ in &spec.algorithms {
+        out.push_str("---|");
+    }
+    out.push('\n');
+    for p in &spec.problems {
+        let stats: Vec<_> = spec
+            .algorithms
+            .iter()
+            .map(|a| {
+                let v: Vec<f64> = by_cell
+                    .get(&(p.as_str(), a.as_str()))
+                    .map(|rs| rs.iter().filter_map(|r| get(r)).collect())
+                    .unwrap_or_default();
+                summarize(&v)
+            })
+            .collect();
+        let best = stats
+            .iter()
+            .flatten()
+            .map(|s| s.median)
+            .fold(f64::NEG_INFINITY, f64::max);
+        let _ = write!(out, "| {p} |");
+        for s in &stats {
+            match s {
+                None => out.push_str(" – |"),
+                Some(s) => {
+                    let ratio = if best > 0.0 {
+                        format!(" ({:.2}×)", s.median / best)
+                    } else {
+                        String::new()
+                    };
+                    let _ = write!(
+                        out,
+                        " {} [{}, {}]{ratio} |",
+                        fmt(s.median),
+                        fmt(s.q1),
+                        fmt(s.q3)
+                    );
+                }
+            }
+        }
+        out.push('\n');
+    }
+    out.push('\n');
     out
 }
 

@@ -21,6 +21,18 @@ pub struct Summary {
     pub min: f64,
     /// Largest value.
     pub max: f64,
+    /// First quartile (linear interpolation between order statistics, numpy's default).
+    pub q1: f64,
+    /// Third quartile, likewise.
+    pub q3: f64,
+}
+
+/// The `p`-quantile of sorted values, linear interpolation (numpy's default `linear`).
+fn quantile_sorted(sorted: &[f64], p: f64) -> f64 {
+    let h = (sorted.len() - 1) as f64 * p;
+    let lo = h.floor() as usize;
+    let hi = h.ceil() as usize;
+    sorted[lo] + (h - lo as f64) * (sorted[hi] - sorted[lo])
 }
 
 /// Summary statistics; `None` for an empty sample.
@@ -29,6 +41,7 @@ pub struct Summary {
 /// let s = lab::stats::summarize(&[1.0, 2.0, 3.0, 10.0]).unwrap();
 /// assert_eq!(s.median, 2.5);
 /// assert_eq!(s.mean, 4.0);
+/// assert_eq!((s.q1, s.q3), (1.75, 4.75));
 /// ```
 pub fn summarize(values: &[f64]) -> Option<Summary> {
     if values.is_empty() {
@@ -55,6 +68,8 @@ pub fn summarize(values: &[f64]) -> Option<Summary> {
         median,
         min: sorted[0],
         max: sorted[n - 1],
+        q1: quantile_sorted(&sorted, 0.25),
+        q3: quantile_sorted(&sorted, 0.75),
     })
 }
 

@@ -46,6 +46,7 @@ fn paper_budget_is_exactly_5100_evaluations_for_every_algorithm() {
         runs: 1,
         budget: Budget::Paper,
         base_seed: 1,
+        uav: Default::default(),
     };
     let c = Campaign::new(spec, dir.path(), 2, Shard::ALL, &registry).unwrap();
     c.run(&|_| {}).unwrap();
@@ -65,6 +66,7 @@ fn cec2009_budget_is_exactly_300000_evaluations() {
         runs: 1,
         budget: Budget::Cec2009,
         base_seed: 1,
+        uav: Default::default(),
     };
     let c = Campaign::new(spec, dir.path(), 2, Shard::ALL, &registry).unwrap();
     c.run(&|_| {}).unwrap();
@@ -90,6 +92,7 @@ fn each_algorithm_gets_the_population_of_its_budget() {
             runs: 1,
             budget,
             base_seed: 1,
+            uav: Default::default(),
         };
         let dir = tempfile::tempdir().unwrap();
         Campaign::new(spec, dir.path(), 1, Shard::ALL, &factory).unwrap();

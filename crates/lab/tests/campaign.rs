@@ -19,6 +19,7 @@ fn spec() -> CampaignSpec {
         runs: 3,
         budget: Budget::Evaluations(200),
         base_seed: 42,
+        uav: Default::default(),
     }
 }
 
@@ -56,7 +57,7 @@ fn runs_write_files_and_resume_without_recomputing() {
     assert_ne!(records[0].seed, records[1].seed);
     assert!(records
         .iter()
-        .all(|r| r.evaluations == 200 && r.igd > 0.0 && r.hv >= 0.0));
+        .all(|r| r.evaluations == 200 && r.igd.unwrap() > 0.0 && r.hv.unwrap() >= 0.0));
     let again = c.run(&|_| panic!("nothing should be recomputed")).unwrap();
     assert_eq!((again.computed, again.skipped), (0, 12));
     // a deleted record is recomputed, bit for bit the same

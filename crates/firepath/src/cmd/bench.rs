@@ -5,7 +5,13 @@
 //! ```text
 //! firepath bench --problems UF1,UF2 --algorithms pvde-mojs,mojs,mopso,nsga2 \
 //!     --runs 30 --budget paper --out DIR [--jobs N] [--shard i/n] [--seed S]
+//! firepath bench --problems uav:default/uav1,uav:christmas-island/uav2 --algorithms A,B \
+//!     --runs 10 --budget paper|scenario --out DIR [--seeding none|line|graph] [--dem PATH]
 //! ```
+//!
+//! UAV problems (`uav:SCENARIO/UAV`, issue #13 item 6) are built once per campaign
+//! (`lab::uav_problem`); their HV is normalised over every run's feasible points
+//! (`lab::reference`, written to `DIR/reference/`).
 //!
 //! Thin over the `lab` crate: every finished run leaves
 //! `DIR/data/<algorithm>/<problem>/{FUN,VAR}<run>.csv` and `RUN<run>.json`;
@@ -23,15 +29,14 @@ use std::time::{Duration, Instant};
 use anyhow::{bail, Context};
 use lab::campaign::{AlgorithmSetup, CampaignProgress, CampaignSpec};
 use lab::{Budget, Campaign, Shard};
-use moo::algorithms::registry::{by_name, lookup, AlgorithmOptions};
-use moo::{Algorithm, MooError};
 
 use crate::limits::Limits;
 
 /// Run a benchmark campaign and write its summary and tables.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Problems, comma-separated (e.g. UF1,UF2,ZDT1).
+    /// Problems, comma-separated (e.g. UF1,UF2,ZDT1; UAV path problems as
+    /// `uav:SCENARIO/UAV`, SCENARIO a bundled name or a scenario file, e.g. uav:default/uav1).
     #[arg(long, value_name = "P1,P2,..", value_delimiter = ',', required = true)]
     pub problems: Vec<String>,
     /// Algorithms, comma-separated; the first is the baseline of the tests.
@@ -41,9 +46,14 @@ pub struct Args {
     #[arg(long, default_value_t = 30)]
     pub runs: usize,
     /// `paper` (exactly 5,100 evaluations: N = 100, T = 50), `cec2009`
-    /// (exactly 300,000 evaluations, final set cut to 100/150 points) or an
-    /// evaluation count.
-    #[arg(long, value_name = "paper|cec2009|N", conflicts_with = "evaluations")]
+    /// (exactly 300,000 evaluations, final set cut to 100/150 points), an
+    /// evaluation count, or `scenario` (UAV problems only: each scenario's own
+    /// `[optimizer]` population and budget).
+    #[arg(
+        long,
+        value_name = "paper|cec2009|scenario|N",
+        conflicts_with = "evaluations"
+    )]
     pub budget: Option<String>,
     /// Evaluations per run (population 100, archive 100).
     #[arg(long, value_name = "N")]
@@ -65,44 +75,21 @@ pub struct Args {
     /// otherwise the decomposition algorithms generate their weights.
     #[arg(long, value_name = "DIR")]
     pub weights_dir: Option<PathBuf>,
-}
-
-/// Builds algorithms for the lab from the algorithm catalogue; an unknown name is answered
-/// with the catalogue's names and, for a typo, the closest one.
-fn factory(
-    name: &str,
-    setup: &AlgorithmSetup,
-    evaluations: Option<usize>,
-    weights_dir: Option<&std::path::Path>,
-) -> Result<Box<dyn Algorithm>, String> {
-    // An algorithm may size its own population for the budget (MOEA/D-DRA: 600 / 1000 at
-    // 300,000 evaluations); otherwise the budget's population.
-    let population = lookup(name)
-        .ok()
-        .zip(evaluations)
-        .and_then(|(d, e)| (d.budget_population)(e, setup.n_obj))
-        .unwrap_or(setup.population);
-    let options = AlgorithmOptions {
-        population,
-        archive_capacity: Some(setup.archive_capacity),
-        weights_dir: weights_dir.map(std::path::Path::to_path_buf),
-        ..AlgorithmOptions::default()
-    };
-    by_name(name, &options).map_err(|e| match e {
-        MooError::UnknownAlgorithm {
-            suggestion, known, ..
-        } => match suggestion {
-            Some(s) => format!("{known} (did you mean `{s}`?)"),
-            None => known,
-        },
-        other => other.to_string(),
-    })
+    /// Seeding of the UAV problems' runs (`none`, `line` or `graph`; default: each scenario's
+    /// `[optimizer] seeding`). Earlier UAVs of a scenario are planned with the scenario's own.
+    #[arg(long, value_name = "none|line|graph")]
+    pub seeding: Option<String>,
+    /// DEM file replacing every UAV scenario's terrain (as `plan --dem`).
+    #[arg(long, value_name = "PATH")]
+    pub dem: Option<PathBuf>,
 }
 
 fn budget(args: &Args) -> anyhow::Result<Budget> {
     match (&args.budget, args.evaluations) {
         (Some(text), None) => Budget::parse(text).with_context(|| {
-            format!("--budget {text}: expected paper, cec2009 or a positive evaluation count")
+            format!(
+                "--budget {text}: expected paper, cec2009, scenario or a positive evaluation count"
+            )
         }),
         (None, Some(0)) => bail!("--evaluations 0: expected a positive evaluation count"),
         (None, Some(n)) => Ok(Budget::Evaluations(n)),
@@ -152,10 +139,21 @@ impl Progress {
 
     fn update(&self, p: &CampaignProgress<'_>) {
         let r = p.record;
-        let what = format!(
-            "{} {} run {}: IGD {:.4} ({:.1} s)",
-            r.algorithm, r.problem, r.run, r.igd, r.seconds
-        );
+        let what = match (r.igd, r.feasible_points) {
+            (Some(igd), _) => format!(
+                "{} {} run {}: IGD {igd:.4} ({:.1} s)",
+                r.algorithm, r.problem, r.run, r.seconds
+            ),
+            (None, feasible) => format!(
+                "{} {} run {}: {} of {} points feasible ({:.1} s)",
+                r.algorithm,
+                r.problem,
+                r.run,
+                feasible.unwrap_or(0),
+                r.points,
+                r.seconds
+            ),
+        };
         if let Some(bar) = &self.bar {
             bar.set_position(p.done as u64);
             bar.set_message(what);
@@ -220,14 +218,15 @@ pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
         runs: args.runs,
         budget,
         base_seed: args.seed,
+        uav: lab::uav_problem::UavOptions {
+            dem: args.dem.clone(),
+            seeding: args.seeding.clone(),
+        },
     };
-    let evaluations = match budget.termination() {
-        moo::Termination::MaxEvaluations(e) => Some(e),
-        _ => None,
-    };
+    let evaluations = budget.evaluations();
     let weights_dir = args.weights_dir.clone();
     let factory = move |name: &str, setup: &AlgorithmSetup| {
-        factory(name, setup, evaluations, weights_dir.as_deref())
+        lab::compare::catalogue_algorithm(name, setup, evaluations, weights_dir.as_deref())
     };
     let campaign =
         Campaign::with_limits(spec, &args.out, jobs, shard, &factory, limits.campaign())?
@@ -248,7 +247,7 @@ pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
     let outcome = campaign.run(&|p| progress.update(p));
     progress.finish();
     let outcome = outcome?;
-    let records = campaign.records()?;
+    let records = campaign.records_with_references()?;
     lab::report::write_report(&args.out, campaign.spec(), &records)?;
     eprintln!(
         "computed {} runs, {} were already finished; {} of {} runs present; wrote {} and {}",

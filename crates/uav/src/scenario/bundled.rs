@@ -7,27 +7,33 @@
 //! | `paper-run-1..3` | `ChrismasTerrain.tif`, `cell_size_m = 1`, no geography | Table 3 runs, Table 1 threats |
 //! | `christmas-island` | `ChrismasTerrain.tif`, true 5 m cells, georeferenced | the same layout ×5 |
 //! | `spso` | `ChrismasTerrain.tif` | SPSO's scenario, parity cost model |
+//! | `fire-line-gap` | synthetic, 1.5 km² | issue #14's hard case: a fire line across the map with one 360 m gap off the direct line |
+//! | `many-threats` | synthetic, 1.2 km² | issue #14's hard case: 25 burning cells on the diagonal, 16 nodes, ~40 m corridors |
 //!
 //! The DEM-based ones name `ChrismasTerrain.tif` relative to the scenario file; bundled, they
 //! find it through `--dem PATH`, `FIREPATH_DEM`, or in the current folder.
 
 /// Bundled scenario names, in the order `firepath` lists them.
-pub const NAMES: [&str; 6] = [
+pub const NAMES: [&str; 8] = [
     "default",
     "paper-run-1",
     "paper-run-2",
     "paper-run-3",
     "christmas-island",
     "spso",
+    "fire-line-gap",
+    "many-threats",
 ];
 
-const TEXTS: [&str; 6] = [
+const TEXTS: [&str; 8] = [
     include_str!("../../scenarios/default.toml"),
     include_str!("../../scenarios/paper-run-1.toml"),
     include_str!("../../scenarios/paper-run-2.toml"),
     include_str!("../../scenarios/paper-run-3.toml"),
     include_str!("../../scenarios/christmas-island.toml"),
     include_str!("../../scenarios/spso.toml"),
+    include_str!("../../scenarios/fire-line-gap.toml"),
+    include_str!("../../scenarios/many-threats.toml"),
 ];
 
 /// The (static name, TOML text) of a bundled scenario; `None` for an unknown name.

@@ -751,8 +751,27 @@ impl<'a> Campaign<'a> {
     /// against that problem's reference ([`crate::reference`]: the union of the feasible final
     /// points of every finished run of the campaign), which is written to
     /// `DIR/reference/<problem>.{json,csv}`. Benchmark records are returned as they are.
+    ///
+    /// External fronts (peers run outside firepath, e.g. `scripts/pymoo_uav_peers.py`) count
+    /// too: a folder `DIR/data/<name>/<problem>/` of an algorithm the campaign does not name,
+    /// holding `FUN<run>.csv`, `CV<run>.csv` and `RUN<run>.json` in the same format, joins the
+    /// reference and the records ([`Campaign::external_algorithms`]).
     pub fn records_with_references(&self) -> Result<Vec<RunRecord>, LabError> {
         let mut records = self.records()?;
+        for algorithm in self.external_algorithms()? {
+            for problem in &self.spec.problems {
+                for run in 0..self.spec.runs {
+                    let key = RunKey {
+                        problem: problem.clone(),
+                        algorithm: algorithm.clone(),
+                        run,
+                    };
+                    if let Some(r) = self.read_record(&key)? {
+                        records.push(r);
+                    }
+                }
+            }
+        }
         for (name, problem) in self.spec.problems.iter().zip(&self.problems) {
             if !problem.is_uav() {
                 continue;
@@ -791,6 +810,35 @@ impl<'a> Campaign<'a> {
             reference.write(&self.out_dir.join("reference"), &dir_name(name))?;
         }
         Ok(records)
+    }
+
+    /// Algorithms with a folder under `DIR/data/` that the campaign does not name (external
+    /// fronts, see [`Campaign::records_with_references`]), sorted by name.
+    pub fn external_algorithms(&self) -> Result<Vec<String>, LabError> {
+        let data = self.out_dir.join("data");
+        let entries = match fs::read_dir(&data) {
+            Ok(e) => e,
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Vec::new()),
+            Err(e) => return Err(LabError::io(&data, e)),
+        };
+        let mut names = Vec::new();
+        for entry in entries {
+            let entry = entry.map_err(|e| LabError::io(&data, e))?;
+            let name = entry.file_name().to_string_lossy().into_owned();
+            if entry.path().is_dir() && !self.spec.algorithms.contains(&name) {
+                names.push(name);
+            }
+        }
+        names.sort();
+        Ok(names)
+    }
+
+    /// The campaign's settings with the [`Campaign::external_algorithms`] appended to its
+    /// algorithms (what the report's tables show).
+    pub fn spec_with_external(&self) -> Result<CampaignSpec, LabError> {
+        let mut spec = self.spec.clone();
+        spec.algorithms.extend(self.external_algorithms()?);
+        Ok(spec)
     }
 
     /// Every finished record of the whole campaign (all shards), in the

@@ -112,6 +112,6 @@ pub fn compare_on_scenario(
     }
     let outcome = campaign.run(on_run)?;
     let records = campaign.records_with_references()?;
-    crate::report::write_report(out, campaign.spec(), &records)?;
+    crate::report::write_report(out, &campaign.spec_with_external()?, &records)?;
     Ok((outcome, records))
 }

@@ -36,8 +36,14 @@ fn spec(problems: &[&str], seeding: &str) -> CampaignSpec {
 fn uav_campaign_normalises_hv_over_all_runs_and_resumes() {
     let dir = tempfile::tempdir().unwrap();
     let problems = ["uav:default/uav1", "uav:default:uav2"];
-    let campaign =
-        Campaign::new(spec(&problems, "graph"), dir.path(), 2, Shard::ALL, &factory).unwrap();
+    let campaign = Campaign::new(
+        spec(&problems, "graph"),
+        dir.path(),
+        2,
+        Shard::ALL,
+        &factory,
+    )
+    .unwrap();
     let outcome = campaign.run(&|_| {}).unwrap();
     assert_eq!(outcome.computed, 8);
     let records = campaign.records_with_references().unwrap();
@@ -74,15 +80,48 @@ fn uav_campaign_normalises_hv_over_all_runs_and_resumes() {
         assert_eq!(v["ideal"].as_array().map(Vec::len), Some(5));
     }
     // resume: nothing recomputed, same records
-    let again =
-        Campaign::new(spec(&problems, "graph"), dir.path(), 1, Shard::ALL, &factory).unwrap();
+    let again = Campaign::new(
+        spec(&problems, "graph"),
+        dir.path(),
+        1,
+        Shard::ALL,
+        &factory,
+    )
+    .unwrap();
     let outcome = again.run(&|_| {}).unwrap();
     assert_eq!((outcome.computed, outcome.skipped), (0, 8));
     assert_eq!(again.records_with_references().unwrap(), records);
-    lab::report::write_report(dir.path(), again.spec(), &records).unwrap();
+    // an external front (a peer run elsewhere) joins the reference and the tables
+    let p = "uav:default/uav1";
+    let from = dir.path().join("data/nsga2").join(dir_name(p));
+    let to = dir.path().join("data/peer").join(dir_name(p));
+    std::fs::create_dir_all(&to).unwrap();
+    for f in ["FUN0.csv", "CV0.csv"] {
+        std::fs::copy(from.join(f), to.join(f)).unwrap();
+    }
+    let run = std::fs::read_to_string(from.join("RUN0.json"))
+        .unwrap()
+        .replace("\"nsga2\"", "\"peer\"");
+    std::fs::write(to.join("RUN0.json"), run).unwrap();
+    assert_eq!(again.external_algorithms().unwrap(), ["peer"]);
+    let with_peer = again.records_with_references().unwrap();
+    assert_eq!(with_peer.len(), 9);
+    let peer = with_peer.iter().find(|r| r.algorithm == "peer").unwrap();
+    let twin = with_peer
+        .iter()
+        .find(|r| r.algorithm == "nsga2" && r.problem == p && r.run == 0)
+        .unwrap();
+    assert_eq!(
+        peer.hv, twin.hv,
+        "the same front scores the same against one reference"
+    );
+    let spec_all = again.spec_with_external().unwrap();
+    assert_eq!(spec_all.algorithms, ["nsga2", "mopso", "peer"]);
+    lab::report::write_report(dir.path(), &spec_all, &with_peer).unwrap();
     let tables = std::fs::read_to_string(dir.path().join("tables.md")).unwrap();
     assert!(tables.contains("## HV: median [Q1, Q3]"), "{tables}");
     assert!(tables.contains("| uav:default/uav1 |"), "{tables}");
+    assert!(tables.contains(" peer |"), "{tables}");
 }
 
 #[test]

@@ -248,7 +248,7 @@ pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
     progress.finish();
     let outcome = outcome?;
     let records = campaign.records_with_references()?;
-    lab::report::write_report(&args.out, campaign.spec(), &records)?;
+    lab::report::write_report(&args.out, &campaign.spec_with_external()?, &records)?;
     eprintln!(
         "computed {} runs, {} were already finished; {} of {} runs present; wrote {} and {}",
         outcome.computed,

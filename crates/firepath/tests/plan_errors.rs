@@ -36,7 +36,7 @@ fn zero_threads_is_refused() {
 #[test]
 fn a_population_too_small_for_the_algorithm_is_refused() {
     assert_error(
-        &["plan", "--population", "3"],
+        &["plan", "--population", "3", "--algorithm", "pvde-mojs"],
         &["--population 3", "pvde-mojs"],
     );
 }

@@ -8,7 +8,8 @@
 //! ```
 //!
 //! Prints one JSON line first: `{"n_var", "n_obj", "constraints": [...], "lower": [...],
-//! "upper": [...]}`. Then reads batches: a line with the row count `k`, then `k` lines of
+//! "upper": [...], "seeds": [[...], ...]}` (`seeds`: the problem's initial solutions for the
+//! seeding mode, best first, as the executor would place them). Then reads batches: a line with the row count `k`, then `k` lines of
 //! comma-separated decision vectors; answers `k` lines `f1,..,fM,g1,..,gK` (objectives, then
 //! each constraint group's non-negative amount; 0 = satisfied). An empty line or EOF ends it.
 
@@ -43,6 +44,7 @@ fn real_main() -> Result<(), String> {
         "constraints": problem.constraint_names(),
         "lower": bounds.lower(),
         "upper": bounds.upper(),
+        "seeds": problem.seeds(),
     });
     let stdout = std::io::stdout();
     let mut out = std::io::BufWriter::new(stdout.lock());

@@ -40,6 +40,13 @@ use crate::config::{
 /// (`--dem PATH` takes precedence).
 pub const DEM_ENV_VAR: &str = "FIREPATH_DEM";
 
+/// The optimizer of a scenario whose `[optimizer]` names none (and so of `firepath plan` on
+/// `default`, `christmas-island` and the hard scenarios): the best median normalised HV over
+/// the bundled UAV scenarios in a lab campaign (issue #13 item 7; 20 algorithms × 10 seeds,
+/// paper budget, graph seeding — the numbers and the command are in `docs/results-uav.md`).
+/// `paper-run-*` and `spso` name `pvde-mojs` themselves.
+pub const DEFAULT_ALGORITHM: &str = "nsga3";
+
 /// A horizontal position in SPSO's raster frame: 1-based column and row of pixel centres,
 /// row 1 at the north edge (fractional values allowed).
 #[derive(Debug, Clone, Copy, PartialEq)]

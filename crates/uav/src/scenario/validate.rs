@@ -651,7 +651,7 @@ impl Validator<'_> {
         let algorithm = o
             .algorithm
             .clone()
-            .unwrap_or_else(|| "pvde-mojs".to_string());
+            .unwrap_or_else(|| super::DEFAULT_ALGORITHM.to_string());
         let algorithm = match moo::algorithms::registry::lookup(&algorithm) {
             Ok(d) => d.name.to_string(),
             Err(_) => {

@@ -57,7 +57,10 @@ fn base_scenario_validates_with_defaults() {
     assert_eq!((s.band.h_min_m, s.band.h_max_m), (100.0, 200.0));
     assert_eq!(s.separation_m, 30.0);
     assert_eq!(s.optimizer.algorithm, uav::scenario::DEFAULT_ALGORITHM);
-    assert_eq!(s.optimizer.algorithm, "nsga3", "chosen by median HV, docs/results-uav.md");
+    assert_eq!(
+        s.optimizer.algorithm, "nsga3",
+        "chosen by median HV, docs/results-uav.md"
+    );
     assert_eq!(s.optimizer.population, 100);
     assert_eq!(s.optimizer.seed, 1);
     assert_eq!(s.vehicle.diameter_m, 1.0);

@@ -62,6 +62,9 @@ fn real_main() -> Result<(), String> {
         let k: usize = line
             .parse()
             .map_err(|_| format!("expected a row count, got {line:?}"))?;
+        // The whole batch is read before anything is written: a client that writes every row
+        // before reading would otherwise deadlock on full pipes.
+        let mut batch = Vec::with_capacity(k);
         for i in 0..k {
             let row = lines
                 .next()
@@ -79,7 +82,10 @@ fn real_main() -> Result<(), String> {
                     x.len()
                 ));
             }
-            problem.evaluate(&x, &mut evaluation);
+            batch.push(x);
+        }
+        for x in &batch {
+            problem.evaluate(x, &mut evaluation);
             let fields: Vec<String> = evaluation
                 .objectives
                 .iter()

@@ -249,11 +249,20 @@ pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
     let outcome = outcome?;
     let records = campaign.records_with_references()?;
     lab::report::write_report(&args.out, &campaign.spec_with_external()?, &records)?;
+    let own = records
+        .iter()
+        .filter(|r| campaign.spec().algorithms.contains(&r.algorithm))
+        .count();
+    let external = if records.len() > own {
+        format!(" (and {} runs of external fronts)", records.len() - own)
+    } else {
+        String::new()
+    };
     eprintln!(
-        "computed {} runs, {} were already finished; {} of {} runs present; wrote {} and {}",
+        "computed {} runs, {} were already finished; {own} of {} runs present{external}; wrote {} \
+         and {}",
         outcome.computed,
         outcome.skipped,
-        records.len(),
         campaign.keys().len(),
         args.out.join("summary.csv").display(),
         args.out.join("tables.md").display()

@@ -23,6 +23,7 @@ none` (default) gives pymoo's own random initial population.
 """
 
 import argparse
+import functools
 import json
 import os
 import subprocess
@@ -68,11 +69,18 @@ class Served:
         self.proc.wait()
 
 
-def make(name, n_obj, sampling):
-    from pymoo.operators.sampling.rnd import FloatRandomSampling
+@functools.lru_cache(maxsize=None)
+def reference_directions(n_obj):
+    """100 Riesz s-energy directions (pymoo's choice for any M; computed once, it is slow)."""
     from pymoo.util.ref_dirs import get_reference_directions
 
-    ref = get_reference_directions("energy", n_obj, 100, seed=1)
+    return get_reference_directions("energy", n_obj, 100, seed=1)
+
+
+def make(name, n_obj, sampling):
+    from pymoo.operators.sampling.rnd import FloatRandomSampling
+
+    ref = reference_directions(n_obj)
     kw = {"pop_size": 100, "sampling": FloatRandomSampling() if sampling is None else sampling}
     if name == "agemoea2":
         from pymoo.algorithms.moo.age2 import AGEMOEA2

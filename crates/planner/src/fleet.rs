@@ -198,7 +198,7 @@ pub fn uav_seed(run_seed: u64, index: usize) -> u64 {
 /// use uav::scenario::{LoadOptions, Scenario};
 /// let s = Scenario::bundled_with("default", &LoadOptions::default()).unwrap();
 /// let a = algorithm_for(&s).unwrap();
-/// assert_eq!(a.name(), "pvde-mojs");
+/// assert_eq!(a.name(), uav::scenario::DEFAULT_ALGORITHM);
 /// assert_eq!(a.population_size(), 100);
 /// ```
 pub fn algorithm_for(scenario: &Scenario) -> Result<Box<dyn Algorithm>, MooError> {

@@ -221,7 +221,12 @@ fn no_argument_plan_writes_every_file_consistent_with_the_libraries() {
             .map(|v| v.as_f64().unwrap())
             .collect();
         let nodes = chosen["nodes"].as_array().unwrap();
-        assert_eq!(nodes.len(), uav.n_nodes + 2);
+        // the flown nodes: start, free nodes and goal, coincident ones merged (spec §3a)
+        assert!(
+            (2..=uav.n_nodes + 2).contains(&nodes.len()),
+            "{} nodes",
+            nodes.len()
+        );
         for n in nodes {
             assert!(inside(
                 n["lat_deg"].as_f64().unwrap(),
@@ -233,6 +238,7 @@ fn no_argument_plan_writes_every_file_consistent_with_the_libraries() {
             let problem = uav::scenario::report::problem_for(&scenario, uav).unwrap();
             assert_eq!(x.len(), problem.n_var());
             let e = problem.evaluate_detailed(&x);
+            assert_eq!(nodes.len(), e.flown.len());
             for (name, v) in e.objective_names.iter().zip(&e.objectives) {
                 assert_eq!(chosen["objectives"][*name].as_f64().unwrap(), *v, "{name}");
             }

@@ -2,7 +2,7 @@
 # The Python package's tests (issue 12 item 7): builds `firepath` (python/, PyO3 + maturin)
 # into a venv this script creates, finds or builds the `firepath` binary the CLI-parity tests
 # compare with, and runs pytest (python/tests: the API, the pymoo adapter, the doctests and the
-# tutorials in docs/tutorials). `.ci/run` calls it before the README's test command.
+# tutorials in docs/tutorials). The last part of the README's test command.
 #
 #   FIREPATH_PY_PROFILE  cargo profile of the extension (default `dev`: the quickest to compile;
 #                        not `test`, which cargo builds with the test harness and no module
@@ -10,7 +10,7 @@
 #   FIREPATH_VENV        the venv (default $CARGO_TARGET_DIR/python-venv, else target/python-venv)
 #   FIREPATH_BIN         the CLI to compare with (default: built here — under CI with
 #                        `cargo nextest run --workspace --no-run`, exactly the build of the
-#                        README's test command that runs next, so it costs nothing extra;
+#                        README's test command that ran before, so it costs nothing extra;
 #                        otherwise `cargo build -p firepath`)
 #   extra arguments go to pytest.
 set -euo pipefail

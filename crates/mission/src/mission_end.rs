@@ -94,6 +94,48 @@ impl std::str::FromStr for MissionEnd {
     }
 }
 
+/// The final mission item of a flight plan, as both MAVLink writers ([`crate::qgc_plan`],
+/// [`crate::wpl`]) and the report page's download write it: one definition of the table above.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct EndItem {
+    /// MAVLink command (20, 21 or 17).
+    pub command: u16,
+    /// `MAV_FRAME` of the item in a `.plan` (`GLOBAL` with a position, `MISSION` without).
+    pub plan_frame: u8,
+    /// `MAV_FRAME` of the item in a `.waypoints` file (`GLOBAL` with a position,
+    /// `GLOBAL_RELATIVE_ALT` without, as ArduPilot's files write RETURN_TO_LAUNCH).
+    pub wpl_frame: u8,
+    /// `[lat_deg, lon_deg, altitude_amsl_m]`: the goal with the ground's height (land) or the
+    /// flight altitude (loiter); `None` for return to launch.
+    pub position: Option<[f64; 3]>,
+}
+
+/// The final item of `plan` (its [`MissionEnd`] at its goal), `None` for [`MissionEnd::None`]
+/// or a plan without waypoints.
+pub fn end_item(plan: &crate::FlightPlan) -> Option<EndItem> {
+    let goal = plan.path.last()?;
+    let command = plan.end.mav_cmd()?;
+    let at = |alt: f64| Some([goal.position.lat_deg, goal.position.lon_deg, alt]);
+    let position = match plan.end {
+        MissionEnd::Land => at(plan.goal_ground_amsl_m),
+        MissionEnd::Loiter => at(goal.altitude_amsl_m),
+        MissionEnd::Rtl | MissionEnd::None => None,
+    };
+    let (plan_frame, wpl_frame) = match position {
+        Some(_) => (crate::qgc_plan::FRAME_GLOBAL, crate::qgc_plan::FRAME_GLOBAL),
+        None => (
+            crate::qgc_plan::FRAME_MISSION,
+            crate::wpl::FRAME_GLOBAL_RELATIVE_ALT,
+        ),
+    };
+    Some(EndItem {
+        command,
+        plan_frame,
+        wpl_frame,
+        position,
+    })
+}
+
 /// `MAV_CMD_NAV_LOITER_UNLIM`.
 pub const NAV_LOITER_UNLIM: u16 = 17;
 /// `MAV_CMD_NAV_RETURN_TO_LAUNCH`.

@@ -128,34 +128,32 @@ pub fn plan_file_of(plan: &FlightPlan) -> Result<PlanFile, MissionError> {
     })
 }
 
-/// The final item of `plan.end` with jump id `seq` (module docs), `None` for `none`.
+/// The final item of `plan.end` with jump id `seq` ([`crate::mission_end::end_item`]),
+/// `None` for `none`.
 fn end_item(plan: &FlightPlan, seq: u32) -> Option<SimpleItem> {
-    let goal = plan.path.last()?;
-    let command = plan.end.mav_cmd()?;
-    let at = |alt: f64| SimpleItem {
-        command,
-        frame: FRAME_GLOBAL,
-        params: [
-            Some(0.0),
-            Some(0.0),
-            Some(0.0),
-            None,
-            Some(goal.position.lat_deg),
-            Some(goal.position.lon_deg),
-            Some(alt),
-        ],
-        auto_continue: true,
-        do_jump_id: Some(seq),
-        altitude_mode: Some(ALT_MODE_ABSOLUTE),
-        altitude: Some(alt),
-        amsl_alt_above_terrain: None,
-    };
-    Some(match plan.end {
-        crate::MissionEnd::Land => at(plan.goal_ground_amsl_m),
-        crate::MissionEnd::Loiter => at(goal.altitude_amsl_m),
-        _ => SimpleItem {
-            command,
-            frame: FRAME_MISSION,
+    let end = crate::mission_end::end_item(plan)?;
+    Some(match end.position {
+        Some([lat, lon, alt]) => SimpleItem {
+            command: end.command,
+            frame: end.plan_frame,
+            params: [
+                Some(0.0),
+                Some(0.0),
+                Some(0.0),
+                None,
+                Some(lat),
+                Some(lon),
+                Some(alt),
+            ],
+            auto_continue: true,
+            do_jump_id: Some(seq),
+            altitude_mode: Some(ALT_MODE_ABSOLUTE),
+            altitude: Some(alt),
+            amsl_alt_above_terrain: None,
+        },
+        None => SimpleItem {
+            command: end.command,
+            frame: end.plan_frame,
             params: [Some(0.0); 7],
             auto_continue: true,
             do_jump_id: Some(seq),

@@ -84,27 +84,13 @@ pub fn to_wpl(plan: &FlightPlan) -> Result<String, MissionError> {
             autocontinue: true,
         });
     }
-    if let (Some(command), Some(goal)) = (plan.end.mav_cmd(), plan.path.last()) {
-        let (frame, lat_deg, lon_deg, altitude_m) = match plan.end {
-            crate::MissionEnd::Land => (
-                FRAME_GLOBAL,
-                goal.position.lat_deg,
-                goal.position.lon_deg,
-                plan.goal_ground_amsl_m,
-            ),
-            crate::MissionEnd::Loiter => (
-                FRAME_GLOBAL,
-                goal.position.lat_deg,
-                goal.position.lon_deg,
-                goal.altitude_amsl_m,
-            ),
-            _ => (FRAME_GLOBAL_RELATIVE_ALT, 0.0, 0.0, 0.0),
-        };
+    if let Some(end) = crate::mission_end::end_item(plan) {
+        let [lat_deg, lon_deg, altitude_m] = end.position.unwrap_or([0.0; 3]);
         items.push(WplItem {
             index: items.len() as u32,
             current: false,
-            frame,
-            command,
+            frame: end.wpl_frame,
+            command: end.command,
             params: [0.0; 4],
             lat_deg,
             lon_deg,

@@ -89,6 +89,14 @@ fn report_data_holds_margins_member_details_and_the_flown_missions() {
                     );
                 }
             }
+            // the page's final item is the written plan's (return to launch by default)
+            let end = chosen
+                .mission_end
+                .expect("the default mission ends with RTL");
+            let last = items.last().unwrap();
+            assert_eq!(last["command"].as_u64(), Some(u64::from(end.command)));
+            assert_eq!(last["frame"].as_u64(), Some(u64::from(end.plan_frame)));
+            assert_eq!(end.command, 20);
             let home = plan["mission"]["plannedHomePosition"].as_array().unwrap();
             let h = chosen.home_wgs84.unwrap();
             for i in 0..3 {

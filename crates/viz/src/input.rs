@@ -183,6 +183,23 @@ pub struct MemberInfo {
     pub home_wgs84: Option<[f64; 3]>,
     /// The flown nodes in WGS84, `[lat_deg, lon_deg, alt_amsl_m]` (empty when not geographic).
     pub waypoints_wgs84: Vec<[f64; 3]>,
+    /// The mission's final item (the scenario's `[mission] end`), added after the waypoints of
+    /// a downloaded `.plan` / `.waypoints`; `None`: no final item.
+    #[serde(default)]
+    pub mission_end: Option<MissionEndItem>,
+}
+
+/// A mission's final MAVLink item, as the mission files write it (`mission::mission_end`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct MissionEndItem {
+    /// MAVLink command (20 return to launch, 21 land, 17 loiter).
+    pub command: u16,
+    /// `MAV_FRAME` in a `.plan`.
+    pub plan_frame: u8,
+    /// `MAV_FRAME` in a `.waypoints` file.
+    pub wpl_frame: u8,
+    /// `[lat_deg, lon_deg, alt_amsl_m]`, `None` for return to launch.
+    pub position_wgs84: Option<[f64; 3]>,
 }
 
 pub(crate) fn check_finite(field: &str, v: f64) -> Result<(), VizError> {
@@ -415,7 +432,17 @@ impl PathSet {
             if let Some(s) = m.min_separation_m {
                 check_finite(&format!("{f}.min_separation_m"), s)?;
             }
-            for (i, w) in m.home_wgs84.iter().chain(&m.waypoints_wgs84).enumerate() {
+            let end = m
+                .mission_end
+                .as_ref()
+                .and_then(|e| e.position_wgs84.as_ref());
+            for (i, w) in m
+                .home_wgs84
+                .iter()
+                .chain(&m.waypoints_wgs84)
+                .chain(end)
+                .enumerate()
+            {
                 let ok = w.iter().all(|v| v.is_finite())
                     && (-90.0..=90.0).contains(&w[0])
                     && (-180.0..=180.0).contains(&w[1]);

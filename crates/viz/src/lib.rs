@@ -76,8 +76,8 @@ pub use fig_side::{side_profile, SideProfile};
 pub use fig_top::{wind_arrows, WindArrow};
 pub use grid::HeightGrid;
 pub use input::{
-    AglBand, ConstraintStatus, Convergence, FrontComparison, MemberInfo, ParetoFront, PathLine,
-    PathSet, Scene, ThreatCylinder, WindGrid, WindVector,
+    AglBand, ConstraintStatus, Convergence, FrontComparison, MemberInfo, MissionEndItem,
+    ParetoFront, PathLine, PathSet, Scene, ThreatCylinder, WindGrid, WindVector,
 };
 pub use report::{render_report, write_report, Report, ReportData};
 

@@ -285,6 +285,19 @@
         params: [0, 0, 0, null, w[0], w[1], w[2]], type: "SimpleItem"
       };
     });
+    // the mission's final item (return to launch, land, loiter), as the .plan files write it
+    var end = mi.mission_end;
+    if (end) {
+      var p = end.position_wgs84, seq = items.length + 1;
+      items.push(p ? {
+        AMSLAltAboveTerrain: null, Altitude: p[2], AltitudeMode: 2, autoContinue: true,
+        command: end.command, doJumpId: seq, frame: end.plan_frame,
+        params: [0, 0, 0, null, p[0], p[1], p[2]], type: "SimpleItem"
+      } : {
+        autoContinue: true, command: end.command, doJumpId: seq, frame: end.plan_frame,
+        params: [0, 0, 0, 0, 0, 0, 0], type: "SimpleItem"
+      });
+    }
     var plan = {
       fileType: "Plan",
       geoFence: {
@@ -303,12 +316,16 @@
   }
   function wplText(ps, k) {
     var mi = ps.members[k];
-    function row(i, cur, cmd, w) {
-      return [i, cur, 0, cmd, "0.00000000", "0.00000000", "0.00000000", "0.00000000",
+    function row(i, cur, cmd, w, frame) {
+      return [i, cur, frame || 0, cmd, "0.00000000", "0.00000000", "0.00000000", "0.00000000",
         w[0].toFixed(8), w[1].toFixed(8), w[2].toFixed(6), 1].join("\t") + "\r\n";
     }
     var out = "QGC WPL 110\r\n" + row(0, 1, 16, mi.home_wgs84);
     mi.waypoints_wgs84.forEach(function (w, i) { out += row(i + 1, 0, i === 0 ? 22 : 16, w); });
+    var end = mi.mission_end;
+    if (end) {
+      out += row(mi.waypoints_wgs84.length + 1, 0, end.command, end.position_wgs84 || [0, 0, 0], end.wpl_frame);
+    }
     return out;
   }
   // Google Earth: the member's path as a KML line at absolute altitudes (lon,lat,alt).

@@ -304,7 +304,12 @@ fn check_issue_17(r: &serde_json::Value, sets: &[viz::PathSet]) {
     assert_eq!(plan["mission"]["cruiseSpeed"], 12.0);
     assert_eq!(plan["geoFence"]["circles"].as_array().unwrap().len(), 5);
     let items = plan["mission"]["items"].as_array().unwrap();
-    assert_eq!(items.len(), want.len());
+    // every node, then the mission's end: return to launch (command 20, no position)
+    assert_eq!(items.len(), want.len() + 1);
+    let end = &items[want.len()];
+    assert_eq!(end["command"], 20, "{end}");
+    assert_eq!(end["frame"], 2, "{end}");
+    assert_eq!(end["doJumpId"], want.len() as u64 + 1, "{end}");
     for (k, (it, q)) in items.iter().zip(want).enumerate() {
         let w = common::wgs84(q[0], q[1], q[2]);
         assert_eq!(it["type"], "SimpleItem");
@@ -328,7 +333,13 @@ fn check_issue_17(r: &serde_json::Value, sets: &[viz::PathSet]) {
     let wpl = r["download_waypoints"]["text"].as_str().unwrap();
     let lines: Vec<&str> = wpl.split("\r\n").filter(|l| !l.is_empty()).collect();
     assert_eq!(lines[0], "QGC WPL 110");
-    assert_eq!(lines.len(), 2 + want.len());
+    assert_eq!(lines.len(), 2 + want.len() + 1);
+    let end: Vec<&str> = lines[lines.len() - 1].split('\t').collect();
+    assert_eq!(
+        (end[0], end[2], end[3]),
+        (&*(want.len() + 1).to_string(), "3", "20"),
+        "{end:?}"
+    );
     for (line, q) in lines[2..].iter().zip(want) {
         let f: Vec<&str> = line.split('\t').collect();
         assert_eq!(f.len(), 12, "{line}");

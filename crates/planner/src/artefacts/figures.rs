@@ -111,6 +111,15 @@ fn member_info(
         min_separation_m: min_sep,
         constraints,
         home_wgs84: plan.as_ref().map(|p| geo(&p.home)),
+        mission_end: plan
+            .as_ref()
+            .and_then(::mission::mission_end::end_item)
+            .map(|end| viz::MissionEndItem {
+                command: end.command,
+                plan_frame: end.plan_frame,
+                wpl_frame: end.wpl_frame,
+                position_wgs84: end.position,
+            }),
         waypoints_wgs84: plan.map_or_else(Vec::new, |p| p.path.iter().map(geo).collect()),
     }
 }

@@ -145,6 +145,13 @@ pub fn member(dem: &Dem, p: &[[f64; 3]], feasible: bool, later: bool) -> MemberI
         ],
         home_wgs84: Some(wgs84(p[0][0], p[0][1], ground0)),
         waypoints_wgs84: p.iter().map(|q| wgs84(q[0], q[1], q[2])).collect(),
+        // return to launch: MAV_CMD_NAV_RETURN_TO_LAUNCH, no position
+        mission_end: Some(viz::MissionEndItem {
+            command: 20,
+            plan_frame: 2,
+            wpl_frame: 3,
+            position_wgs84: None,
+        }),
     }
 }
 

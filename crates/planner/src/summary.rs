@@ -328,6 +328,9 @@ impl PlanOutcome {
             width,
             2,
         );
+        for line in self.refinement_lines() {
+            s += &wrap(&line, width, 2);
+        }
         let mut notes: Vec<String> = self.notes().into_iter().skip(1).collect();
         notes.extend(self.mission_notes(files));
         for n in notes {

@@ -180,6 +180,16 @@ fn the_request_switch_the_rerun_line_and_the_outputs() {
         .summary(std::time::Duration::ZERO)
         .contains(&lines[1]));
     let files = outcome.artefacts(planner::Figures::None).unwrap();
+    // what the terminal shows at the end of a run has them too (whole lines when unwrapped)
+    let end = outcome.end_of_run(
+        &files,
+        std::time::Duration::ZERO,
+        std::path::Path::new("out"),
+        None,
+    );
+    for l in &lines {
+        assert!(end.lines().any(|e| e == l), "{l:?} missing from:\n{end}");
+    }
     let json = |name: &str| -> serde_json::Value {
         let f = files
             .iter()

@@ -271,23 +271,8 @@ impl PlanOutcome {
     /// timings (`outputs`: the time spent building the files) and the notes (without the
     /// rerun line), one per line, newline-terminated.
     pub fn summary(&self, outputs: Duration) -> String {
-        let settings = &self.settings;
         let mut s = String::new();
-        let _ = writeln!(
-            s,
-            "scenario \"{}\" ({} model), {}, N = {}, {}, seed {}, {} thread(s)",
-            self.scenario.name,
-            self.scenario.cost_model.label(),
-            settings.algorithm,
-            settings.population,
-            match (settings.iterations, settings.evaluations) {
-                (_, Some(e)) => format!("{e} evaluations per UAV"),
-                (Some(t), None) => format!("{t} iterations per UAV"),
-                (None, None) => "scenario budget".to_string(),
-            },
-            settings.seed,
-            self.uavs.first().map_or(0, |u| u.run.threads),
-        );
+        let _ = writeln!(s, "{}", self.settings_line());
         let SummaryTable { header, rows } = self.summary_table();
         let widths: Vec<usize> = (0..header.len())
             .map(|c| {
@@ -326,6 +311,26 @@ impl PlanOutcome {
             let _ = writeln!(s, "note: {n}");
         }
         s
+    }
+
+    /// `scenario "NAME" (MODEL model), ALGORITHM, N = …, BUDGET, seed …, T thread(s)`: the
+    /// first line of [`PlanOutcome::summary`] and of the end of a run.
+    pub(crate) fn settings_line(&self) -> String {
+        let settings = &self.settings;
+        format!(
+            "scenario \"{}\" ({} model), {}, N = {}, {}, seed {}, {} thread(s)",
+            self.scenario.name,
+            self.scenario.cost_model.label(),
+            settings.algorithm,
+            settings.population,
+            match (settings.iterations, settings.evaluations) {
+                (_, Some(e)) => format!("{e} evaluations per UAV"),
+                (Some(t), None) => format!("{t} iterations per UAV"),
+                (None, None) => "scenario budget".to_string(),
+            },
+            settings.seed,
+            self.uavs.first().map_or(0, |u| u.run.threads),
+        )
     }
 
     /// One line per refined UAV (none when refinement is off): `(violation, scalar cost)`

@@ -231,26 +231,8 @@ impl PlanOutcome {
         width: Option<usize>,
     ) -> String {
         let table_width = width.unwrap_or(DEFAULT_WIDTH);
-        let settings = &self.settings;
         let mut s = String::new();
-        s += &wrap(
-            &format!(
-                "scenario \"{}\" ({} model), {}, N = {}, {}, seed {}, {} thread(s)",
-                self.scenario.name,
-                self.scenario.cost_model.label(),
-                settings.algorithm,
-                settings.population,
-                match (settings.iterations, settings.evaluations) {
-                    (_, Some(e)) => format!("{e} evaluations per UAV"),
-                    (Some(t), None) => format!("{t} iterations per UAV"),
-                    (None, None) => "scenario budget".to_string(),
-                },
-                settings.seed,
-                self.uavs.first().map_or(0, |u| u.run.threads),
-            ),
-            Some(table_width),
-            2,
-        );
+        s += &wrap(&self.settings_line(), Some(table_width), 2);
         // The chosen paths: what a pilot checks first.
         let header: Vec<String> = [
             "UAV",

@@ -81,15 +81,7 @@ pub fn tables_md(spec: &CampaignSpec, records: &[RunRecord]) -> String {
             "## {name} ({} is better)\n",
             if *lower { "lower" } else { "higher" }
         );
-        out.push_str("| problem |");
-        for a in &spec.algorithms {
-            let _ = write!(out, " {a} |");
-        }
-        out.push_str("\n|---|");
-        for _ in &spec.algorithms {
-            out.push_str("---|");
-        }
-        out.push('\n');
+        push_table_header(&mut out, &spec.algorithms);
         let mut tally: Vec<[usize; 3]> = vec![[0; 3]; spec.algorithms.len()];
         for p in &spec.problems {
             let _ = write!(out, "| {p} |");
@@ -159,16 +151,8 @@ fn median_iqr_table(
     name: &str,
     get: fn(&RunRecord) -> Option<f64>,
 ) -> String {
-    let mut out =
-        format!("## {name}: median [Q1, Q3] (ratio to the best median of the row)\n\n| problem |");
-    for a in &spec.algorithms {
-        let _ = write!(out, " {a} |");
-    }
-    out.push_str("\n|---|");
-    for _ in &spec.algorithms {
-        out.push_str("---|");
-    }
-    out.push('\n');
+    let mut out = format!("## {name}: median [Q1, Q3] (ratio to the best median of the row)\n\n");
+    push_table_header(&mut out, &spec.algorithms);
     for p in &spec.problems {
         let stats: Vec<_> = spec
             .algorithms
@@ -222,4 +206,18 @@ pub fn write_report(
     outfile::write_atomic(&csv, summary_csv(records)).map_err(|e| LabError::io(&csv, e))?;
     let md = dir.join("tables.md");
     outfile::write_atomic(&md, tables_md(spec, records)).map_err(|e| LabError::io(&md, e))
+}
+
+/// The header and rule of a Markdown table with one row per problem and one column per
+/// algorithm.
+fn push_table_header(out: &mut String, algorithms: &[String]) {
+    out.push_str("| problem |");
+    for a in algorithms {
+        let _ = write!(out, " {a} |");
+    }
+    out.push_str("\n|---|");
+    for _ in algorithms {
+        out.push_str("---|");
+    }
+    out.push('\n');
 }

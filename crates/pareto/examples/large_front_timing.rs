@@ -19,15 +19,19 @@
 use pareto::indicators::{gd, hypervolume, igd, igd_plus, spacing};
 use std::time::Instant;
 
-fn shape(name: &str, n: usize) -> Vec<[f64; 2]> {
-    // a fixed LCG: the same sets in every run
-    let mut state = 0x2545_f491_4f6c_dd1du64;
-    let mut next = || {
+/// A fixed LCG from `seed`, uniform in [0, 1): the same sets in every run.
+fn uniform(seed: u64) -> impl FnMut() -> f64 {
+    let mut state = seed;
+    move || {
         state = state
             .wrapping_mul(6_364_136_223_846_793_005)
             .wrapping_add(1_442_695_040_888_963_407);
         (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    }
+}
+
+fn shape(name: &str, n: usize) -> Vec<[f64; 2]> {
+    let mut next = uniform(0x2545_f491_4f6c_dd1d);
     (0..n)
         .map(|_| match name {
             "front" => {
@@ -62,13 +66,7 @@ fn timed<F: FnOnce() -> f64>(f: F) -> (f64, f64) {
 
 /// `n` points of the unit sphere's positive orthant in `m` objectives (all non-dominated).
 fn sphere(n: usize, m: usize) -> Vec<Vec<f64>> {
-    let mut state = 0x9e37_79b9_7f4a_7c15u64;
-    let mut next = || {
-        state = state
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut next = uniform(0x9e37_79b9_7f4a_7c15);
     (0..n)
         .map(|_| {
             let v: Vec<f64> = (0..m).map(|_| next() + 1e-9).collect();

@@ -103,69 +103,82 @@ fn spso_scenario_reports_spsos_cost_and_writes_no_mission_files() {
 }
 
 #[test]
-fn comparison_mode_writes_its_table() {
+fn comparison_mode_is_a_resumable_campaign_over_every_uav() {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("cmp");
-    let run = ok(firepath_in(
-        tmp.path(),
-        &[
-            "plan",
-            "--compare",
-            "pvde-mojs,mopso",
-            "--runs",
-            "2",
-            "--population",
-            "12",
-            "--iterations",
-            "3",
-            "--out",
-            out.to_str().unwrap(),
-        ],
-    ));
+    let args = [
+        "plan",
+        "--compare",
+        "pvde-mojs,mopso",
+        "--runs",
+        "2",
+        "--evaluations",
+        "150",
+        "--threads",
+        "2",
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    let run = ok(firepath_in(tmp.path(), &args));
+    // stdout is the campaign's tables.md, then the folder.
+    let tables = std::fs::read_to_string(out.join("tables.md")).unwrap();
+    assert!(run.stdout.starts_with(&tables), "{}", run.stdout);
+    assert!(run.stdout.contains("wrote "), "{}", run.stdout);
+    assert!(tables.contains("## HV (higher is better)"), "{tables}");
+    assert!(tables.contains("| uav:default/uav1 |"), "{tables}");
+    assert!(tables.contains("| uav:default/uav2 |"), "{tables}");
     assert!(
-        run.stdout.contains("| uav1 | pvde-mojs |"),
-        "{}",
-        run.stdout
+        tables.contains("## Runs with a feasible final point"),
+        "{tables}"
     );
-    let md = std::fs::read_to_string(out.join("comparison.md")).unwrap();
-    assert!(md.contains("reference point 1.1"), "{md}");
-    let csv = std::fs::read_to_string(out.join("comparison.csv")).unwrap();
-    let mut lines = csv.lines();
-    assert_eq!(
-        lines.next().unwrap(),
-        "uav,algorithm,runs,hv_mean,hv_sd,spacing_mean,spacing_sd,spacing_runs,feasible_runs"
-    );
-    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
-    assert_eq!(rows.len(), 4, "2 UAVs × 2 algorithms: {csv}");
-    let runs = std::fs::read_to_string(out.join("comparison-runs.csv")).unwrap();
-    let per_run: Vec<Vec<&str>> = runs
+    // UAV problems have no analytic front: no IGD section.
+    assert!(!tables.contains("## IGD"), "{tables}");
+    // summary.csv: one HV row per run (2 algorithms × 2 UAVs × 2 runs), each in [0, 1.1^5]
+    // (up to the rounding of the product).
+    let csv = std::fs::read_to_string(out.join("summary.csv")).unwrap();
+    let hv: Vec<f64> = csv
         .lines()
-        .skip(1)
-        .map(|l| l.split(',').collect())
+        .filter(|l| l.split(',').nth(4) == Some("HV"))
+        .map(|l| l.rsplit(',').next().unwrap().parse().unwrap())
         .collect();
-    assert_eq!(per_run.len(), 8, "{runs}");
-    for r in &rows {
-        assert_eq!(r[2], "2");
-        let hv: f64 = r[3].parse().unwrap();
-        // Normalised to [0, 1]^5 with reference 1.1: HV ≤ 1.1^5.
-        assert!((0.0..=1.1f64.powi(5)).contains(&hv), "{r:?}");
-        // The mean is the mean of that algorithm's per-run values.
-        let mine: Vec<f64> = per_run
-            .iter()
-            .filter(|p| p[0] == r[0] && p[1] == r[1])
-            .map(|p| p[4].parse().unwrap())
-            .collect();
-        assert_eq!(mine.len(), 2);
-        assert!(
-            (hv - (mine[0] + mine[1]) / 2.0).abs() < 1e-12,
-            "{r:?} vs {mine:?}"
-        );
-    }
-    // Seeds are seed, seed + 1.
+    assert_eq!(hv.len(), 8, "{csv}");
     assert!(
-        per_run.iter().any(|p| p[3] == "1") && per_run.iter().any(|p| p[3] == "2"),
-        "{runs}"
+        hv.iter()
+            .all(|v| (0.0..=1.1f64.powi(5) + 1e-12).contains(v)),
+        "{hv:?}"
     );
+    // Every run spent exactly the requested evaluations.
+    assert_eq!(
+        csv.lines()
+            .filter(|l| l.split(',').nth(4) == Some("evaluations"))
+            .filter(|l| l.ends_with(",150.0"))
+            .count(),
+        8,
+        "{csv}"
+    );
+    assert!(out.join("reference/uav_default+uav1.json").is_file());
     assert!(out.join("figures/comparison-uav1.svg").is_file());
-    assert!(out.join("run.json").is_file());
+    assert!(out.join("figures/comparison-uav2.svg").is_file());
+    // The same command again resumes: nothing left to compute, the same tables.
+    let again = ok(firepath_in(tmp.path(), &args));
+    assert!(
+        again.stderr.contains("0 of 8 runs to compute"),
+        "{}",
+        again.stderr
+    );
+    assert_eq!(
+        std::fs::read_to_string(out.join("tables.md")).unwrap(),
+        tables
+    );
+    // Flags that shape a single plan are refused with --compare.
+    let refused = firepath_in(
+        tmp.path(),
+        &["plan", "--compare", "nsga2,mopso", "--population", "12"],
+    );
+    assert_eq!(refused.code, 2, "{}", refused.stderr);
+    assert!(
+        refused.stderr.contains("'--population <POPULATION>'"),
+        "{}",
+        refused.stderr
+    );
 }

@@ -782,24 +782,7 @@ impl<'a> Campaign<'a> {
                 if r.problem != *name {
                     continue;
                 }
-                let dir = self.cell_dir(&r.algorithm, &r.problem);
-                let objectives = read_matrix(&dir.join(format!("FUN{}.csv", r.run)))?;
-                let violations: Vec<f64> = read_matrix(&dir.join(format!("CV{}.csv", r.run)))?
-                    .into_iter()
-                    .filter_map(|row| row.first().copied())
-                    .collect();
-                if violations.len() != objectives.len() {
-                    return Err(LabError::CorruptRecord {
-                        path: dir.join(format!("CV{}.csv", r.run)),
-                        detail: format!(
-                            "{} violations for {} rows of FUN{}.csv",
-                            violations.len(),
-                            objectives.len(),
-                            r.run
-                        ),
-                    });
-                }
-                fronts.push(feasible_rows(objectives, Some(&violations)));
+                fronts.push(self.feasible_front(r)?);
                 which.push(i);
             }
             let reference = Reference::of(name, &fronts);
@@ -810,6 +793,38 @@ impl<'a> Campaign<'a> {
             reference.write(&self.out_dir.join("reference"), &dir_name(name))?;
         }
         Ok(records)
+    }
+
+    /// The feasible members' objective vectors of a finished UAV run (its `FUN<run>.csv` rows
+    /// whose `CV<run>.csv` violation is 0), as its hypervolume counts them.
+    pub fn feasible_front(&self, record: &RunRecord) -> Result<Vec<Vec<f64>>, LabError> {
+        let dir = self.cell_dir(&record.algorithm, &record.problem);
+        let objectives = read_matrix(&dir.join(format!("FUN{}.csv", record.run)))?;
+        let violations: Vec<f64> = read_matrix(&dir.join(format!("CV{}.csv", record.run)))?
+            .into_iter()
+            .filter_map(|row| row.first().copied())
+            .collect();
+        if violations.len() != objectives.len() {
+            return Err(LabError::CorruptRecord {
+                path: dir.join(format!("CV{}.csv", record.run)),
+                detail: format!(
+                    "{} violations for {} rows of FUN{}.csv",
+                    violations.len(),
+                    objectives.len(),
+                    record.run
+                ),
+            });
+        }
+        Ok(feasible_rows(objectives, Some(&violations)))
+    }
+
+    /// The problem `name` of the campaign, as built when it was set up.
+    pub fn problem(&self, name: &str) -> Option<&CampaignProblem> {
+        self.spec
+            .problems
+            .iter()
+            .position(|p| p == name)
+            .map(|i| &self.problems[i])
     }
 
     /// Algorithms with a folder under `DIR/data/` that the campaign does not name (external

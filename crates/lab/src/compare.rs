@@ -68,6 +68,20 @@ pub struct Comparison {
     pub uav: UavOptions,
 }
 
+impl Comparison {
+    /// The campaign it is: every UAV of the scenario a problem ([`scenario_problems`]).
+    pub fn spec(&self) -> Result<CampaignSpec, LabError> {
+        Ok(CampaignSpec {
+            problems: scenario_problems(&self.scenario, &self.uav)?,
+            algorithms: self.algorithms.clone(),
+            runs: self.runs,
+            budget: self.budget,
+            base_seed: self.base_seed,
+            uav: self.uav.clone(),
+        })
+    }
+}
+
 /// The campaign problems of every UAV of `scenario`, in priority order.
 pub fn scenario_problems(scenario: &str, uav: &UavOptions) -> Result<Vec<String>, LabError> {
     let mut load = LoadOptions::from_env();
@@ -94,14 +108,7 @@ pub fn compare_on_scenario(
     cancel: Option<moo::CancelToken>,
     on_run: &(dyn Fn(&crate::campaign::CampaignProgress<'_>) + Sync),
 ) -> Result<(CampaignOutcome, Vec<RunRecord>), LabError> {
-    let spec = CampaignSpec {
-        problems: scenario_problems(&comparison.scenario, &comparison.uav)?,
-        algorithms: comparison.algorithms.clone(),
-        runs: comparison.runs,
-        budget: comparison.budget,
-        base_seed: comparison.base_seed,
-        uav: comparison.uav.clone(),
-    };
+    let spec = comparison.spec()?;
     let evaluations = comparison.budget.evaluations();
     let factory = move |name: &str, setup: &AlgorithmSetup| {
         catalogue_algorithm(name, setup, evaluations, None)

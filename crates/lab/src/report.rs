@@ -76,6 +76,10 @@ pub fn tables_md(spec: &CampaignSpec, records: &[RunRecord]) -> String {
         spec.algorithms[0]
     );
     for (name, lower, get) in INDICATORS.iter().take(4) {
+        // IGD and IGD+ of a campaign of UAV problems only (no analytic front) are left out.
+        if !records.iter().any(|r| get(r).is_some()) {
+            continue;
+        }
         let _ = writeln!(
             out,
             "## {name} ({} is better)\n",
@@ -136,7 +140,35 @@ pub fn tables_md(spec: &CampaignSpec, records: &[RunRecord]) -> String {
         .any(|p| crate::uav_problem::is_uav_name(p))
     {
         out.push_str(&median_iqr_table(spec, &by_cell, "HV", |r| r.hv));
+        out.push_str(&feasible_runs_table(spec, &by_cell));
     }
+    out
+}
+
+/// UAV campaigns: per problem × algorithm, how many runs ended with at least one feasible
+/// point (a run without one has HV 0), and the mean number of feasible final points.
+fn feasible_runs_table(spec: &CampaignSpec, by_cell: &Cells<'_>) -> String {
+    let mut out =
+        String::from("## Runs with a feasible final point (mean feasible points per run)\n\n");
+    push_table_header(&mut out, &spec.algorithms);
+    for p in &spec.problems {
+        let _ = write!(out, "| {p} |");
+        for a in &spec.algorithms {
+            let counts: Vec<usize> = by_cell
+                .get(&(p.as_str(), a.as_str()))
+                .map(|rs| rs.iter().filter_map(|r| r.feasible_points).collect())
+                .unwrap_or_default();
+            if counts.is_empty() {
+                out.push_str(" – |");
+                continue;
+            }
+            let feasible = counts.iter().filter(|&&n| n > 0).count();
+            let mean = counts.iter().sum::<usize>() as f64 / counts.len() as f64;
+            let _ = write!(out, " {feasible}/{} ({mean:.1}) |", counts.len());
+        }
+        out.push('\n');
+    }
+    out.push('\n');
     out
 }
 

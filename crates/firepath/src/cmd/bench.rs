@@ -22,13 +22,13 @@
 //! merges them (it finds nothing left to compute).
 
 use std::io::IsTerminal;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
 use anyhow::{bail, Context};
 use lab::campaign::{AlgorithmSetup, CampaignProgress, CampaignSpec};
-use lab::{Budget, Campaign, Shard};
+use lab::{Budget, Campaign, RunRecord, Shard};
 
 use crate::limits::Limits;
 
@@ -182,18 +182,26 @@ impl Progress {
     }
 }
 
+/// `Budget::Evaluations(n)`, refused below the population the lab gives every algorithm
+/// under such a budget (the initial population alone needs that many evaluations).
+pub(crate) fn evaluation_budget(n: usize) -> anyhow::Result<Budget> {
+    let budget = Budget::Evaluations(n);
+    if n < budget.population() {
+        bail!(
+            "--evaluations {n}: expected at least the population size {} (the initial \
+             population alone needs that many)",
+            budget.population()
+        );
+    }
+    Ok(budget)
+}
+
 /// Runs the subcommand.
 pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
-    let budget = budget(&args)?;
-    if let Budget::Evaluations(n) = budget {
-        if n < budget.population() {
-            bail!(
-                "--evaluations {n}: expected at least the population size {} (the initial \
-                 population alone needs that many)",
-                budget.population()
-            );
-        }
-    }
+    let budget = match budget(&args)? {
+        Budget::Evaluations(n) => evaluation_budget(n)?,
+        other => other,
+    };
     limits.check("--runs", args.runs, "runs")?;
     if let Some(jobs) = args.jobs {
         limits.check("--jobs", jobs, "threads")?;
@@ -223,19 +231,42 @@ pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
             seeding: args.seeding.clone(),
         },
     };
-    let evaluations = budget.evaluations();
-    let weights_dir = args.weights_dir.clone();
+    run_campaign(
+        spec,
+        &args.out,
+        jobs,
+        shard,
+        args.weights_dir.clone(),
+        limits,
+        |_, _| Ok(()),
+    )?;
+    Ok(())
+}
+
+/// Sets up, runs (or resumes) and reports a campaign in `out` — `bench` and `plan --compare`
+/// alike: algorithms from the engine's catalogue, progress on stderr, Ctrl-C stops it at the
+/// next safe point, then `summary.csv` and `tables.md` are rebuilt from every finished run
+/// and `after` sees the campaign and its records (HV filled in). Returns the records.
+pub(crate) fn run_campaign(
+    spec: CampaignSpec,
+    out: &Path,
+    jobs: usize,
+    shard: Shard,
+    weights_dir: Option<PathBuf>,
+    limits: &Limits,
+    after: impl FnOnce(&Campaign<'_>, &[RunRecord]) -> anyhow::Result<()>,
+) -> anyhow::Result<Vec<RunRecord>> {
+    let evaluations = spec.budget.evaluations();
     let factory = move |name: &str, setup: &AlgorithmSetup| {
         lab::compare::catalogue_algorithm(name, setup, evaluations, weights_dir.as_deref())
     };
-    let campaign =
-        Campaign::with_limits(spec, &args.out, jobs, shard, &factory, limits.campaign())?
-            .with_cancel(crate::signals::cancel_token());
+    let campaign = Campaign::with_limits(spec, out, jobs, shard, &factory, limits.campaign())?
+        .with_cancel(crate::signals::cancel_token());
     let pending = campaign.pending_keys()?.len();
     let shard_total = campaign.shard_keys().len();
     eprintln!(
         "campaign {}: {} of {} runs to compute (shard {}/{}, {} already finished), {} at a time",
-        args.out.display(),
+        out.display(),
         pending,
         campaign.keys().len(),
         shard.index,
@@ -248,7 +279,7 @@ pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
     progress.finish();
     let outcome = outcome?;
     let records = campaign.records_with_references()?;
-    lab::report::write_report(&args.out, &campaign.spec_with_external()?, &records)?;
+    lab::report::write_report(out, &campaign.spec_with_external()?, &records)?;
     let own = records
         .iter()
         .filter(|r| campaign.spec().algorithms.contains(&r.algorithm))
@@ -264,8 +295,9 @@ pub fn run(args: Args, limits: &Limits) -> anyhow::Result<()> {
         outcome.computed,
         outcome.skipped,
         campaign.keys().len(),
-        args.out.join("summary.csv").display(),
-        args.out.join("tables.md").display()
+        out.join("summary.csv").display(),
+        out.join("tables.md").display()
     );
-    Ok(())
+    after(&campaign, &records)?;
+    Ok(records)
 }

@@ -24,7 +24,8 @@
 //!
 //! - [`progress`]: progress bars / log lines (a [`planner::PlanObserver`]);
 //! - [`output`]: the output folder;
-//! - [`compare`]: `--compare`, the HV / spacing table of several algorithms over several runs.
+//! - [`compare`]: `--compare`, a lab campaign of several algorithms over every UAV (HV, spacing,
+//!   Wilcoxon tables; resumable).
 
 mod compare;
 mod output;
@@ -167,10 +168,26 @@ pub struct Args {
     /// Static figures' format (`none` also skips report.html).
     #[arg(long, value_enum, default_value = "svg")]
     pub figures: Figures,
-    /// Comparison mode: these algorithms (comma-separated), each run --runs times.
-    #[arg(long, value_parser = parse_algorithm, value_delimiter = ',', value_name = "ALGORITHMS")]
+    /// Comparison mode: these algorithms (comma-separated; the first is the baseline of the
+    /// Wilcoxon marks), each run --runs times on every UAV, as a resumable lab campaign in
+    /// --out (rerun the same command to resume). UAV k > 1 flies against the earlier UAVs of
+    /// one plan with seed 1, frozen for every run. Budget: the scenario's, or --evaluations N
+    /// (population 100); --threads runs that many runs at a time; --seed is the campaign's
+    /// base seed (default 1). Flags that shape one plan (--algorithm, --population,
+    /// --iterations, --select, --refine, --mission-end, --allow-infeasible, --nodata, --band)
+    /// are refused with it.
+    #[arg(
+        long,
+        value_parser = parse_algorithm,
+        value_delimiter = ',',
+        value_name = "ALGORITHMS",
+        conflicts_with_all = [
+            "algorithm", "population", "iterations", "select", "refine", "mission_end",
+            "allow_infeasible", "nodata", "band"
+        ]
+    )]
     pub compare: Option<Vec<String>>,
-    /// Runs per algorithm in comparison mode (seeds seed, seed+1, …).
+    /// Runs per algorithm and UAV in comparison mode.
     #[arg(long, requires = "compare", default_value_t = 10)]
     pub runs: usize,
 }

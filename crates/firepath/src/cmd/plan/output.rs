@@ -42,7 +42,7 @@ impl OutputDir {
 }
 
 /// `firepath-out/<scenario>-<YYYYMMDDTHHMMSSZ>`, with `-2`, `-3`, … when taken.
-fn default_dir(scenario_name: &str) -> PathBuf {
+pub(super) fn default_dir(scenario_name: &str) -> PathBuf {
     let stem: String = scenario_name
         .chars()
         .map(|c| {

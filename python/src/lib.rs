@@ -6,21 +6,73 @@
 //! exceptions (a bad value, an unknown name or a wrong array is a `ValueError`, a missing
 //! scenario or DEM file a `FileNotFoundError`, always with firepath's one-line message), and
 //! releases the GIL around Rust-side work (batch evaluation, runs of Rust problems, plans).
-//! A Python callable in `minimize` re-acquires it for each evaluation. The Python modules in
+//! A Python callable in `minimize` re-acquires it for each evaluation. Runs and plans are
+//! interruptible: Ctrl-C (any exception a signal handler raises) cancels them at the engine's
+//! next safe point through a `moo::CancelToken` ([`interruptible`]). The Python modules in
 //! `python/firepath/` (the public API, pymoo adapter, type stubs) sit on top.
 
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use moo::algorithms::registry::{self, AlgorithmOptions, Objectives};
-use moo::{Bounds, Evaluation, Executor, MooError, Problem, RunResult, StopReason, Termination};
+use moo::{
+    Bounds, CancelToken, Evaluation, Executor, MooError, Problem, RunResult, StopReason,
+    Termination,
+};
 use numpy::ndarray::Array2;
 use numpy::{PyArray1, PyArray2, PyArrayMethods, PyUntypedArrayMethods};
-use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyValueError};
+use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyTuple};
 use uav::scenario::{Scenario as RustScenario, ScenarioError};
+
+// ---------------------------------------------------------------------------------------------
+// Interrupts
+
+/// How often the calling thread runs Python's signal handlers while Rust works.
+const SIGNAL_POLL: Duration = Duration::from_millis(50);
+
+/// Runs `work` on a helper thread with the GIL released while the calling thread runs Python's
+/// signal handlers every [`SIGNAL_POLL`] (they only run on the main thread, and only with the
+/// GIL held). When a handler raises — Ctrl-C's `KeyboardInterrupt` — `token` is cancelled; the
+/// executor and the planner stop at their next safe point, and that exception is raised once
+/// the work has returned. The result does not depend on the polling (same bits as without it).
+fn interruptible<T: Send>(
+    py: Python<'_>,
+    token: &CancelToken,
+    work: impl FnOnce() -> T + Send,
+) -> PyResult<T> {
+    std::thread::scope(|scope| {
+        let (done_tx, mut done_rx) = std::sync::mpsc::channel::<()>();
+        let handle = scope.spawn(move || {
+            let value = work();
+            let _ = done_tx.send(());
+            value
+        });
+        let mut raised: Option<PyErr> = None;
+        loop {
+            let (status, rx) = py.detach(move || (done_rx.recv_timeout(SIGNAL_POLL), done_rx));
+            done_rx = rx;
+            if !matches!(status, Err(std::sync::mpsc::RecvTimeoutError::Timeout)) {
+                break;
+            }
+            if raised.is_none() {
+                if let Err(e) = py.check_signals() {
+                    token.cancel();
+                    raised = Some(e);
+                }
+            }
+        }
+        let value = py
+            .detach(move || handle.join())
+            .map_err(|_| PyRuntimeError::new_err("firepath: the work thread panicked"))?;
+        match raised {
+            Some(e) => Err(e),
+            None => Ok(value),
+        }
+    })
+}
 
 // ---------------------------------------------------------------------------------------------
 // Errors
@@ -670,12 +722,17 @@ struct RunSettings {
     threads: Option<usize>,
 }
 
-fn run_on(problem: &dyn Problem, s: &RunSettings) -> Result<RunResult, MooError> {
+fn run_on(
+    problem: &dyn Problem,
+    s: &RunSettings,
+    cancel: &CancelToken,
+) -> Result<RunResult, MooError> {
     let algorithm = registry::by_name(&s.algorithm, &s.options)?;
     Executor::new(problem, algorithm)
         .seed(s.seed)
         .threads(s.threads)
         .termination(s.termination.clone())
+        .cancel_on(cancel.clone())
         .run()
 }
 
@@ -742,8 +799,8 @@ fn minimize(
             ));
         }
         let inner = p.inner.clone();
-        let run = py
-            .detach(|| run_on(inner.as_ref(), &settings))
+        let token = CancelToken::new();
+        let run = interruptible(py, &token, || run_on(inner.as_ref(), &settings, &token))?
             .map_err(moo_err)?;
         return Ok(result_of(
             py,
@@ -789,7 +846,8 @@ fn minimize(
         threads: Some(settings.threads.unwrap_or(1)),
         ..settings
     };
-    let run = py.detach(|| run_on(&callable, &settings));
+    let token = CancelToken::new();
+    let run = interruptible(py, &token, || run_on(&callable, &settings, &token))?;
     if let Some(e) = callable
         .error
         .lock()
@@ -1043,11 +1101,12 @@ impl PyScenario {
                 value_error(format!("seeding {m:?}: expected graph, line or none"))
             })?);
         }
+        let token = CancelToken::new();
+        request.cancel = Some(token.clone());
         let settings = request.settings_on(&self.scenario);
         let resolved = planner::ResolvedPlan::new(self.scenario.clone(), settings, &request)
             .map_err(plan_err)?;
-        let outcome = py
-            .detach(|| resolved.run(&mut planner::NoObserver))
+        let outcome = interruptible(py, &token, || resolved.run(&mut planner::NoObserver))?
             .map_err(plan_err)?;
         PyPlan::new(py, outcome)
     }

@@ -65,7 +65,7 @@ use rand::Rng;
 
 use crate::algorithm::{parameters_of, Algorithm, Context, Step};
 use crate::algorithms::grid::{Grid, GridRule};
-use crate::algorithms::operators::boundary::uniform_in;
+use crate::algorithms::operators::genetic::uniform_population;
 use crate::algorithms::operators::mutation::{coello_mutation, mopso_mutation_probability};
 use crate::archive::{Archive, Truncation};
 use crate::dominance::{compare, Dominance};
@@ -358,14 +358,7 @@ impl Algorithm for Mopso {
     fn ask(&mut self, ctx: &Context<'_>) -> Vec<Vec<f64>> {
         let bounds = ctx.problem.bounds();
         if !ctx.initialized {
-            return (0..self.params.swarm_size)
-                .map(|i| {
-                    let mut rng = ctx.streams.stream(0, i as u64, Purpose::Init);
-                    (0..bounds.len())
-                        .map(|d| uniform_in(bounds.lower()[d], bounds.upper()[d], &mut rng))
-                        .collect()
-                })
-                .collect();
+            return uniform_population(&ctx.streams, bounds, self.params.swarm_size);
         }
         let iteration = ctx.iteration as u64 + 1;
         (0..self.params.swarm_size)

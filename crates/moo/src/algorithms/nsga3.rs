@@ -92,9 +92,7 @@ use std::borrow::Cow;
 use rand::Rng;
 
 use crate::algorithm::{parameters_of, Algorithm, Context, Step};
-use crate::algorithms::operators::boundary::uniform_in;
-use crate::algorithms::operators::mutation::polynomial_mutation;
-use crate::algorithms::operators::sbx::sbx;
+use crate::algorithms::operators::genetic::{uniform_population, GeneticVariation};
 use crate::error::MooError;
 use crate::problem::Problem;
 use crate::rng::Purpose;
@@ -169,6 +167,17 @@ impl Default for Nsga3Params {
 }
 
 impl Nsga3Params {
+    /// The SBX and polynomial-mutation settings of the generation step.
+    pub fn variation(&self) -> GeneticVariation {
+        GeneticVariation {
+            crossover_probability: self.crossover_probability,
+            crossover_eta: self.crossover_eta,
+            crossover_variable_probability: self.crossover_variable_probability,
+            mutation_eta: self.mutation_eta,
+            mutation_probability: self.mutation_probability,
+        }
+    }
+
     /// Checks every parameter for an `n_obj`-objective problem; the error
     /// names the parameter and the range.
     pub fn validate(&self, n_obj: usize) -> Result<(), MooError> {
@@ -808,48 +817,11 @@ impl Algorithm for Nsga3 {
         let n = self.params.population_size;
         if !ctx.initialized {
             self.directions = reference_directions(self.params.divisions, ctx.problem.n_obj(), n);
-            return (0..n)
-                .map(|i| {
-                    let mut rng = ctx.streams.stream(0, i as u64, Purpose::Init);
-                    (0..bounds.len())
-                        .map(|d| uniform_in(bounds.lower()[d], bounds.upper()[d], &mut rng))
-                        .collect()
-                })
-                .collect();
+            return uniform_population(&ctx.streams, bounds, n);
         }
-        let generation = ctx.iteration as u64 + 1;
-        let p = &self.params;
-        let p_m = p
-            .mutation_probability
-            .unwrap_or(1.0 / bounds.len().max(1) as f64);
-        let mut offspring = Vec::with_capacity(n + 1);
-        for k in 0..n.div_ceil(2) {
-            let mut select = ctx.streams.stream(generation, k as u64, Purpose::Selection);
-            let a = self.tournament(&mut select);
-            let b = self.tournament(&mut select);
-            let (pa, pb) = (&self.population[a].x, &self.population[b].x);
-            let mut cross = ctx.streams.stream(generation, k as u64, Purpose::Crossover);
-            let (c1, c2) = if cross.random::<f64>() < p.crossover_probability {
-                sbx(
-                    pa,
-                    pb,
-                    bounds,
-                    p.crossover_eta,
-                    p.crossover_variable_probability,
-                    &mut cross,
-                )
-            } else {
-                (pa.clone(), pb.clone())
-            };
-            offspring.push(c1);
-            offspring.push(c2);
-        }
-        offspring.truncate(n);
-        for (j, child) in offspring.iter_mut().enumerate() {
-            let mut rng = ctx.streams.stream(generation, j as u64, Purpose::Mutation);
-            polynomial_mutation(child, bounds, p.mutation_eta, p_m, &mut rng);
-        }
-        offspring
+        self.params
+            .variation()
+            .offspring(ctx, &self.population, n, |rng| self.tournament(rng))
     }
 
     fn tell(&mut self, ctx: &Context<'_>, evaluated: Vec<Solution>) -> Step {

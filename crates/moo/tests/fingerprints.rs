@@ -186,6 +186,10 @@ const EXPECTED: &[(&str, [u64; 3])] = &[
         [0xeb9b115df78a4131, 0xa1e0f76e8af6dea6, 0x648894dbf986c93b],
     ),
     (
+        "spea2",
+        [0x2107ce407195601d, 0x1077c73f9bb8143f, 0x53cc12e9fdb77192],
+    ),
+    (
         "nsga3",
         [0x2763896b00968332, 0x463b5e1609a13410, 0x96b89eeff66067ef],
     ),

@@ -47,3 +47,43 @@ fn nsga2_reaches_igd_below_0_05_on_zdt1() {
     eprintln!("NSGA-II ZDT1 IGD per seed: {igds:?}");
     assert!(igds.iter().all(|&v| v < 0.05), "{igds:?}");
 }
+
+/// SPEA2 with NSGA-II's variation converges like NSGA-II on ZDT1 (same budget and bound), and
+/// its archive truncation (nearest-neighbour distances, lexicographic) spreads the front more
+/// evenly than NSGA-II's crowding distance: Schott's spacing of the final set, same seed and
+/// budget, is smaller.
+#[test]
+fn spea2_reaches_igd_below_0_05_on_zdt1_more_evenly_spread_than_nsga2() {
+    use moo::algorithms::spea2::{Spea2, Spea2Params};
+    use moo::{Algorithm, Executor, Termination};
+    let problem = benchmarks::by_name("ZDT1", None).unwrap();
+    let igds: Vec<f64> = SEEDS
+        .iter()
+        .map(|&s| igd_of(&*problem, Spea2::new(Spea2Params::default()), s, BUDGET))
+        .collect();
+    eprintln!("SPEA2 ZDT1 IGD per seed: {igds:?}");
+    assert!(igds.iter().all(|&v| v < 0.05), "{igds:?}");
+    let spacing = |algorithm: Box<dyn Algorithm>, seed: u64| {
+        let run = Executor::new(&*problem, algorithm)
+            .seed(seed)
+            .termination(Termination::MaxEvaluations(BUDGET))
+            .run()
+            .unwrap();
+        let front: Vec<Vec<f64>> = run
+            .pareto_set
+            .iter()
+            .map(|s| s.objectives.clone())
+            .collect();
+        assert!(front.len() >= 50, "{}", front.len());
+        pareto::indicators::spacing(&front).unwrap()
+    };
+    for seed in SEEDS {
+        let spea2 = spacing(Box::new(Spea2::new(Spea2Params::default())), seed);
+        let nsga2 = spacing(Box::new(Nsga2::new(Nsga2Params::default())), seed);
+        eprintln!("ZDT1 spacing, seed {seed}: SPEA2 {spea2}, NSGA-II {nsga2}");
+        assert!(
+            spea2 < nsga2,
+            "seed {seed}: SPEA2 {spea2} vs NSGA-II {nsga2}"
+        );
+    }
+}

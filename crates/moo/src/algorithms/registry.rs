@@ -24,6 +24,7 @@ use crate::algorithms::pvde_mojs::{
     BoundaryMode, DeMode, Leader, PvdeMojs, PvdeMojsParams, SelectionCrowding,
 };
 use crate::algorithms::random_search::RandomSearch;
+use crate::algorithms::spea2::{Spea2, Spea2Params};
 use crate::error::MooError;
 
 /// How many objectives an algorithm optimizes.
@@ -362,6 +363,19 @@ pub const CATALOGUE: &[AlgorithmDescriptor] = &[
             Ok(Box::new(Nsga2::new(Nsga2Params {
                 population_size: o.population,
                 ..Nsga2Params::default()
+            })))
+        },
+    },
+    AlgorithmDescriptor {
+        name: "spea2",
+        summary: "SPEA2 (Zitzler, Laumanns & Thiele 2001), archive N, NSGA-II's variation",
+        objectives: Objectives::Multi,
+        budget_population: caller_population,
+        parameters: NSGA2_PARAMS,
+        build: |o| {
+            Ok(Box::new(Spea2::new(Spea2Params {
+                population_size: o.population,
+                ..Spea2Params::default()
             })))
         },
     },

@@ -53,7 +53,7 @@ use std::borrow::Cow;
 use rand::Rng;
 
 use crate::algorithm::{parameters_of, Algorithm, Context, Step};
-use crate::algorithms::operators::genetic::{uniform_population, GeneticVariation};
+use crate::algorithms::operators::genetic::GeneticVariation;
 use crate::crowding::crowding_distance;
 use crate::error::MooError;
 use crate::problem::Problem;
@@ -276,14 +276,10 @@ impl Algorithm for Nsga2 {
     }
 
     fn ask(&mut self, ctx: &Context<'_>) -> Vec<Vec<f64>> {
-        let bounds = ctx.problem.bounds();
         let n = self.params.population_size;
-        if !ctx.initialized {
-            return uniform_population(&ctx.streams, bounds, n);
-        }
         self.params
             .variation()
-            .offspring(ctx, &self.population, n, |rng| self.tournament(rng))
+            .ask(ctx, &self.population, n, |rng| self.tournament(rng))
     }
 
     fn tell(&mut self, ctx: &Context<'_>, evaluated: Vec<Solution>) -> Step {

@@ -45,7 +45,7 @@ use std::borrow::Cow;
 use rand::Rng;
 
 use crate::algorithm::{parameters_of, Algorithm, Context, Step};
-use crate::algorithms::operators::genetic::{uniform_population, GeneticVariation};
+use crate::algorithms::operators::genetic::GeneticVariation;
 use crate::dominance::constrained_dominates;
 use crate::error::MooError;
 use crate::problem::Problem;
@@ -301,14 +301,10 @@ impl Algorithm for Spea2 {
     }
 
     fn ask(&mut self, ctx: &Context<'_>) -> Vec<Vec<f64>> {
-        let bounds = ctx.problem.bounds();
         let n = self.params.population_size;
-        if !ctx.initialized {
-            return uniform_population(&ctx.streams, bounds, n);
-        }
         self.params
             .variation
-            .offspring(ctx, &self.archive, n, |rng| self.tournament(rng))
+            .ask(ctx, &self.archive, n, |rng| self.tournament(rng))
     }
 
     fn tell(&mut self, _ctx: &Context<'_>, evaluated: Vec<Solution>) -> Step {

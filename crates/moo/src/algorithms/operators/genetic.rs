@@ -49,6 +49,21 @@ pub struct GeneticVariation {
 }
 
 impl GeneticVariation {
+    /// The whole `ask` of a generational algorithm: the uniform initial population of `n`
+    /// before the first `tell`, then [`GeneticVariation::offspring`].
+    pub fn ask(
+        &self,
+        ctx: &Context<'_>,
+        population: &[Solution],
+        n: usize,
+        tournament: impl FnMut(&mut ChaCha8Rng) -> usize,
+    ) -> Vec<Vec<f64>> {
+        if !ctx.initialized {
+            return uniform_population(&ctx.streams, ctx.problem.bounds(), n);
+        }
+        self.offspring(ctx, population, n, tournament)
+    }
+
     /// `n` children of `population` for generation `ctx.iteration + 1`: ⌈n/2⌉ parent pairs,
     /// each parent the winner of `tournament` (an index into `population`), recombined by SBX
     /// with probability `p_c` (else copied), then every child mutated.

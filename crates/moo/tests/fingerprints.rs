@@ -203,27 +203,51 @@ const EXPECTED: &[(&str, [u64; 3])] = &[
     ),
     (
         "js-moead",
+        [0x920f233874160fe0, 0x04ff448f366218c0, 0x8fde93763e8af584],
+    ),
+    (
+        "js-moead-v1",
         [0x392edc47a7e80b41, 0xc9e823dd74f42f6a, 0xb000236a9beb5f21],
     ),
     (
         "js-moead-nosbx",
-        [0x5d71ca84376335ab, 0x1b7f0a0783d8e828, 0x1b2383d0f97f7c87],
+        [0x8e1e91cb77effa1a, 0x51ce015afcf75d5d, 0xcd1c4fb1772a1376],
     ),
     (
         "js-moead-report",
-        [0x60db9781a126bdbe, 0xf25269632e5d1f9b, 0xfe5bf7b2594f1bf7],
+        [0x5e714a289ee2a647, 0xa8fa11feef9d19ec, 0x46fc108000d920d3],
+    ),
+    (
+        "js-moead-fixed",
+        [0x920f233874160fe0, 0x04ff448f366218c0, 0x8fde93763e8af584],
     ),
     (
         "js-moead-uniform",
-        [0x138765f9ebcc2d24, 0x90b77fc495b29009, 0xf548fc69fd751f3c],
+        [0xd22ceec0f7f478ef, 0xbd2cdabc10795015, 0x22a8f9b752c66475],
     ),
     (
         "js-moead-de",
-        [0x8cfa86dad01de11a, 0x78da16a311b1f497, 0x643221099ebd02da],
+        [0x5460b883cbcbdd1f, 0xa2a5c476ad62028c, 0xe01859cc76f2c373],
     ),
     (
         "js-moead-nodra",
-        [0x35c30ced80482bd0, 0x6decfbb92a346ba9, 0x1780ceda7ff149a4],
+        [0xf36ef53ef57fad0c, 0x74085ecf1a10acaf, 0x4838aaece87e99c3],
+    ),
+    (
+        "js-moead-eta20",
+        [0x7770608056da043a, 0x28090afeb3fec5e8, 0x7607471ef64c711a],
+    ),
+    (
+        "js-moead-c5",
+        [0x8f4cf9abda52b009, 0x3ed9a2d17861dd02, 0xc68f88772529b105],
+    ),
+    (
+        "js-moead-delta9",
+        [0xacc32eca1407929b, 0x80f7ac159b2db3f7, 0x9f07799fef7405d8],
+    ),
+    (
+        "js-moead-t20",
+        [0xe0df2fa535d26365, 0x2d654149bbb6aef1, 0x00d94f96d01937c4],
     ),
     (
         "random-search",

@@ -125,16 +125,12 @@ fn dra_generations_spend_a_fifth_of_the_population() {
 #[test]
 fn one_and_four_threads_give_identical_bits() {
     let problem = benchmarks::by_name("UF8", None).unwrap();
-    for name in [
-        "moead",
-        "moead-dra",
-        "js-moead",
-        "js-moead-nosbx",
-        "js-moead-report",
-        "js-moead-uniform",
-        "js-moead-de",
-        "js-moead-nodra",
-    ] {
+    let names: Vec<&str> = moo::algorithms::registry::names()
+        .into_iter()
+        .filter(|n| n.starts_with("moead") || n.starts_with("js-moead"))
+        .collect();
+    assert!(names.len() >= 13, "{names:?}");
+    for name in names {
         let run = |threads| {
             let a = by_name(name, &AlgorithmOptions::default()).unwrap();
             Executor::new(&*problem, a)
@@ -263,7 +259,7 @@ fn competition_weight_files_are_read_when_named() {
 
 #[test]
 fn js_moead_bad_parameters_are_typed_errors() {
-    use moo::algorithms::js_moead::{js_moead, JsMoeadParams};
+    use moo::algorithms::js_moead::{js_moead, JsMoeadParams, LargePopulation};
     let bad = [
         (
             JsMoeadParams {
@@ -296,6 +292,33 @@ fn js_moead_bad_parameters_are_typed_errors() {
             },
             "delta",
         ),
+        (
+            JsMoeadParams {
+                mutation_scale: 0.0,
+                ..JsMoeadParams::default()
+            },
+            "mutation_scale",
+        ),
+        (
+            JsMoeadParams {
+                large_population: Some(LargePopulation {
+                    replacement_fraction: 0.0,
+                    ..LargePopulation::REPORT
+                }),
+                ..JsMoeadParams::default()
+            },
+            "large_population.replacement_fraction",
+        ),
+        (
+            JsMoeadParams {
+                large_population: Some(LargePopulation {
+                    neighbourhood_probability: 1.5,
+                    ..LargePopulation::REPORT
+                }),
+                ..JsMoeadParams::default()
+            },
+            "large_population.delta",
+        ),
     ];
     for (p, name) in bad {
         match js_moead("js-moead", p) {
@@ -311,4 +334,45 @@ fn js_moead_bad_parameters_are_typed_errors() {
         js_moead("js-moead", small),
         Err(MooError::PopulationTooSmall { needed: 6, .. })
     ));
+}
+
+/// `js-moead`'s budget rule: N = 100 (paper budget) runs T = nr = 0.3 N,
+/// δ = 0.8 (η = 5 at every N); from N = 300 on (600 / 1000 at 300,000
+/// evaluations) the report's T = 0.1 N, nr = 0.01 N, δ = 0.9. The ablation
+/// `js-moead-fixed` keeps the small-N settings at every N.
+#[test]
+fn js_moead_switches_to_the_report_frame_at_large_populations() {
+    use moo::algorithms::js_moead::{js_moead, JsMoeadParams};
+    use moo::Algorithm;
+    let resolved = |name: &str, n: usize| {
+        let options = AlgorithmOptions {
+            population: n,
+            ..AlgorithmOptions::default()
+        };
+        let a = by_name(name, &options).unwrap();
+        let p = a.parameters();
+        (
+            p["T"].as_u64().unwrap(),
+            p["nr"].as_u64().unwrap(),
+            p["neighbourhood_probability"].as_f64().unwrap(),
+            p["dra"].as_bool().unwrap(),
+            p["variation"]["eta_m"].as_f64().unwrap(),
+        )
+    };
+    assert_eq!(resolved("js-moead", 100), (30, 30, 0.8, true, 5.0));
+    assert_eq!(resolved("js-moead", 299), (90, 90, 0.8, true, 5.0));
+    assert_eq!(resolved("js-moead", 300), (30, 3, 0.9, true, 5.0));
+    assert_eq!(resolved("js-moead", 600), (60, 6, 0.9, true, 5.0));
+    assert_eq!(resolved("js-moead", 1000), (100, 10, 0.9, true, 5.0));
+    assert_eq!(resolved("js-moead-fixed", 600), (180, 180, 0.8, true, 5.0));
+    assert_eq!(resolved("js-moead-nodra", 600).3, false);
+    assert_eq!(resolved("js-moead-eta20", 600).4, 20.0);
+    assert_eq!(resolved("js-moead-eta20", 100).4, 20.0);
+    assert_eq!(resolved("js-moead-v1", 600), (120, 120, 0.9, true, 20.0));
+    // An explicit T or nr is kept at large N.
+    let mut p = JsMoeadParams::default();
+    p.frame.population_size = 600;
+    p.frame.max_replacements = Some(2);
+    let a = js_moead("js-moead", p).unwrap();
+    assert_eq!(a.parameters()["nr"].as_u64(), Some(2));
 }

@@ -129,11 +129,79 @@ pub enum Selection {
     Uniform,
 }
 
+/// The settings `js-moead` switches to at large populations (the catalogue
+/// takes N from the evaluation budget: N = 100 at the paper budget, 600 / 1000
+/// at 300,000 evaluations, so this is a budget rule): at N ≥ `threshold` they
+/// replace the frame's fractions, δ and DRA (an explicit
+/// `neighbourhood_size` / `max_replacements` is kept).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct LargePopulation {
+    /// Smallest N that gets these settings.
+    pub threshold: usize,
+    /// T / N.
+    pub neighbourhood_fraction: f64,
+    /// nr / N.
+    pub replacement_fraction: f64,
+    /// δ.
+    pub neighbourhood_probability: f64,
+    /// DRA on.
+    pub dra: bool,
+}
+
+impl LargePopulation {
+    /// The CEC 2009 report's frame (T = 0.1·N, nr = 0.01·N, δ = 0.9, DRA)
+    /// from N = 300 on.
+    pub const REPORT: LargePopulation = LargePopulation {
+        threshold: 300,
+        neighbourhood_fraction: 0.1,
+        replacement_fraction: 0.01,
+        neighbourhood_probability: 0.9,
+        dra: true,
+    };
+}
+
+impl JsMoeadParams {
+    /// The previous default design (kept as the ablation `js-moead-v1`):
+    /// T = nr = 0.2·N, δ = 0.9, polynomial mutation η = 20, FRRMAB C = 5 at
+    /// every N.
+    pub fn v1() -> JsMoeadParams {
+        JsMoeadParams {
+            frame: MoeadParams {
+                neighbourhood_fraction: 0.2,
+                replacement_fraction: 0.2,
+                ..MoeadParams::dra()
+            },
+            large_population: None,
+            eta_m: 20.0,
+            c: 5.0,
+            ..JsMoeadParams::default()
+        }
+    }
+
+    /// These parameters with the large-population settings applied when N
+    /// reaches their threshold (what [`js_moead`] runs).
+    pub fn resolved(&self) -> JsMoeadParams {
+        let mut out = self.clone();
+        if let Some(l) = self.large_population {
+            if self.frame.population_size >= l.threshold {
+                out.frame.neighbourhood_fraction = l.neighbourhood_fraction;
+                out.frame.replacement_fraction = l.replacement_fraction;
+                out.frame.neighbourhood_probability = l.neighbourhood_probability;
+                out.frame.dra = l.dra;
+            }
+        }
+        out
+    }
+}
+
 /// Parameters of `js-moead`.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct JsMoeadParams {
     /// The MOEA/D frame (DRA on by default).
     pub frame: MoeadParams,
+    /// Settings for large N ([`JsMoeadParams::resolved`]; `None`: the
+    /// same settings at every N).
+    pub large_population: Option<LargePopulation>,
     /// The operator pool.
     pub operators: Vec<Operator>,
     /// Operator selection.
@@ -146,6 +214,8 @@ pub struct JsMoeadParams {
     pub gamma: f64,
     /// Polynomial mutation η.
     pub eta_m: f64,
+    /// Polynomial mutation's per-variable probability is `mutation_scale / n`.
+    pub mutation_scale: f64,
     /// FRRMAB scaling factor C.
     pub c: f64,
     /// FRRMAB decay D.
@@ -158,17 +228,20 @@ impl Default for JsMoeadParams {
     fn default() -> Self {
         Self {
             frame: MoeadParams {
-                neighbourhood_fraction: 0.2,
-                replacement_fraction: 0.2,
+                neighbourhood_fraction: 0.3,
+                replacement_fraction: 0.3,
+                neighbourhood_probability: 0.8,
                 ..MoeadParams::dra()
             },
+            large_population: Some(LargePopulation::REPORT),
             operators: Operator::ALL.to_vec(),
             selection: Selection::Frrmab,
             f: 0.5,
             beta: 3.0,
             gamma: 0.1,
-            eta_m: 20.0,
-            c: 5.0,
+            eta_m: 5.0,
+            mutation_scale: 1.0,
+            c: 0.5,
             decay: 1.0,
             window_fraction: 0.5,
         }
@@ -192,6 +265,7 @@ pub fn js_moead(name: &str, params: JsMoeadParams) -> Result<Moead, MooError> {
         ("gamma", params.gamma),
         ("C", params.c),
         ("window_fraction", params.window_fraction),
+        ("mutation_scale", params.mutation_scale),
     ] {
         if !(v.is_finite() && v > 0.0) {
             return Err(invalid(param, v.to_string(), "a finite number > 0"));
@@ -207,6 +281,30 @@ pub fn js_moead(name: &str, params: JsMoeadParams) -> Result<Moead, MooError> {
             "a finite number >= 0",
         ));
     }
+    if let Some(l) = params.large_population {
+        for (param, v) in [
+            (
+                "large_population.neighbourhood_fraction",
+                l.neighbourhood_fraction,
+            ),
+            (
+                "large_population.replacement_fraction",
+                l.replacement_fraction,
+            ),
+        ] {
+            if !(v.is_finite() && v > 0.0 && v < 1.0) {
+                return Err(invalid(param, v.to_string(), "a fraction in (0, 1)"));
+            }
+        }
+        if !(0.0..=1.0).contains(&l.neighbourhood_probability) {
+            return Err(invalid(
+                "large_population.delta",
+                l.neighbourhood_probability.to_string(),
+                "a probability in [0, 1]",
+            ));
+        }
+    }
+    let params = params.resolved();
     if params.frame.population_size < 6 {
         return Err(MooError::PopulationTooSmall {
             algorithm: name.into(),
@@ -283,6 +381,7 @@ impl Reproduction for Pool {
         /// The operator pool's settings (the frame's are the MOEA/D report's).
         #[derive(serde::Serialize)]
         struct Report<'a> {
+            large_population: Option<LargePopulation>,
             operators: &'a [Operator],
             selection: Selection,
             #[serde(rename = "F")]
@@ -290,6 +389,7 @@ impl Reproduction for Pool {
             beta: f64,
             gamma: f64,
             eta_m: f64,
+            mutation_scale: f64,
             #[serde(rename = "C")]
             c: f64,
             #[serde(rename = "D")]
@@ -298,12 +398,14 @@ impl Reproduction for Pool {
         }
         let p = &self.params;
         parameters_of(&Report {
+            large_population: p.large_population,
             operators: &p.operators,
             selection: p.selection,
             f: p.f,
             beta: p.beta,
             gamma: p.gamma,
             eta_m: p.eta_m,
+            mutation_scale: p.mutation_scale,
             c: p.c,
             decay: p.decay,
             window: self.window_size,
@@ -400,7 +502,8 @@ impl Reproduction for Pool {
                 uniform_in(lo, hi, rng)
             };
         }
-        polynomial_mutation(&mut y, bounds, self.params.eta_m, 1.0 / n as f64, rng);
+        let pm = (self.params.mutation_scale / n as f64).min(1.0);
+        polynomial_mutation(&mut y, bounds, self.params.eta_m, pm, rng);
         y
     }
 

@@ -14,7 +14,7 @@ use std::path::PathBuf;
 
 use crate::algorithm::Algorithm;
 use crate::algorithms::jellyfish::{JellyfishParams, JellyfishSearch};
-use crate::algorithms::js_moead::{js_moead, JsMoeadParams, Operator, Selection};
+use crate::algorithms::js_moead::{js_moead, JsMoeadParams, LargePopulation, Operator, Selection};
 use crate::algorithms::moead::{Moead, MoeadParams};
 use crate::algorithms::mojs::{Mojs, MojsParams};
 use crate::algorithms::mopso::{Mopso, MopsoParams};
@@ -215,7 +215,7 @@ const JS_MOEAD_PARAMS: &[ParameterInfo] = &[
     ),
     p(
         "frame",
-        "MOEA/D-DRA: T 0.2 N, delta 0.9, nr 0.2 N",
+        "MOEA/D-DRA: T 0.3 N, delta 0.8, nr 0.3 N; from N = 300 on the report's T 0.1 N, delta 0.9, nr 0.01 N",
         "decomposition frame (js-moead's; ablations differ as their summary says)",
     ),
     p(
@@ -225,13 +225,13 @@ const JS_MOEAD_PARAMS: &[ParameterInfo] = &[
     ),
     p(
         "selection",
-        "FRRMAB C 5, D 1, window 0.5 N",
+        "FRRMAB C 0.5, D 1, window 0.5 N",
         "operator choice per child",
     ),
     p("F / beta / gamma", "0.5 / 3 / 0.1", "operator constants"),
     p(
         "mutation",
-        "polynomial eta 20, p 1/n; clamp at the bounds",
+        "polynomial eta 5, p 1/n; clamp at the bounds",
         "after each operator",
     ),
 ];
@@ -417,38 +417,45 @@ pub const CATALOGUE: &[AlgorithmDescriptor] = &[
         build: |o| js(o, "js-moead", JsMoeadParams::default()),
     },
     AlgorithmDescriptor {
+        name: "js-moead-v1",
+        summary: "js-moead's previous design: T = nr = 0.2 N, delta 0.9, eta 20, C 5 at every N (ablation)",
+        objectives: Objectives::Multi,
+        budget_population: cec2009_population,
+        parameters: JS_MOEAD_PARAMS,
+        build: |o| js(o, "js-moead-v1", JsMoeadParams::v1()),
+    },
+    AlgorithmDescriptor {
         name: "js-moead-nosbx",
         summary: "js-moead without SBX in the pool (ablation: the issue's original pool)",
         objectives: Objectives::Multi,
         budget_population: cec2009_population,
         parameters: JS_MOEAD_PARAMS,
-        build: |o| {
-            js(
-                o,
-                "js-moead-nosbx",
-                JsMoeadParams {
-                    operators: Operator::NO_SBX.to_vec(),
-                    ..JsMoeadParams::default()
-                },
-            )
-        },
+        build: |o| js(o, "js-moead-nosbx", JsMoeadParams {
+                operators: Operator::NO_SBX.to_vec(),
+                ..JsMoeadParams::default()
+            }),
     },
     AlgorithmDescriptor {
         name: "js-moead-report",
-        summary: "js-moead with the CEC 2009 report's T = 0.1 N, nr = 0.01 N (ablation)",
+        summary: "js-moead with the CEC 2009 report's T = 0.1 N, nr = 0.01 N, delta 0.9 at every N (ablation)",
         objectives: Objectives::Multi,
         budget_population: cec2009_population,
         parameters: JS_MOEAD_PARAMS,
-        build: |o| {
-            js(
-                o,
-                "js-moead-report",
-                JsMoeadParams {
-                    frame: MoeadParams::dra(),
-                    ..JsMoeadParams::default()
-                },
-            )
-        },
+        build: |o| js(o, "js-moead-report", JsMoeadParams {
+                frame: MoeadParams::dra(),
+                ..JsMoeadParams::default()
+            }),
+    },
+    AlgorithmDescriptor {
+        name: "js-moead-fixed",
+        summary: "js-moead with its small-N frame at every N: no large-population switch (ablation)",
+        objectives: Objectives::Multi,
+        budget_population: cec2009_population,
+        parameters: JS_MOEAD_PARAMS,
+        build: |o| js(o, "js-moead-fixed", JsMoeadParams {
+                large_population: None,
+                ..JsMoeadParams::default()
+            }),
     },
     AlgorithmDescriptor {
         name: "js-moead-uniform",
@@ -456,16 +463,10 @@ pub const CATALOGUE: &[AlgorithmDescriptor] = &[
         objectives: Objectives::Multi,
         budget_population: cec2009_population,
         parameters: JS_MOEAD_PARAMS,
-        build: |o| {
-            js(
-                o,
-                "js-moead-uniform",
-                JsMoeadParams {
-                    selection: Selection::Uniform,
-                    ..JsMoeadParams::default()
-                },
-            )
-        },
+        build: |o| js(o, "js-moead-uniform", JsMoeadParams {
+                selection: Selection::Uniform,
+                ..JsMoeadParams::default()
+            }),
     },
     AlgorithmDescriptor {
         name: "js-moead-de",
@@ -473,36 +474,59 @@ pub const CATALOGUE: &[AlgorithmDescriptor] = &[
         objectives: Objectives::Multi,
         budget_population: cec2009_population,
         parameters: JS_MOEAD_PARAMS,
-        build: |o| {
-            js(
-                o,
-                "js-moead-de",
-                JsMoeadParams {
-                    operators: Operator::DE.to_vec(),
-                    ..JsMoeadParams::default()
-                },
-            )
-        },
+        build: |o| js(o, "js-moead-de", JsMoeadParams {
+                operators: Operator::DE.to_vec(),
+                ..JsMoeadParams::default()
+            }),
     },
     AlgorithmDescriptor {
         name: "js-moead-nodra",
-        summary: "js-moead without DRA: every subproblem every generation (ablation)",
+        summary: "js-moead without DRA: every subproblem every generation, at every N (ablation)",
         objectives: Objectives::Multi,
         budget_population: cec2009_population,
         parameters: JS_MOEAD_PARAMS,
-        build: |o| {
-            js(
-                o,
-                "js-moead-nodra",
-                JsMoeadParams {
-                    frame: MoeadParams {
-                        dra: false,
-                        ..JsMoeadParams::default().frame
-                    },
+        build: |o| js(o, "js-moead-nodra", no_dra()),
+    },
+    AlgorithmDescriptor {
+        name: "js-moead-eta20",
+        summary: "js-moead with polynomial mutation eta 20 (ablation)",
+        objectives: Objectives::Multi,
+        budget_population: cec2009_population,
+        parameters: JS_MOEAD_PARAMS,
+        build: |o| js(o, "js-moead-eta20", JsMoeadParams {
+                    eta_m: 20.0,
                     ..JsMoeadParams::default()
-                },
-            )
-        },
+                }),
+    },
+    AlgorithmDescriptor {
+        name: "js-moead-c5",
+        summary: "js-moead with FRRMAB's published C = 5 (ablation)",
+        objectives: Objectives::Multi,
+        budget_population: cec2009_population,
+        parameters: JS_MOEAD_PARAMS,
+        build: |o| js(o, "js-moead-c5", JsMoeadParams {
+                c: 5.0,
+                ..JsMoeadParams::default()
+            }),
+    },
+    AlgorithmDescriptor {
+        name: "js-moead-delta9",
+        summary: "js-moead with delta 0.9 at small N (ablation)",
+        objectives: Objectives::Multi,
+        budget_population: cec2009_population,
+        parameters: JS_MOEAD_PARAMS,
+        build: |o| js(o, "js-moead-delta9", with_frame(|f| f.neighbourhood_probability = 0.9)),
+    },
+    AlgorithmDescriptor {
+        name: "js-moead-t20",
+        summary: "js-moead with T = nr = 0.2 N at small N (ablation)",
+        objectives: Objectives::Multi,
+        budget_population: cec2009_population,
+        parameters: JS_MOEAD_PARAMS,
+        build: |o| js(o, "js-moead-t20", with_frame(|f| {
+                f.neighbourhood_fraction = 0.2;
+                f.replacement_fraction = 0.2;
+            })),
     },
     AlgorithmDescriptor {
         name: "random-search",
@@ -535,6 +559,28 @@ fn moead(o: &AlgorithmOptions, base: MoeadParams) -> Result<Box<dyn Algorithm>, 
         weights_dir: o.weights_dir.clone(),
         ..base
     })?))
+}
+
+/// `js-moead` with DRA off at every N.
+fn no_dra() -> JsMoeadParams {
+    let d = JsMoeadParams::default();
+    JsMoeadParams {
+        frame: MoeadParams {
+            dra: false,
+            ..d.frame.clone()
+        },
+        large_population: d
+            .large_population
+            .map(|l| LargePopulation { dra: false, ..l }),
+        ..d
+    }
+}
+
+/// `js-moead` with one change to its small-N frame.
+fn with_frame(change: fn(&mut MoeadParams)) -> JsMoeadParams {
+    let mut d = JsMoeadParams::default();
+    change(&mut d.frame);
+    d
 }
 
 fn js(

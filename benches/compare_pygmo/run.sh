@@ -34,16 +34,21 @@ echo "$rust_out" | grep -v '^median_ms='
 echo "== firepath (Rust): nsga2, paper budget, UF1, $REPS runs (same-algorithm reference) =="
 rust_nsga_out="$("$RUST_BIN" UF1 nsga2 "$REPS" paper)"
 echo "$rust_nsga_out" | grep -v '^median_ms='
+echo "== firepath (Rust): js-moead, paper budget (N = 100, exactly 5,100 evaluations), UF1, $REPS runs =="
+rust_js_out="$("$RUST_BIN" UF1 js-moead "$REPS" 5100)"
+echo "$rust_js_out" | grep -v '^median_ms='
 echo "== pygmo: nsga2(gen=50), population 100, cec2009 UF1, $REPS runs =="
 py_out="$(OMP_NUM_THREADS=1 "$VENV/bin/python" "$HERE/time_pygmo.py" "$REPS" 1)"
 echo "$py_out" | grep -v '^median_ms='
 
 rust_ms="$(echo "$rust_out" | sed -n 's/^median_ms=//p')"
 rust_nsga_ms="$(echo "$rust_nsga_out" | sed -n 's/^median_ms=//p')"
+rust_js_ms="$(echo "$rust_js_out" | sed -n 's/^median_ms=//p')"
 py_ms="$(echo "$py_out" | sed -n 's/^median_ms=//p')"
-python3 - "$rust_ms" "$rust_nsga_ms" "$py_ms" <<'PY'
+python3 - "$rust_ms" "$rust_nsga_ms" "$py_ms" "$rust_js_ms" <<'PY'
 import sys
-rust, rust_nsga, py = map(float, sys.argv[1:4])
+rust, rust_nsga, py, rust_js = map(float, sys.argv[1:5])
 print(f"ratio firepath pvde-mojs / pygmo nsga2 (median wall time): {rust / py:.3f}  (goal <= 0.5: {'met' if rust / py <= 0.5 else 'NOT met'})")
 print(f"ratio firepath nsga2 / pygmo nsga2 (median wall time): {rust_nsga / py:.3f}")
+print(f"ratio firepath js-moead / pygmo nsga2 (median wall time): {rust_js / py:.3f}  (issue 13 goal <= 0.5: {'met' if rust_js / py <= 0.5 else 'NOT met'})")
 PY

@@ -365,7 +365,7 @@ fn js_moead_switches_to_the_report_frame_at_large_populations() {
     assert_eq!(resolved("js-moead", 600), (60, 6, 0.9, true, 5.0));
     assert_eq!(resolved("js-moead", 1000), (100, 10, 0.9, true, 5.0));
     assert_eq!(resolved("js-moead-fixed", 600), (180, 180, 0.8, true, 5.0));
-    assert_eq!(resolved("js-moead-nodra", 600).3, false);
+    assert!(!resolved("js-moead-nodra", 600).3);
     assert_eq!(resolved("js-moead-eta20", 600).4, 20.0);
     assert_eq!(resolved("js-moead-eta20", 100).4, 20.0);
     assert_eq!(resolved("js-moead-v1", 600), (120, 120, 0.9, true, 20.0));

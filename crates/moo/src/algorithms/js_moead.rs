@@ -24,26 +24,38 @@
 //! - SBX (Deb & Agrawal 1995; η = 20, per-variable probability 0.5) with one
 //!   partner, first child — added because measurements showed it (see below).
 //!
-//! Every child then gets polynomial mutation (η = 20, p = 1/n) and is
-//! clamped into the box.
+//! Every child is then clamped into the box and gets polynomial mutation
+//! (η = 5, p = 1/n).
 //!
 //! FRRMAB: a sliding window of the last W = 0.5·N (operator, FIR) pairs,
 //! FIR = Σ over replaced solutions of `(g_old − g_new)/g_old`; the reward of
 //! an operator is its FIR sum in the window, ranked (decay D = 1) and
 //! normalised to FRR; an operator absent from the window is chosen first
 //! (uniformly among such), otherwise the largest
-//! `FRR_k + C √(2 ln Σn / n_k)` with C = 5 (the paper's settings).
+//! `FRR_k + C √(2 ln Σn / n_k)` with C = 0.5 (the paper's W and D; its
+//! C = 5 is the ablation `js-moead-c5`).
 //!
-//! **Design changed by measurement** (issue 13 allows it; `docs/results.md`):
-//! the report's frame settings (T = 0.1·N, nr = 0.01·N) and the pool without
-//! SBX were clearly worse at the paper budget (N = 100, 5,100 evaluations;
-//! `examples/js_moead_tune.rs`), so `js-moead` uses T = nr = 0.2·N (every
-//! neighbour the child improves is replaced, up to 0.2·N) and adds SBX.
+//! **Design changed by measurement** (issue 13 allows it; `docs/results.md`,
+//! section "Decomposition"; sweep: `examples/js_moead_tune.rs`, on tuning
+//! seeds 101–120 / 101–103, not the campaigns' seeds). The settings depend
+//! on the population size N, which the catalogue takes from the evaluation
+//! budget (N = 100 at the paper budget, 600 / 1000 at 300,000 evaluations):
+//! - N < 300: T = nr = 0.3·N (every neighbour the child improves is
+//!   replaced, up to 0.3·N), δ = 0.8, DRA — a greedy frame for short runs;
+//! - N ≥ 300 ([`LargePopulation::REPORT`]): the CEC 2009 report's
+//!   T = 0.1·N, nr = 0.01·N, δ = 0.9, DRA — the greedy frame was too greedy
+//!   for 300,000 evaluations;
+//! - at every N: polynomial mutation η = 5 (not 20), FRRMAB C = 0.5 (not the
+//!   paper's 5: more exploitation of the best operator), SBX in the pool.
 //!
-//! Ablations in the catalogue: `js-moead-uniform` (no bandit: uniform
-//! choice), `js-moead-de` (DE operators only), `js-moead-nodra` (no DRA),
-//! `js-moead-nosbx` (the issue's pool, no SBX), `js-moead-report` (the
-//! report's T = 0.1·N, nr = 0.01·N).
+//! Ablations in the catalogue (each one choice changed): `js-moead-v1` (the
+//! previous design: T = nr = 0.2·N, δ = 0.9, η = 20, C = 5 at every N),
+//! `js-moead-fixed` (no large-N switch), `js-moead-report` (the report's
+//! frame at every N), `js-moead-t20` (T = nr = 0.2·N at small N),
+//! `js-moead-delta9` (δ = 0.9 at small N), `js-moead-eta20` (η = 20),
+//! `js-moead-c5` (C = 5), `js-moead-uniform` (no bandit: uniform choice),
+//! `js-moead-de` (DE operators only), `js-moead-nodra` (no DRA),
+//! `js-moead-nosbx` (the issue's pool, no SBX).
 
 use std::collections::VecDeque;
 

@@ -24,26 +24,38 @@
 //! - SBX (Deb & Agrawal 1995; η = 20, per-variable probability 0.5) with one
 //!   partner, first child — added because measurements showed it (see below).
 //!
-//! Every child then gets polynomial mutation (η = 20, p = 1/n) and is
-//! clamped into the box.
+//! Every child is then clamped into the box and gets polynomial mutation
+//! (η = 5, p = 1/n).
 //!
 //! FRRMAB: a sliding window of the last W = 0.5·N (operator, FIR) pairs,
 //! FIR = Σ over replaced solutions of `(g_old − g_new)/g_old`; the reward of
 //! an operator is its FIR sum in the window, ranked (decay D = 1) and
 //! normalised to FRR; an operator absent from the window is chosen first
 //! (uniformly among such), otherwise the largest
-//! `FRR_k + C √(2 ln Σn / n_k)` with C = 5 (the paper's settings).
+//! `FRR_k + C √(2 ln Σn / n_k)` with C = 0.5 (the paper's W and D; its
+//! C = 5 is the ablation `js-moead-c5`).
 //!
-//! **Design changed by measurement** (issue 13 allows it; `docs/results.md`):
-//! the report's frame settings (T = 0.1·N, nr = 0.01·N) and the pool without
-//! SBX were clearly worse at the paper budget (N = 100, 5,100 evaluations;
-//! `examples/js_moead_tune.rs`), so `js-moead` uses T = nr = 0.2·N (every
-//! neighbour the child improves is replaced, up to 0.2·N) and adds SBX.
+//! **Design changed by measurement** (issue 13 allows it; `docs/results.md`,
+//! section "Decomposition"; sweep: `examples/js_moead_tune.rs`, on tuning
+//! seeds 101–120 / 101–103, not the campaigns' seeds). The settings depend
+//! on the population size N, which the catalogue takes from the evaluation
+//! budget (N = 100 at the paper budget, 600 / 1000 at 300,000 evaluations):
+//! - N < 300: T = nr = 0.3·N (every neighbour the child improves is
+//!   replaced, up to 0.3·N), δ = 0.8, DRA — a greedy frame for short runs;
+//! - N ≥ 300 ([`LargePopulation::REPORT`]): the CEC 2009 report's
+//!   T = 0.1·N, nr = 0.01·N, δ = 0.9, DRA — the greedy frame was too greedy
+//!   for 300,000 evaluations;
+//! - at every N: polynomial mutation η = 5 (not 20), FRRMAB C = 0.5 (not the
+//!   paper's 5: more exploitation of the best operator), SBX in the pool.
 //!
-//! Ablations in the catalogue: `js-moead-uniform` (no bandit: uniform
-//! choice), `js-moead-de` (DE operators only), `js-moead-nodra` (no DRA),
-//! `js-moead-nosbx` (the issue's pool, no SBX), `js-moead-report` (the
-//! report's T = 0.1·N, nr = 0.01·N).
+//! Ablations in the catalogue (each one choice changed): `js-moead-v1` (the
+//! previous design: T = nr = 0.2·N, δ = 0.9, η = 20, C = 5 at every N),
+//! `js-moead-fixed` (no large-N switch), `js-moead-report` (the report's
+//! frame at every N), `js-moead-t20` (T = nr = 0.2·N at small N),
+//! `js-moead-delta9` (δ = 0.9 at small N), `js-moead-eta20` (η = 20),
+//! `js-moead-c5` (C = 5), `js-moead-uniform` (no bandit: uniform choice),
+//! `js-moead-de` (DE operators only), `js-moead-nodra` (no DRA),
+//! `js-moead-nosbx` (the issue's pool, no SBX).
 
 use std::collections::VecDeque;
 
@@ -129,11 +141,79 @@ pub enum Selection {
     Uniform,
 }
 
+/// The settings `js-moead` switches to at large populations (the catalogue
+/// takes N from the evaluation budget: N = 100 at the paper budget, 600 / 1000
+/// at 300,000 evaluations, so this is a budget rule): at N ≥ `threshold` they
+/// replace the frame's fractions, δ and DRA (an explicit
+/// `neighbourhood_size` / `max_replacements` is kept).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct LargePopulation {
+    /// Smallest N that gets these settings.
+    pub threshold: usize,
+    /// T / N.
+    pub neighbourhood_fraction: f64,
+    /// nr / N.
+    pub replacement_fraction: f64,
+    /// δ.
+    pub neighbourhood_probability: f64,
+    /// DRA on.
+    pub dra: bool,
+}
+
+impl LargePopulation {
+    /// The CEC 2009 report's frame (T = 0.1·N, nr = 0.01·N, δ = 0.9, DRA)
+    /// from N = 300 on.
+    pub const REPORT: LargePopulation = LargePopulation {
+        threshold: 300,
+        neighbourhood_fraction: 0.1,
+        replacement_fraction: 0.01,
+        neighbourhood_probability: 0.9,
+        dra: true,
+    };
+}
+
+impl JsMoeadParams {
+    /// The previous default design (kept as the ablation `js-moead-v1`):
+    /// T = nr = 0.2·N, δ = 0.9, polynomial mutation η = 20, FRRMAB C = 5 at
+    /// every N.
+    pub fn v1() -> JsMoeadParams {
+        JsMoeadParams {
+            frame: MoeadParams {
+                neighbourhood_fraction: 0.2,
+                replacement_fraction: 0.2,
+                ..MoeadParams::dra()
+            },
+            large_population: None,
+            eta_m: 20.0,
+            c: 5.0,
+            ..JsMoeadParams::default()
+        }
+    }
+
+    /// These parameters with the large-population settings applied when N
+    /// reaches their threshold (what [`js_moead`] runs).
+    pub fn resolved(&self) -> JsMoeadParams {
+        let mut out = self.clone();
+        if let Some(l) = self.large_population {
+            if self.frame.population_size >= l.threshold {
+                out.frame.neighbourhood_fraction = l.neighbourhood_fraction;
+                out.frame.replacement_fraction = l.replacement_fraction;
+                out.frame.neighbourhood_probability = l.neighbourhood_probability;
+                out.frame.dra = l.dra;
+            }
+        }
+        out
+    }
+}
+
 /// Parameters of `js-moead`.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct JsMoeadParams {
     /// The MOEA/D frame (DRA on by default).
     pub frame: MoeadParams,
+    /// Settings for large N ([`JsMoeadParams::resolved`]; `None`: the
+    /// same settings at every N).
+    pub large_population: Option<LargePopulation>,
     /// The operator pool.
     pub operators: Vec<Operator>,
     /// Operator selection.
@@ -146,6 +226,8 @@ pub struct JsMoeadParams {
     pub gamma: f64,
     /// Polynomial mutation η.
     pub eta_m: f64,
+    /// Polynomial mutation's per-variable probability is `mutation_scale / n`.
+    pub mutation_scale: f64,
     /// FRRMAB scaling factor C.
     pub c: f64,
     /// FRRMAB decay D.
@@ -158,17 +240,20 @@ impl Default for JsMoeadParams {
     fn default() -> Self {
         Self {
             frame: MoeadParams {
-                neighbourhood_fraction: 0.2,
-                replacement_fraction: 0.2,
+                neighbourhood_fraction: 0.3,
+                replacement_fraction: 0.3,
+                neighbourhood_probability: 0.8,
                 ..MoeadParams::dra()
             },
+            large_population: Some(LargePopulation::REPORT),
             operators: Operator::ALL.to_vec(),
             selection: Selection::Frrmab,
             f: 0.5,
             beta: 3.0,
             gamma: 0.1,
-            eta_m: 20.0,
-            c: 5.0,
+            eta_m: 5.0,
+            mutation_scale: 1.0,
+            c: 0.5,
             decay: 1.0,
             window_fraction: 0.5,
         }
@@ -192,6 +277,7 @@ pub fn js_moead(name: &str, params: JsMoeadParams) -> Result<Moead, MooError> {
         ("gamma", params.gamma),
         ("C", params.c),
         ("window_fraction", params.window_fraction),
+        ("mutation_scale", params.mutation_scale),
     ] {
         if !(v.is_finite() && v > 0.0) {
             return Err(invalid(param, v.to_string(), "a finite number > 0"));
@@ -207,6 +293,30 @@ pub fn js_moead(name: &str, params: JsMoeadParams) -> Result<Moead, MooError> {
             "a finite number >= 0",
         ));
     }
+    if let Some(l) = params.large_population {
+        for (param, v) in [
+            (
+                "large_population.neighbourhood_fraction",
+                l.neighbourhood_fraction,
+            ),
+            (
+                "large_population.replacement_fraction",
+                l.replacement_fraction,
+            ),
+        ] {
+            if !(v.is_finite() && v > 0.0 && v < 1.0) {
+                return Err(invalid(param, v.to_string(), "a fraction in (0, 1)"));
+            }
+        }
+        if !(0.0..=1.0).contains(&l.neighbourhood_probability) {
+            return Err(invalid(
+                "large_population.delta",
+                l.neighbourhood_probability.to_string(),
+                "a probability in [0, 1]",
+            ));
+        }
+    }
+    let params = params.resolved();
     if params.frame.population_size < 6 {
         return Err(MooError::PopulationTooSmall {
             algorithm: name.into(),
@@ -283,6 +393,7 @@ impl Reproduction for Pool {
         /// The operator pool's settings (the frame's are the MOEA/D report's).
         #[derive(serde::Serialize)]
         struct Report<'a> {
+            large_population: Option<LargePopulation>,
             operators: &'a [Operator],
             selection: Selection,
             #[serde(rename = "F")]
@@ -290,6 +401,7 @@ impl Reproduction for Pool {
             beta: f64,
             gamma: f64,
             eta_m: f64,
+            mutation_scale: f64,
             #[serde(rename = "C")]
             c: f64,
             #[serde(rename = "D")]
@@ -298,12 +410,14 @@ impl Reproduction for Pool {
         }
         let p = &self.params;
         parameters_of(&Report {
+            large_population: p.large_population,
             operators: &p.operators,
             selection: p.selection,
             f: p.f,
             beta: p.beta,
             gamma: p.gamma,
             eta_m: p.eta_m,
+            mutation_scale: p.mutation_scale,
             c: p.c,
             decay: p.decay,
             window: self.window_size,
@@ -400,7 +514,8 @@ impl Reproduction for Pool {
                 uniform_in(lo, hi, rng)
             };
         }
-        polynomial_mutation(&mut y, bounds, self.params.eta_m, 1.0 / n as f64, rng);
+        let pm = (self.params.mutation_scale / n as f64).min(1.0);
+        polynomial_mutation(&mut y, bounds, self.params.eta_m, pm, rng);
         y
     }
 

@@ -1,4 +1,4 @@
-//! Issue #14's hard bundled scenarios (`fire-line-gap`, `many-threats`; spec `uav-model.md`
+//! Issue #14's hard bundled scenarios (`fire-line-gap`, `many-threats`, `valley-corridor`; spec `uav-model.md`
 //! §8): the direct line crosses the fire, and the default seeded `plan` still flies a feasible
 //! path; unseeded, the same budget may not (that is what makes them hard; measured in
 //! `docs/results-uav.md`, not asserted here).
@@ -6,7 +6,7 @@
 use uav::scenario::{LoadOptions, Scenario};
 use uav::SeedingMode;
 
-const HARD: [&str; 2] = ["fire-line-gap", "many-threats"];
+const HARD: [&str; 3] = ["fire-line-gap", "many-threats", "valley-corridor"];
 
 #[test]
 fn the_direct_line_of_every_hard_scenario_crosses_a_threat() {

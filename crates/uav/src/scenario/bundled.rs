@@ -9,12 +9,13 @@
 //! | `spso` | `ChrismasTerrain.tif` | SPSO's scenario, parity cost model |
 //! | `fire-line-gap` | synthetic, 1.5 km² | issue #14's hard case: a fire line across the map with one 360 m gap off the direct line |
 //! | `many-threats` | synthetic, 1.2 km² | issue #14's hard case: 25 burning cells on the diagonal, 16 nodes, ~40 m corridors |
+//! | `valley-corridor` | synthetic, 2.25 km², a valley | issue #14's hard case: the only passage is a 632 m corridor between two burning slopes, 20 nodes |
 //!
 //! The DEM-based ones name `ChrismasTerrain.tif` relative to the scenario file; bundled, they
 //! find it through `--dem PATH`, `FIREPATH_DEM`, or in the current folder.
 
 /// Bundled scenario names, in the order `firepath` lists them.
-pub const NAMES: [&str; 8] = [
+pub const NAMES: [&str; 9] = [
     "default",
     "paper-run-1",
     "paper-run-2",
@@ -23,9 +24,10 @@ pub const NAMES: [&str; 8] = [
     "spso",
     "fire-line-gap",
     "many-threats",
+    "valley-corridor",
 ];
 
-const TEXTS: [&str; 8] = [
+const TEXTS: [&str; 9] = [
     include_str!("../../scenarios/default.toml"),
     include_str!("../../scenarios/paper-run-1.toml"),
     include_str!("../../scenarios/paper-run-2.toml"),
@@ -34,6 +36,7 @@ const TEXTS: [&str; 8] = [
     include_str!("../../scenarios/spso.toml"),
     include_str!("../../scenarios/fire-line-gap.toml"),
     include_str!("../../scenarios/many-threats.toml"),
+    include_str!("../../scenarios/valley-corridor.toml"),
 ];
 
 /// The (static name, TOML text) of a bundled scenario; `None` for an unknown name.

@@ -153,7 +153,12 @@ fn run_arm(
     let u = &plan.uavs[0];
     Ok(RunPoints {
         feasible: feasible_points(&u.run.pareto_set),
-        front: u.run.pareto_set.iter().map(|m| m.objectives.clone()).collect(),
+        front: u
+            .run
+            .pareto_set
+            .iter()
+            .map(|m| m.objectives.clone())
+            .collect(),
         chosen_feasible: Some(u.is_feasible()),
         seeding_s: u.run.seeding_elapsed.as_secs_f64(),
         run_s: u.run.elapsed.as_secs_f64(),
@@ -186,7 +191,11 @@ fn read_rows(path: &std::path::Path) -> Result<Vec<Vec<f64>>, String> {
 
 /// External fronts (`scripts/pymoo_uav_peers.py`'s `DIR/data/<algorithm>/uav_<name>+<uav>/
 /// {FUN,CV}<run>.csv`): one arm per algorithm folder holding this problem, runs in order.
-fn external_arms(dir: &str, name: &str, uav: &str) -> Result<Vec<(String, Vec<RunPoints>)>, String> {
+fn external_arms(
+    dir: &str,
+    name: &str,
+    uav: &str,
+) -> Result<Vec<(String, Vec<RunPoints>)>, String> {
     let data = std::path::Path::new(dir).join("data");
     let mut algorithms: Vec<_> = std::fs::read_dir(&data)
         .map_err(|e| format!("{}: {e}", data.display()))?
@@ -206,7 +215,12 @@ fn external_arms(dir: &str, name: &str, uav: &str) -> Result<Vec<(String, Vec<Ru
             let f = read_rows(&fun)?;
             let cv = read_rows(&folder.join(format!("CV{r}.csv")))?;
             if cv.len() != f.len() {
-                return Err(format!("{}: {} rows, CV has {}", fun.display(), f.len(), cv.len()));
+                return Err(format!(
+                    "{}: {} rows, CV has {}",
+                    fun.display(),
+                    f.len(),
+                    cv.len()
+                ));
             }
             let feasible = f
                 .iter()
@@ -223,7 +237,9 @@ fn external_arms(dir: &str, name: &str, uav: &str) -> Result<Vec<(String, Vec<Ru
             });
         }
         if !runs.is_empty() {
-            let label = a.file_name().map_or(String::new(), |n| n.to_string_lossy().into_owned());
+            let label = a
+                .file_name()
+                .map_or(String::new(), |n| n.to_string_lossy().into_owned());
             arms.push((label, runs));
         }
     }
@@ -266,7 +282,11 @@ fn scenario_goal(args: &Args, name: &str) -> Result<(), String> {
         .iter()
         .enumerate()
         .map(|(k, (a, m))| {
-            let tag = if (1..=n_extra).contains(&k) { " (extra)" } else { "" };
+            let tag = if (1..=n_extra).contains(&k) {
+                " (extra)"
+            } else {
+                ""
+            };
             (a.clone(), format!("{}{tag}", m.name()))
         })
         .collect();

@@ -72,7 +72,9 @@ fn main() -> Result<(), String> {
     let mut threads = 2;
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
-        let v = it.next().ok_or_else(|| format!("{flag}: expected a value"))?;
+        let v = it
+            .next()
+            .ok_or_else(|| format!("{flag}: expected a value"))?;
         match flag.as_str() {
             "--scenario" => scenario = v,
             "--dem" => dem = Some(v),

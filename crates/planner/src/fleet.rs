@@ -10,8 +10,9 @@
 //! Pareto set, and finally reports the minimum separation achieved by every pair.
 //!
 //! Refinement (issue 14 item 4, [`RefineOptions`]): the chosen member of each UAV is refined by
-//! `uav::refine::refine` (a bounded compass search on `(violation, scalar cost)`, spec
-//! `uav-model.md` §7) with at most `share` × the evaluations its run spent, **in addition to**
+//! `uav::refine::refine` (a bounded direct search on `(violation, scalar cost)`, spec
+//! `uav-model.md` §7: node-by-node Cartesian moves re-encoded inside the bounds, then a compass
+//! search in the decision space with what they leave) with at most `share` × the evaluations its run spent, **in addition to**
 //! the run (so the run and its Pareto set are the same with refinement on or off; the run's
 //! evaluations plus the refinement's are at most (1 + share) × the run's). The refined path is
 //! the one flown: later UAVs keep away from it. Sequential and draw-free, so it gives the same
@@ -93,12 +94,14 @@ pub struct FleetOptions {
 pub struct RefineOptions {
     /// The refinement's evaluation budget as a share of the evaluations the UAV's run spent.
     pub share: f64,
-    /// The compass search's first step, as a share of each variable's range.
+    /// The first step: a share of `ρ_max` (horizontal) and of the altitude band (vertical) for
+    /// node moves; the compass search starts at a tenth of it, as a share of each variable's
+    /// range (`uav::refine`).
     pub initial_step: f64,
 }
 
 impl RefineOptions {
-    /// The compass search's default first step: 5 % of each variable's range.
+    /// The default first step: 5 % (of `ρ_max` and of the band for node moves).
     pub const DEFAULT_INITIAL_STEP: f64 = 0.05;
 
     /// Refinement with `share` of the run's evaluations and the default first step.

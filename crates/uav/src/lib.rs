@@ -9,7 +9,8 @@
 //! - [`objectives`]: F1–F5 and raw constraint amounts of the paper model (§3–§4, revision 1);
 //! - [`constraints`]: the named constraint groups and their breakdown (§4);
 //! - [`separation`]: exact closest approach of timed polylines (§6);
-//! - [`refine`]: bounded compass search on `(violation, scalar cost)` from a chosen path (issue 14);
+//! - [`refine`]: bounded node moves then compass search on `(violation, scalar cost)` from a
+//!   chosen path (issue 14);
 //! - [`seeding`]: straight-line and Theta* graph-search seeds that avoid the threats (issue 14);
 //! - [`spso_parity`]: SPSO's `MyCost.m` reproduced bit for bit (§5);
 //! - [`problem`]: [`PathProblem`] (multi-objective) and [`ScalarPathProblem`] (scalar cost, §7)

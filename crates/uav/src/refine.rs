@@ -92,11 +92,7 @@ impl Search<'_> {
         let n = enc.n_nodes();
         let c = enc.clamp_box();
         let band = enc.band();
-        let scale = [
-            enc.rho_max(),
-            enc.rho_max(),
-            band.h_max_m - band.h_min_m,
-        ];
+        let scale = [enc.rho_max(), enc.rho_max(), band.h_max_m - band.h_min_m];
         let mut step: Vec<f64> = (0..3 * n)
             .map(|k| initial_step.abs() * scale[k % 3])
             .collect();
@@ -207,7 +203,13 @@ pub fn refine(
     max_evaluations: usize,
     initial_step: f64,
 ) -> Refinement {
-    refine_with(problem, x0, max_evaluations, initial_step, Strategy::DEFAULT)
+    refine_with(
+        problem,
+        x0,
+        max_evaluations,
+        initial_step,
+        Strategy::DEFAULT,
+    )
 }
 
 /// Refinement from `x0` (clamped into the bounds) with at most `max_evaluations` evaluations

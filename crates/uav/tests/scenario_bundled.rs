@@ -22,7 +22,13 @@ fn every_bundled_scenario_parses() {
         assert_eq!(n, name);
         let file: ScenarioFile = toml::from_str(text).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert_eq!(file.name.as_deref(), Some(name));
-        let synthetic = ["default", "fire-line-gap", "many-threats", "valley-corridor"].contains(&name);
+        let synthetic = [
+            "default",
+            "fire-line-gap",
+            "many-threats",
+            "valley-corridor",
+        ]
+        .contains(&name);
         assert_eq!(bundled::needs_dem_file(name), !synthetic, "{name}");
     }
 }

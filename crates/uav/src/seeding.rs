@@ -247,6 +247,9 @@ fn theta_star(grid: &Grid, discs: &[Disc], start: Xy, goal: Xy) -> Option<Vec<Xy
     };
     let s = nearest_free(start)?;
     let g = nearest_free(goal)?;
+    if !connected(grid, &free, s, g) {
+        return None;
+    }
     let start_free = !inside_any(discs, start) && clear(discs, start, grid.centre(s));
     let goal_free = !inside_any(discs, goal) && clear(discs, goal, grid.centre(g));
     let pos = |i: usize| -> Xy {
@@ -324,6 +327,37 @@ fn theta_star(grid: &Grid, discs: &[Disc], start: Xy, goal: Xy) -> Option<Vec<Xy
         }
     }
     None
+}
+
+/// Whether cell `g` is reachable from `s` through 8-connected free cells: a flood fill, cheap
+/// next to Theta*'s line-of-sight tests. Theta* only steps between 8-neighbouring free cells, so
+/// when this is false it would fail too, after expanding every free cell it can reach (what made
+/// the failed search for an alternative through a closed corridor cost 40–56 ms on
+/// `valley-corridor`); when true, the search runs as before.
+fn connected(grid: &Grid, free: &[bool], s: usize, g: usize) -> bool {
+    let mut seen = vec![false; free.len()];
+    let mut stack = vec![s];
+    seen[s] = true;
+    while let Some(u) = stack.pop() {
+        if u == g {
+            return true;
+        }
+        let (uc, ur) = ((u % grid.nx) as isize, (u / grid.nx) as isize);
+        for dr in -1..=1 {
+            for dc in -1..=1 {
+                let (c, r) = (uc + dc, ur + dr);
+                if c < 0 || r < 0 || c >= grid.nx as isize || r >= grid.ny as isize {
+                    continue;
+                }
+                let v = r as usize * grid.nx + c as usize;
+                if free[v] && !seen[v] {
+                    seen[v] = true;
+                    stack.push(v);
+                }
+            }
+        }
+    }
+    false
 }
 
 /// `n` points evenly spaced by arc length strictly between the ends of `poly`.
@@ -715,5 +749,14 @@ mod tests {
             })
             .collect();
         assert!(theta_star(&grid, &full, (300.0, 100.0), (300.0, 900.0)).is_none());
+        let free: Vec<bool> = (0..grid.nx * grid.ny)
+            .map(|i| !inside_any(&full, grid.centre(i)))
+            .collect();
+        let (s, g) = (grid.cell_of((300.0, 100.0)), grid.cell_of((300.0, 900.0)));
+        assert!(!connected(&grid, &free, s, g));
+        let free: Vec<bool> = (0..grid.nx * grid.ny)
+            .map(|i| !inside_any(&wall, grid.centre(i)))
+            .collect();
+        assert!(connected(&grid, &free, s, g));
     }
 }

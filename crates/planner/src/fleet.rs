@@ -95,7 +95,7 @@ pub struct RefineOptions {
     /// The refinement's evaluation budget as a share of the evaluations the UAV's run spent.
     pub share: f64,
     /// The first step: a share of `ρ_max` (horizontal) and of the altitude band (vertical) for
-    /// node moves; the compass search starts at a tenth of it, as a share of each variable's
+    /// node moves; the compass search starts at a fifth of it, as a share of each variable's
     /// range (`uav::refine`).
     pub initial_step: f64,
 }

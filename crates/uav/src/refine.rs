@@ -8,9 +8,10 @@
 //!    (spec §2, [`crate::encoding::SphericalEncoding::encode`]). In the spherical decision space
 //!    one coordinate moves every later node; a node move changes only the two segments next to
 //!    the node, which is what the separable terms of the cost (length, altitude, threat and
-//!    smoothness per segment or node) reward. Each coordinate has its own step (Rosenbrock
-//!    1960's adaptive rule, as in Hansen & Ostermeier's step adaptation): ×2 after a success,
-//!    ×½ after both signs failed. A trial whose re-encoded vector leaves the bounds (a step
+//!    smoothness per segment or node) reward. Each coordinate has its own step, expanded ×2
+//!    after a success and contracted ×½ after both signs failed (the rule of Rosenbrock 1960,
+//!    "An automatic method for finding the greatest or least value of a function", Comput. J.
+//!    3(3), with his factors 3 and ½ replaced by 2 and ½; capped at half the scale). A trial whose re-encoded vector leaves the bounds (a step
 //!    longer than `ρ_max`, a heading outside the azimuth cone, a climb beyond ±45°) is dropped
 //!    without being evaluated, so the result is always inside the bounds.
 //! 2. **compass search** in the decision space — Kolda, Lewis & Torczon 2003, "Optimization by
@@ -55,11 +56,12 @@ pub enum Strategy {
 }
 
 impl Strategy {
-    /// The default: node moves first (up to the whole budget), the compass search takes what
-    /// they leave, with a first step a tenth of theirs.
+    /// The default: node moves with up to half the budget, then the compass search with the
+    /// rest and a first step a fifth of theirs (measured against the other variants on seeds
+    /// 1–20 of six scenarios: `docs/results-uav.md`, "Refinement, node moves").
     pub const DEFAULT: Strategy = Strategy::Nodes {
-        node_share: 1.0,
-        compass_step_factor: 0.1,
+        node_share: 0.5,
+        compass_step_factor: 0.2,
     };
 }
 

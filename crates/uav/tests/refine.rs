@@ -1,6 +1,6 @@
 //! Refinement's node moves (`uav::refine`, issue 14 item 4): on a flat map with no threats, a
-//! zig-zag path is straightened by node moves to a lower scalar cost than the decision-space
-//! compass search reaches at the same budget; every strategy stays inside the bounds (also where the azimuth cone
+//! zig-zag path is straightened by the node phase to a lower scalar cost than the decision-space
+//! compass search reaches at the same budget, and made feasible and straight by the default; every strategy stays inside the bounds (also where the azimuth cone
 //! is narrow and many node moves re-encode outside it), never worsens the key, spends at most its
 //! budget and is deterministic.
 
@@ -51,16 +51,33 @@ fn node_moves_straighten_a_zigzag_to_a_lower_cost_than_the_compass_search() {
     let p = flat(10);
     let x0 = zigzag(&p, 30.0);
     let l0 = length_m(&p, &x0);
-    let nodes = refine(&p, &x0, 600, 0.05);
-    let compass = refine_with(&p, &x0, 600, 0.05, Strategy::Compass);
-    let (ln, lc) = (length_m(&p, &nodes.x), length_m(&p, &compass.x));
     assert!(l0 > 880.0, "zig-zag length {l0}");
-    // The straight line is 800 m.
-    assert!(ln < 815.0, "node moves left {ln} m (from {l0} m)");
+    let before = p.evaluate_detailed(&x0);
+    assert!(before.violation > 0.0, "the zig-zag turns beyond the limit");
+    // The node phase alone (the whole budget) against the compass search alone.
+    let node_phase = Strategy::Nodes {
+        node_share: 1.0,
+        compass_step_factor: 0.1,
+    };
+    let nodes = refine_with(&p, &x0, 600, 0.05, node_phase);
+    let compass = refine_with(&p, &x0, 600, 0.05, Strategy::Compass);
+    assert_eq!((nodes.after.0, compass.after.0), (0.0, 0.0));
     assert!(nodes.after.1 < compass.after.1, "{nodes:?} vs {compass:?}");
-    // Both reach the straight line's length here (flat, no threats); the other objectives
+    // Both reach about the straight line's 800 m (flat, no threats); the other objectives
     // (smoothness, wind) are where the compass search stops short (0.285 against 0.268).
-    assert!(lc < 815.0, "compass left {lc} m");
+    let (ln, lc) = (length_m(&p, &nodes.x), length_m(&p, &compass.x));
+    assert!(
+        ln < 815.0 && lc < 815.0,
+        "node moves {ln} m, compass {lc} m (from {l0} m)"
+    );
+    // The default (up to half the budget each) makes the path feasible and straight too. Its
+    // cost here, 0.301, is above the compass search's: from this artificial start (infeasible,
+    // far from any optimum) the compass search's whole-path moves pay; on the chosen members of
+    // real runs the default does better (docs/results-uav.md, "Refinement, node moves").
+    let default = refine(&p, &x0, 600, 0.05);
+    assert_eq!(default.after.0, 0.0);
+    let ld = length_m(&p, &default.x);
+    assert!(ld < 815.0, "default {ld} m");
 }
 
 #[test]

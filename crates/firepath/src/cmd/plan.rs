@@ -145,8 +145,8 @@ pub struct Args {
     /// Default: the scenario's `[optimizer] seeding`, else `graph`.
     #[arg(long, value_name = "MODE", value_parser = parse_seeding)]
     pub seeding: Option<uav::SeedingMode>,
-    /// Refine each chosen path by a bounded compass search on (violation, scalar cost),
-    /// inside the bounds, with at most 5 % (the scenario's `[optimizer] refine_share`) of the
+    /// Refine each chosen path on (violation, scalar cost) by node-by-node moves, then a
+    /// compass search in the decision space, inside the bounds, with at most 5 % (the scenario's `[optimizer] refine_share`) of the
     /// run's evaluations on top of them: `on` or `off` (default: the scenario's `[optimizer]
     /// refine`, else `on`). Before/after are in run.json, chosen.json and the summary.
     #[arg(long, value_name = "on|off", value_parser = parse_on_off)]

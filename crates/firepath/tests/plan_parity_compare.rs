@@ -170,6 +170,30 @@ fn comparison_mode_is_a_resumable_campaign_over_every_uav() {
         std::fs::read_to_string(out.join("tables.md")).unwrap(),
         tables
     );
+    // Shards: two halves computed separately, then merged, give the same tables.
+    let sharded = tmp.path().join("sharded");
+    for shard in ["1/2", "2/2"] {
+        let mut a: Vec<&str> = args.to_vec();
+        let last = a.len() - 1;
+        a[last] = sharded.to_str().unwrap();
+        a.extend(["--shard", shard]);
+        let r = ok(firepath_in(tmp.path(), &a));
+        assert!(r.stderr.contains("4 of 8 runs to compute"), "{}", r.stderr);
+    }
+    let mut a: Vec<&str> = args.to_vec();
+    let last = a.len() - 1;
+    a[last] = sharded.to_str().unwrap();
+    let merged = ok(firepath_in(tmp.path(), &a));
+    assert!(
+        merged.stderr.contains("0 of 8 runs to compute"),
+        "{}",
+        merged.stderr
+    );
+    let hv_section = |t: &str| t.split("## HV (higher").nth(1).unwrap().to_string();
+    assert_eq!(
+        hv_section(&std::fs::read_to_string(sharded.join("tables.md")).unwrap()),
+        hv_section(&tables)
+    );
     // Flags that shape a single plan are refused with --compare.
     let refused = firepath_in(
         tmp.path(),

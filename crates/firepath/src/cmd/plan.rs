@@ -190,6 +190,11 @@ pub struct Args {
     /// Runs per algorithm and UAV in comparison mode.
     #[arg(long, requires = "compare", default_value_t = 10)]
     pub runs: usize,
+    /// Comparison mode: compute only shard i of n (1-based, e.g. `--shard 2/4`) of the
+    /// campaign's runs, as `bench --shard`; once every shard has run, one more call without it
+    /// merges them (it finds nothing left to compute) and prints the tables.
+    #[arg(long, requires = "compare", value_name = "i/n")]
+    pub shard: Option<String>,
 }
 
 /// The request the flags make (`--compare` sets the algorithm per comparison arm).

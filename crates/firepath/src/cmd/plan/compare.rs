@@ -2,7 +2,8 @@
 //! its HV / spacing claims, issue #7 item 3) as a **lab campaign** (issue #12 item 3;
 //! `lab::compare`): every UAV of the scenario is the campaign problem `uav:SCENARIO/UAV`, so a
 //! comparison resumes when rerun with the same `--out`, and gets the campaign's union-normalised
-//! hypervolume, spacing and Wilcoxon tables (`tables.md`, `summary.csv`, `reference/`).
+//! hypervolume, spacing and Wilcoxon tables (`tables.md`, `summary.csv`, `reference/`), and
+//! `--shard i/n` splits its runs over several processes or machines as `bench --shard` does.
 //!
 //! Protocol (issue #13 item 6): UAV k > 1 is planned against the earlier UAVs' chosen paths of
 //! **one** reference plan (`firepath plan SCENARIO --seed 1`), frozen for every algorithm and
@@ -72,6 +73,10 @@ pub fn run(
         .clone()
         .unwrap_or_else(|| super::output::default_dir(&format!("{}-compare", base.name)));
     let spec = comparison.spec()?;
+    let shard = match &args.shard {
+        Some(text) => Shard::parse(text)?,
+        None => Shard::ALL,
+    };
     let format = match args.figures {
         super::Figures::Svg => Some(viz::Format::Svg),
         super::Figures::Png => Some(viz::Format::Png),
@@ -81,7 +86,7 @@ pub fn run(
         spec,
         &out,
         jobs,
-        Shard::ALL,
+        shard,
         None,
         limits,
         |campaign, records| match format {

@@ -186,6 +186,10 @@ const EXPECTED: &[(&str, [u64; 3])] = &[
         [0xeb9b115df78a4131, 0xa1e0f76e8af6dea6, 0x648894dbf986c93b],
     ),
     (
+        "sms-emoa",
+        [0x2d26d7a252e64c7b, 0x3e12e914f61bb37c, 0x5b99c6571e9ae94e],
+    ),
+    (
         "spea2",
         [0x2107ce407195601d, 0x1077c73f9bb8143f, 0x53cc12e9fdb77192],
     ),

@@ -7,6 +7,8 @@
 //! - [`mopso`]: MOPSO (Coello, Pulido, Lechuga 2004; `algorithms.md` §4).
 //! - [`nsga2`]: NSGA-II (Deb et al. 2002; `algorithms.md` §5).
 //! - [`spea2`]: SPEA2 (Zitzler, Laumanns & Thiele 2001).
+//! - [`sms_emoa`]: SMS-EMOA (Beume, Naujoks & Emmerich 2007), generational, Monte Carlo
+//!   hypervolume contributions for M ≥ 3.
 //! - [`nsga3`]: NSGA-III (Deb & Jain 2014; Jain & Deb 2014 for constraints).
 //! - [`jellyfish`]: single-objective Jellyfish Search (`algorithms.md` §1).
 //! - [`mojs`]: MOJS (Chou & Truong 2020) and the tuned baseline (§2, §2.1).
@@ -29,5 +31,6 @@ pub mod operators;
 pub mod pvde_mojs;
 pub mod random_search;
 pub mod registry;
+pub mod sms_emoa;
 pub mod spea2;
 pub mod weights;

@@ -24,6 +24,7 @@ use crate::algorithms::pvde_mojs::{
     BoundaryMode, DeMode, Leader, PvdeMojs, PvdeMojsParams, SelectionCrowding,
 };
 use crate::algorithms::random_search::RandomSearch;
+use crate::algorithms::sms_emoa::{SmsEmoa, SmsEmoaParams};
 use crate::algorithms::spea2::{Spea2, Spea2Params};
 use crate::error::MooError;
 
@@ -157,6 +158,28 @@ const NSGA3_PARAMS: &[ParameterInfo] = &[
 
 const NSGA2_PARAMS: &[ParameterInfo] = &[
     p("population_size", "100", "N"),
+    p(
+        "crossover",
+        "SBX eta 20, p 0.9",
+        "Deb's simulated binary crossover",
+    ),
+    p(
+        "mutation",
+        "polynomial eta 20, p 1/n",
+        "Deb's polynomial mutation",
+    ),
+];
+const SMS_EMOA_PARAMS: &[ParameterInfo] = &[
+    p(
+        "population_size",
+        "100",
+        "mu (and mu children a generation)",
+    ),
+    p(
+        "samples",
+        "20000",
+        "Monte Carlo samples of the contributions (M >= 3)",
+    ),
     p(
         "crossover",
         "SBX eta 20, p 0.9",
@@ -376,6 +399,19 @@ pub const CATALOGUE: &[AlgorithmDescriptor] = &[
             Ok(Box::new(Spea2::new(Spea2Params {
                 population_size: o.population,
                 ..Spea2Params::default()
+            })))
+        },
+    },
+    AlgorithmDescriptor {
+        name: "sms-emoa",
+        summary: "SMS-EMOA (Beume et al. 2007), (mu + mu), HV contributions (Monte Carlo for M >= 3)",
+        objectives: Objectives::Multi,
+        budget_population: caller_population,
+        parameters: SMS_EMOA_PARAMS,
+        build: |o| {
+            Ok(Box::new(SmsEmoa::new(SmsEmoaParams {
+                population_size: o.population,
+                ..SmsEmoaParams::default()
             })))
         },
     },

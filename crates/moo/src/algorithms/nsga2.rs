@@ -115,36 +115,7 @@ impl Nsga2Params {
                 got: self.population_size,
             });
         }
-        let invalid = |name: &str, value: f64, expected: &str| MooError::InvalidParameter {
-            algorithm: NAME.into(),
-            name: name.into(),
-            value: value.to_string(),
-            expected: expected.into(),
-        };
-        let probabilities = [
-            ("crossover_probability", Some(self.crossover_probability)),
-            (
-                "crossover_variable_probability",
-                Some(self.crossover_variable_probability),
-            ),
-            ("mutation_probability", self.mutation_probability),
-        ];
-        for (name, p) in probabilities {
-            if let Some(p) = p {
-                if !(0.0..=1.0).contains(&p) {
-                    return Err(invalid(name, p, "a probability in [0, 1]"));
-                }
-            }
-        }
-        for (name, eta) in [
-            ("crossover_eta", self.crossover_eta),
-            ("mutation_eta", self.mutation_eta),
-        ] {
-            if !(eta.is_finite() && eta >= 0.0) {
-                return Err(invalid(name, eta, "a finite distribution index >= 0"));
-            }
-        }
-        Ok(())
+        self.variation().validate(NAME)
     }
 }
 

@@ -195,32 +195,7 @@ impl Nsga3Params {
             value,
             expected: expected.into(),
         };
-        for (name, p) in [
-            ("crossover_probability", Some(self.crossover_probability)),
-            (
-                "crossover_variable_probability",
-                Some(self.crossover_variable_probability),
-            ),
-            ("mutation_probability", self.mutation_probability),
-        ] {
-            if let Some(p) = p {
-                if !(0.0..=1.0).contains(&p) {
-                    return Err(invalid(name, p.to_string(), "a probability in [0, 1]"));
-                }
-            }
-        }
-        for (name, eta) in [
-            ("crossover_eta", self.crossover_eta),
-            ("mutation_eta", self.mutation_eta),
-        ] {
-            if !(eta.is_finite() && eta >= 0.0) {
-                return Err(invalid(
-                    name,
-                    eta.to_string(),
-                    "a finite distribution index >= 0",
-                ));
-            }
-        }
+        self.variation().validate(NAME)?;
         if let Divisions::Layers { outer, inner } = self.divisions {
             if outer == 0 {
                 return Err(invalid(

@@ -97,36 +97,7 @@ impl Spea2Params {
                 "at least 2",
             );
         }
-        let v = &self.variation;
-        for (name, value) in [
-            ("crossover_probability", v.crossover_probability),
-            (
-                "crossover_variable_probability",
-                v.crossover_variable_probability,
-            ),
-        ] {
-            if !(0.0..=1.0).contains(&value) {
-                return bad(name, value.to_string(), "a probability in [0, 1]");
-            }
-        }
-        for (name, value) in [
-            ("crossover_eta", v.crossover_eta),
-            ("mutation_eta", v.mutation_eta),
-        ] {
-            if !(value.is_finite() && value >= 0.0) {
-                return bad(name, value.to_string(), "a finite number >= 0");
-            }
-        }
-        if let Some(p) = v.mutation_probability {
-            if !(0.0..=1.0).contains(&p) {
-                return bad(
-                    "mutation_probability",
-                    p.to_string(),
-                    "a probability in [0, 1]",
-                );
-            }
-        }
-        Ok(())
+        self.variation.validate(NAME)
     }
 }
 

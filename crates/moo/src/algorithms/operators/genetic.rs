@@ -17,6 +17,7 @@ use super::boundary::uniform_in;
 use super::mutation::polynomial_mutation;
 use super::sbx::sbx;
 use crate::algorithm::Context;
+use crate::error::MooError;
 use crate::problem::Bounds;
 use crate::rng::{Purpose, RngStreams};
 use crate::solution::Solution;
@@ -49,6 +50,40 @@ pub struct GeneticVariation {
 }
 
 impl GeneticVariation {
+    /// Typed errors naming the parameter, for `algorithm`: the probabilities (`p_c`, the SBX
+    /// per-variable one, `p_m` when set) in [0, 1], the distribution indices finite and ≥ 0.
+    pub fn validate(&self, algorithm: &str) -> Result<(), MooError> {
+        let invalid = |name: &str, value: f64, expected: &str| MooError::InvalidParameter {
+            algorithm: algorithm.into(),
+            name: name.into(),
+            value: value.to_string(),
+            expected: expected.into(),
+        };
+        for (name, p) in [
+            ("crossover_probability", Some(self.crossover_probability)),
+            (
+                "crossover_variable_probability",
+                Some(self.crossover_variable_probability),
+            ),
+            ("mutation_probability", self.mutation_probability),
+        ] {
+            if let Some(p) = p {
+                if !(0.0..=1.0).contains(&p) {
+                    return Err(invalid(name, p, "a probability in [0, 1]"));
+                }
+            }
+        }
+        for (name, eta) in [
+            ("crossover_eta", self.crossover_eta),
+            ("mutation_eta", self.mutation_eta),
+        ] {
+            if !(eta.is_finite() && eta >= 0.0) {
+                return Err(invalid(name, eta, "a finite distribution index >= 0"));
+            }
+        }
+        Ok(())
+    }
+
     /// The whole `ask` of a generational algorithm: the uniform initial population of `n`
     /// before the first `tell`, then [`GeneticVariation::offspring`].
     pub fn ask(
